@@ -1,0 +1,23 @@
+// Writing files so that a failure never leaves a partial file behind: write
+// a temporary file beside the target, then rename it over the target.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace refsplat {
+
+// A temporary path in the target's directory that keeps the target's
+// extension (image writers choose the format by extension).
+std::string temporary_path_for(const std::string& path);
+
+// Calls write(tmp) and renames tmp to path; removes tmp and rethrows if
+// write throws. Throws std::runtime_error when the rename fails.
+void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
+
+void write_bytes_atomically(const std::string& path, const std::vector<uint8_t>& bytes);
+std::vector<uint8_t> read_file_bytes(const std::string& path);
+
+}  // namespace refsplat

@@ -1,0 +1,124 @@
+// The DrawList: a recorded stream of fixed-function state changes and
+// primitives in window coordinates, in submission order. It is the seam of
+// refsplat: generators fill it, the rasterizer (or a GL replayer) consumes it.
+//
+// Commands refer to tables owned by the DrawList (states, textures, clears,
+// vertices), so the stream itself stays small and can be written to a file
+// as it is (see docs/drawlist-format.md).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "raster/state.h"
+#include "raster/texture.h"
+
+namespace refsplat {
+
+// A triangle / quad vertex: window x, y (pixels, origin bottom-left), depth z
+// in [0, 1], q = 1/w for perspective-correct interpolation, RGBA colour and
+// texture coordinates s, t.
+struct Vertex {
+  float x, y, z, q;
+  float r, g, b, a;
+  float s, t;
+  bool operator==(const Vertex&) const = default;
+};
+
+// A line / point vertex: window x, y, depth z, RGBA colour.
+struct LineVertex {
+  float x, y, z;
+  float r, g, b, a;
+  bool operator==(const LineVertex&) const = default;
+};
+
+enum class Op : uint8_t {
+  Clear,          // index: into clears()
+  SetState,       // index: into states()
+  UploadTexture,  // index: texture id (into textures())
+  Triangles,      // index: first vertex, count: vertex count (multiple of 3)
+  Quads,          // index: first vertex, count: vertex count (multiple of 4)
+  Lines,          // index: first line vertex, count: multiple of 2
+  Points,         // index: first line vertex, count
+};
+const char* to_string(Op op);
+
+struct Command {
+  Op op;
+  uint32_t index;
+  uint32_t count;
+  bool operator==(const Command&) const = default;
+};
+
+struct ClearValues {
+  Rgba color{0, 0, 0, 0};
+  float depth = 1.0f;
+  bool clear_color = true;
+  bool clear_depth = true;
+  bool operator==(const ClearValues&) const = default;
+};
+
+class DrawList {
+ public:
+  // The initial state (states()[0]) is a default PipelineState, in force
+  // before the first SetState command.
+  DrawList(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  void clear(const ClearValues& c);
+  // Records a state change; does nothing when s equals the current state.
+  // Throws std::invalid_argument for a texture id that was not uploaded yet
+  // or a factor GL does not allow (SRC_ALPHA_SATURATE as a destination).
+  void set_state(const PipelineState& s);
+  const PipelineState& state() const { return states_[current_state_]; }
+  uint32_t upload_texture(Texture t);
+
+  // Bulk appends. Consecutive primitives of one kind share one command.
+  void triangles(std::span<const Vertex> v);
+  void quads(std::span<const Vertex> v);
+  void lines(std::span<const LineVertex> v);
+  void points(std::span<const LineVertex> v);
+  void quad(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d);
+  void line(const LineVertex& a, const LineVertex& b);
+
+  const std::vector<Command>& commands() const { return commands_; }
+  const std::vector<PipelineState>& states() const { return states_; }
+  const std::vector<Texture>& textures() const { return textures_; }
+  const std::vector<ClearValues>& clears() const { return clears_; }
+  const std::vector<Vertex>& vertices() const { return vertices_; }
+  const std::vector<LineVertex>& line_vertices() const { return line_vertices_; }
+
+  // Primitives as the rasterizer counts them (a quad is one primitive here).
+  uint64_t primitive_count() const;
+
+  bool operator==(const DrawList& o) const;
+
+  // For readers: append raw table entries and commands, validated as they
+  // come. Throws std::invalid_argument on anything inconsistent.
+  void append_command(const Command& c);
+  uint32_t add_state_entry(const PipelineState& s);
+  uint32_t add_clear_entry(const ClearValues& c);
+  uint32_t add_texture_entry(Texture t);
+  std::vector<Vertex>& mutable_vertices() { return vertices_; }
+  std::vector<LineVertex>& mutable_line_vertices() { return line_vertices_; }
+
+ private:
+  void append_primitives(Op op, uint32_t first, uint32_t count);
+  void validate_state(const PipelineState& s) const;
+
+  int width_, height_;
+  std::vector<Command> commands_;
+  std::vector<PipelineState> states_;
+  std::vector<Texture> textures_;
+  std::vector<ClearValues> clears_;
+  std::vector<Vertex> vertices_;
+  std::vector<LineVertex> line_vertices_;
+  uint32_t current_state_ = 0;
+  uint32_t uploaded_textures_ = 0;  // textures whose UploadTexture command was seen
+};
+
+}  // namespace refsplat

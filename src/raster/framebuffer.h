@@ -1,0 +1,69 @@
+// The colour + depth target of the rasterizer.
+//
+// Rows are stored bottom-up as in GL window coordinates: pixel (x, y) has its
+// centre at (x + 1/2, y + 1/2) and row 0 is the bottom of the image. Image
+// writers flip to top-down.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "raster/state.h"
+
+namespace refsplat {
+
+enum class ColorFormat : uint8_t {
+  Float32,  // RGBA float; blending results are not clamped
+  Unorm8,   // RGBA 8-bit unorm, emulating a real 8-bit framebuffer
+};
+
+const char* to_string(ColorFormat f);
+
+class Framebuffer {
+ public:
+  static constexpr int kMaxSize = 16384;
+  // Throws std::invalid_argument for sizes outside 1..kMaxSize.
+  Framebuffer(int width, int height, ColorFormat format = ColorFormat::Float32);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  ColorFormat format() const { return format_; }
+
+  void clear_color(const Rgba& c);
+  void clear_depth(float d);
+
+  // Pixel colour as float (an 8-bit value c reads as c / 255).
+  Rgba color(int x, int y) const;
+  float depth(int x, int y) const { return depth_[size_t(y) * width_ + x]; }
+
+  float* color_f32() { return f32_.data(); }
+  const float* color_f32() const { return f32_.data(); }
+  uint8_t* color_u8() { return u8_.data(); }
+  const uint8_t* color_u8() const { return u8_.data(); }
+  float* depth_data() { return depth_.data(); }
+  const float* depth_data() const { return depth_.data(); }
+
+  // The colour plane's bytes (f32 or u8), for hashing and comparing.
+  const uint8_t* color_bytes() const;
+  size_t color_byte_count() const;
+
+ private:
+  int width_, height_;
+  ColorFormat format_;
+  std::vector<float> f32_;
+  std::vector<uint8_t> u8_;
+  std::vector<float> depth_;
+};
+
+// GL's conversion of a colour component to 8-bit unorm: clamp to [0, 1],
+// multiply by 255, round to nearest.
+inline uint8_t float_to_unorm8(float v) {
+  v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // also maps NaN to 0
+  return uint8_t(v * 255.0f + 0.5f);
+}
+
+// c / 255.0f, correctly rounded, for c in 0..255.
+extern const float kUnorm8ToFloat[256];
+
+}  // namespace refsplat

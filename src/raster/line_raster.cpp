@@ -1,0 +1,161 @@
+// Lines: smooth lines by exact area coverage (GL 1.5 3.4.2), aliased lines
+// by the diamond-exit rule (3.4.1), wide aliased lines by replicating
+// fragments in the minor direction.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "raster/fragment_p.h"
+#include "raster/tile_raster_p.h"
+
+namespace refsplat::detail {
+
+namespace {
+
+void line_color(const LineSetup& l, float t, float c[4]) {
+  for (int k = 0; k < 4; ++k) c[k] = clamp01(l.c0[k] * (1.0f - t) + l.c1[k] * t);
+}
+
+float line_depth(const LineSetup& l, float t) { return clamp01(l.z0 * (1.0f - t) + l.z1 * t); }
+
+// x range of the line's rectangle within the row band [py, py + 1].
+bool smooth_row_range(const LineSetup& l, int py, int& lo, int& hi) {
+  const SmoothLineGeometry& g = l.geom;
+  const float hx = -g.uy * g.hw, hy = g.ux * g.hw;
+  const float cx[4] = {l.x0 + hx, l.x1 + hx, l.x1 - hx, l.x0 - hx};
+  const float cy[4] = {l.y0 + hy, l.y1 + hy, l.y1 - hy, l.y0 - hy};
+  const float b0 = float(py), b1 = float(py) + 1.0f;
+  float xmin = 3.0e38f, xmax = -3.0e38f;
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    if (cy[i] >= b0 && cy[i] <= b1) {
+      xmin = std::fmin(xmin, cx[i]);
+      xmax = std::fmax(xmax, cx[i]);
+    }
+    const float ylo = std::fmin(cy[i], cy[j]), yhi = std::fmax(cy[i], cy[j]);
+    for (float b : {b0, b1}) {
+      if (b > ylo && b < yhi) {
+        const float x = cx[i] + (b - cy[i]) / (cy[j] - cy[i]) * (cx[j] - cx[i]);
+        xmin = std::fmin(xmin, x);
+        xmax = std::fmax(xmax, x);
+      }
+    }
+  }
+  if (xmin > xmax) return false;
+  // A little slack: coverage is computed exactly, so extra pixels cost only time.
+  lo = int(std::floor(xmin - 1e-3f));
+  hi = int(std::floor(xmax + 1e-3f));
+  return true;
+}
+
+uint64_t raster_smooth_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& r) {
+  uint64_t n = 0;
+  for (int py = r.y0; py <= r.y1; ++py) {
+    int lo, hi;
+    if (!smooth_row_range(l, py, lo, hi)) continue;
+    if (lo < r.x0) lo = r.x0;
+    if (hi > r.x1) hi = r.x1;
+    for (int px = lo; px <= hi; ++px) {
+      const float cov = smooth_line_coverage(l.geom, px, py);
+      if (!(cov > 0.0f)) continue;
+      const float t = smooth_line_parameter(l.geom, px, py);
+      float c[4];
+      line_color(l, t, c);
+      c[3] = c[3] * cov;
+      fragment_ops(st, fb, px, py, c, line_depth(l, t));
+      ++n;
+    }
+  }
+  return n;
+}
+
+int64_t floor_div(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+
+constexpr int64_t kUnit = 2048;  // 1/2048-pixel units of LineSetup::ax..by
+constexpr int64_t kHalf = 1024;  // the diamond's half-diagonal
+
+// Does the segment A->B meet the open diamond |x - cx| + |y - cy| < h?
+// |u| + |v| is convex along the segment, so its minimum is at an end or where
+// u or v changes sign; each candidate t = n / d is tested exactly in int64.
+bool segment_meets_diamond(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t cx, int64_t cy) {
+  const int64_t u0 = ax - cx, v0 = ay - cy, du = bx - ax, dv = by - ay;
+  auto below = [&](int64_t n, int64_t d) { return std::llabs(u0 * d + n * du) + std::llabs(v0 * d + n * dv) < kHalf * d; };
+  if (below(0, 1) || below(1, 1)) return true;
+  auto crossing = [&](int64_t n, int64_t d) {
+    if (d == 0) return false;
+    if (d < 0) {
+      n = -n;
+      d = -d;
+    }
+    return n > 0 && n < d && below(n, d);
+  };
+  return crossing(-u0, du) || crossing(-v0, dv);
+}
+
+uint64_t raster_aliased_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& r) {
+  if (l.ax == l.bx && l.ay == l.by) return 0;  // a zero-length line produces nothing
+  // Work in (major, minor) coordinates so one loop serves both orientations.
+  const bool xm = l.x_major;
+  const int64_t am = xm ? l.ax : l.ay, an = xm ? l.ay : l.ax;
+  const int64_t bm = xm ? l.bx : l.by, bn = xm ? l.by : l.bx;
+  const int major_lo = xm ? r.x0 : r.y0, major_hi = xm ? r.x1 : r.y1;
+  const int minor_lo = xm ? r.y0 : r.x0, minor_hi = xm ? r.y1 : r.x1;
+  const int64_t mmin = std::min(am, bm), mmax = std::max(am, bm);
+  int64_t i0 = floor_div(mmin, kUnit), i1 = floor_div(mmax + kUnit - 1, kUnit) - 1;
+  if (i0 < major_lo) i0 = major_lo;
+  if (i1 > major_hi) i1 = major_hi;
+  const double slope = bm != am ? double(bn - an) / double(bm - am) : 0.0;
+  uint64_t n = 0;
+  for (int64_t i = i0; i <= i1; ++i) {
+    // Minor-coordinate range of the segment across this column.
+    double m0 = double(std::max(mmin, i * kUnit)), m1 = double(std::min(mmax, (i + 1) * kUnit));
+    const double y0 = double(an) + (m0 - double(am)) * slope, y1 = double(an) + (m1 - double(am)) * slope;
+    const int64_t j0 = floor_div(int64_t(std::floor(std::min(y0, y1))), kUnit) - 1;
+    const int64_t j1 = floor_div(int64_t(std::ceil(std::max(y0, y1))), kUnit) + 1;
+    for (int64_t j = j0; j <= j1; ++j) {
+      const int64_t cm = i * kUnit + kHalf, cn = j * kUnit + kHalf;
+      if (!segment_meets_diamond(am, an, bm, bn, cm, cn)) continue;
+      if (std::llabs(bm - cm) + std::llabs(bn - cn) < kHalf) continue;  // the end point's own fragment
+      // Colour and depth from the width-1 fragment's centre.
+      const int fx = int(xm ? i : j), fy = int(xm ? j : i);
+      const float ccx = (float(fx) + 0.5f) - l.x0, ccy = (float(fy) + 0.5f) - l.y0;
+      float t = l.len2 > 0.0f ? (ccx * l.dx + ccy * l.dy) / l.len2 : 0.0f;
+      t = clamp01(t);
+      float base[4];
+      line_color(l, t, base);
+      const float z = line_depth(l, t);
+      for (int k = 0; k < l.width; ++k) {
+        const int64_t mn = j + k;
+        if (mn < minor_lo || mn > minor_hi) continue;
+        float c[4] = {base[0], base[1], base[2], base[3]};
+        const int px = xm ? int(i) : int(mn), py = xm ? int(mn) : int(i);
+        fragment_ops(st, fb, px, py, c, z);
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+uint64_t raster_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
+  const PixelRect r = intersect(l.box, clip);
+  if (r.empty()) return 0;
+  return l.smooth ? raster_smooth_line(l, st, fb, r) : raster_aliased_line(l, st, fb, r);
+}
+
+uint64_t raster_point(const PointSetup& p, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
+  const PixelRect r = intersect(p.box, clip);
+  uint64_t n = 0;
+  for (int y = r.y0; y <= r.y1; ++y)
+    for (int x = r.x0; x <= r.x1; ++x) {
+      float c[4];
+      for (int k = 0; k < 4; ++k) c[k] = clamp01(p.c[k]);
+      fragment_ops(st, fb, x, y, c, clamp01(p.z));
+      ++n;
+    }
+  return n;
+}
+
+}  // namespace refsplat::detail

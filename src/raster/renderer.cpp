@@ -1,0 +1,305 @@
+// Tile-parallel rasterization in the manner of a binning renderer:
+//
+//  1. Primitives are taken from the DrawList in submission order, in batches
+//     of at most batch_primitives (a Clear also ends a batch).
+//  2. The batch is cut into fixed chunks. In parallel, each chunk sets up its
+//     primitives and records, per tile, the ids of those that touch it (a
+//     per-chunk counting sort keeps them in submission order).
+//  3. In parallel over tiles, one task owns a tile and walks the chunks in
+//     order, drawing its bin. No pixel is ever touched by two tasks at once,
+//     and each pixel sees its primitives in submission order, so the result
+//     does not depend on thread count, tile size, chunking or batching.
+#include "raster/renderer.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "raster/setup_functions_p.h"
+#include "raster/tile_raster_p.h"
+#include "util/fp_env.h"
+
+namespace refsplat {
+
+bool reference_forced_by_environment() {
+  const char* v = std::getenv("REFSPLAT_REFERENCE");
+  return v != nullptr && v[0] != '\0' && !(v[0] == '0' && v[1] == '\0');
+}
+
+namespace {
+
+using detail::LineSetup;
+using detail::PixelRect;
+using detail::PointSetup;
+using detail::PrimKind;
+using detail::TriangleSetup;
+
+// A primitive of the current batch before setup.
+struct PendingPrim {
+  PrimKind kind;
+  uint8_t sub;      // quads: which half (0: v0 v1 v2, 1: v0 v2 v3)
+  uint32_t vertex;  // first vertex of the primitive in its vertex table
+  uint32_t state;
+};
+
+constexpr size_t kChunk = 2048;
+constexpr uint32_t kKindShift = 30;
+
+struct ChunkBins {
+  std::vector<uint32_t> offsets;  // per tile, into ids (size tiles + 1)
+  std::vector<uint32_t> ids;      // (kind << 30) | index into the batch's setups
+  std::vector<std::pair<uint32_t, uint32_t>> scratch;  // (tile, id)
+};
+
+class Rasterizer {
+ public:
+  Rasterizer(const DrawList& dl, Framebuffer& fb, const RasterOptions& opt) : dl_(dl), fb_(fb), opt_(opt) {
+    ts_ = opt.tile_size;
+    tiles_x_ = (fb.width() + ts_ - 1) / ts_;
+    tiles_y_ = (fb.height() + ts_ - 1) / ts_;
+    reference_ = opt.reference || reference_forced_by_environment();
+    // Fast routines are chosen once per state, not per pixel.
+    fast_.resize(dl.states().size(), nullptr);
+    if (!reference_) {
+      for (size_t i = 0; i < dl.states().size(); ++i)
+        fast_[i] = detail::select_fast_triangle_path(dl.states()[i], texture_of(dl.states()[i]), fb.format());
+    }
+  }
+
+  RasterStats run() {
+    uint32_t state = 0;
+    for (const Command& c : dl_.commands()) {
+      switch (c.op) {
+        case Op::Clear:
+          flush();
+          apply_clear(dl_.clears()[c.index]);
+          break;
+        case Op::SetState:
+          state = c.index;
+          break;
+        case Op::UploadTexture:
+          break;  // textures are immutable and live in the DrawList
+        case Op::Triangles:
+          for (uint32_t i = 0; i < c.count; i += 3) push({PrimKind::Triangle, 0, c.index + i, state});
+          break;
+        case Op::Quads:
+          for (uint32_t i = 0; i < c.count; i += 4) {
+            push({PrimKind::Triangle, 1, c.index + i, state});
+            push({PrimKind::Triangle, 2, c.index + i, state});
+          }
+          break;
+        case Op::Lines:
+          for (uint32_t i = 0; i < c.count; i += 2) push({PrimKind::Line, 0, c.index + i, state});
+          break;
+        case Op::Points:
+          for (uint32_t i = 0; i < c.count; ++i) push({PrimKind::Point, 0, c.index + i, state});
+          break;
+      }
+    }
+    flush();
+    return stats_;
+  }
+
+ private:
+  const Texture* texture_of(const PipelineState& st) const {
+    if (!st.texture_enable || st.texture == kNoTexture || st.texture >= dl_.textures().size()) return nullptr;
+    return &dl_.textures()[st.texture];
+  }
+
+  void push(const PendingPrim& p) {
+    pending_.push_back(p);
+    if (pending_.size() >= opt_.batch_primitives) flush();
+  }
+
+  void apply_clear(const ClearValues& c) {
+    if (c.clear_color) fb_.clear_color(c.color);
+    if (c.clear_depth) fb_.clear_depth(c.depth);
+  }
+
+  // Sets up primitive p of the batch into slot `index` of its kind's array.
+  bool setup(const PendingPrim& p, uint32_t index) {
+    const PipelineState& st = dl_.states()[p.state];
+    switch (p.kind) {
+      case PrimKind::Triangle: {
+        const Vertex* base = &dl_.vertices()[p.vertex];
+        const Vertex* v[3];
+        const Vertex* provoking;
+        if (p.sub == 0) {
+          v[0] = base, v[1] = base + 1, v[2] = base + 2, provoking = base + 2;
+        } else if (p.sub == 1) {
+          v[0] = base, v[1] = base + 1, v[2] = base + 2, provoking = base + 3;
+        } else {
+          v[0] = base, v[1] = base + 2, v[2] = base + 3, provoking = base + 3;
+        }
+        return detail::setup_triangle(v, *provoking, st, texture_of(st), fb_.width(), fb_.height(), p.state,
+                                      triangles_[index]);
+      }
+      case PrimKind::Line: {
+        const LineVertex* v = &dl_.line_vertices()[p.vertex];
+        return detail::setup_line(v[0], v[1], st, fb_.width(), fb_.height(), p.state, lines_[index]);
+      }
+      case PrimKind::Point:
+        return detail::setup_point(dl_.line_vertices()[p.vertex], st, fb_.width(), fb_.height(), p.state,
+                                   points_[index]);
+    }
+    return false;
+  }
+
+  const PixelRect& box_of(PrimKind k, uint32_t index) const {
+    switch (k) {
+      case PrimKind::Triangle:
+        return triangles_[index].box;
+      case PrimKind::Line:
+        return lines_[index].box;
+      default:
+        return points_[index].box;
+    }
+  }
+
+  void flush() {
+    if (pending_.empty()) return;
+    const size_t n = pending_.size();
+    // Slots in each kind's array, in submission order.
+    slot_.resize(n);
+    size_t nt = 0, nl = 0, np = 0;
+    for (size_t i = 0; i < n; ++i) {
+      switch (pending_[i].kind) {
+        case PrimKind::Triangle:
+          slot_[i] = uint32_t(nt++);
+          break;
+        case PrimKind::Line:
+          slot_[i] = uint32_t(nl++);
+          break;
+        case PrimKind::Point:
+          slot_[i] = uint32_t(np++);
+          break;
+      }
+    }
+    triangles_.resize(nt);
+    lines_.resize(nl);
+    points_.resize(np);
+    const size_t chunks = (n + kChunk - 1) / kChunk;
+    if (bins_.size() < chunks) bins_.resize(chunks);
+    const size_t tiles = size_t(tiles_x_) * tiles_y_;
+    std::vector<uint64_t> culled(chunks, 0);
+
+    tbb::parallel_for(size_t(0), chunks, [&](size_t k) {
+      enforce_fp_environment();
+      ChunkBins& b = bins_[k];
+      b.scratch.clear();
+      const size_t end = std::min(n, (k + 1) * kChunk);
+      for (size_t i = k * kChunk; i < end; ++i) {
+        const PendingPrim& p = pending_[i];
+        if (!setup(p, slot_[i])) {
+          ++culled[k];
+          continue;
+        }
+        const PixelRect& r = box_of(p.kind, slot_[i]);
+        const uint32_t id = (uint32_t(p.kind) << kKindShift) | slot_[i];
+        for (int ty = r.y0 / ts_; ty <= r.y1 / ts_; ++ty)
+          for (int tx = r.x0 / ts_; tx <= r.x1 / ts_; ++tx) b.scratch.push_back({uint32_t(ty * tiles_x_ + tx), id});
+      }
+      // Counting sort by tile; stable, so each bin keeps submission order.
+      b.offsets.assign(tiles + 1, 0);
+      for (const auto& e : b.scratch) ++b.offsets[e.first + 1];
+      for (size_t t = 0; t < tiles; ++t) b.offsets[t + 1] += b.offsets[t];
+      b.ids.resize(b.scratch.size());
+      std::vector<uint32_t> cursor(b.offsets.begin(), b.offsets.end() - 1);
+      for (const auto& e : b.scratch) b.ids[cursor[e.first]++] = e.second;
+    });
+
+    std::vector<uint64_t> frags(tiles, 0), fast(tiles, 0);
+    tbb::parallel_for(size_t(0), tiles, [&](size_t tile) {
+      enforce_fp_environment();
+      const int tx = int(tile % tiles_x_), ty = int(tile / tiles_x_);
+      const PixelRect clip{tx * ts_, ty * ts_, std::min(fb_.width(), (tx + 1) * ts_) - 1,
+                           std::min(fb_.height(), (ty + 1) * ts_) - 1};
+      uint64_t nf = 0, nfast = 0;
+      for (size_t k = 0; k < chunks; ++k) {
+        const ChunkBins& b = bins_[k];
+        for (uint32_t e = b.offsets[tile]; e < b.offsets[tile + 1]; ++e) {
+          const uint32_t id = b.ids[e];
+          const uint32_t index = id & ((1u << kKindShift) - 1);
+          switch (PrimKind(id >> kKindShift)) {
+            case PrimKind::Triangle: {
+              const TriangleSetup& t = triangles_[index];
+              const PipelineState& st = dl_.states()[t.state];
+              if (detail::TriangleRasterFn f = fast_[t.state]) {
+                nf += f(t, st, texture_of(st), fb_, clip);
+                ++nfast;
+              } else {
+                nf += detail::raster_triangle_reference(t, st, texture_of(st), fb_, clip);
+              }
+              break;
+            }
+            case PrimKind::Line: {
+              const LineSetup& l = lines_[index];
+              nf += detail::raster_line(l, dl_.states()[l.state], fb_, clip);
+              break;
+            }
+            case PrimKind::Point: {
+              const PointSetup& p = points_[index];
+              nf += detail::raster_point(p, dl_.states()[p.state], fb_, clip);
+              break;
+            }
+          }
+        }
+      }
+      frags[tile] = nf;
+      fast[tile] = nfast;
+    });
+
+    stats_.primitives += n;
+    stats_.batches += 1;
+    for (uint64_t c : culled) stats_.culled += c;
+    for (size_t t = 0; t < tiles; ++t) {
+      stats_.fragments += frags[t];
+      stats_.fast_path_primitives += fast[t];
+    }
+    pending_.clear();
+  }
+
+  const DrawList& dl_;
+  Framebuffer& fb_;
+  RasterOptions opt_;
+  int ts_, tiles_x_, tiles_y_;
+  bool reference_;
+  std::vector<detail::TriangleRasterFn> fast_;
+  std::vector<PendingPrim> pending_;
+  std::vector<uint32_t> slot_;
+  std::vector<TriangleSetup> triangles_;
+  std::vector<LineSetup> lines_;
+  std::vector<PointSetup> points_;
+  std::vector<ChunkBins> bins_;
+  RasterStats stats_;
+};
+
+}  // namespace
+
+RasterStats rasterize(const DrawList& dl, Framebuffer& fb, const RasterOptions& options) {
+  if (fb.width() != dl.width() || fb.height() != dl.height())
+    throw std::invalid_argument("framebuffer is " + std::to_string(fb.width()) + "x" + std::to_string(fb.height()) +
+                                " but the DrawList is " + std::to_string(dl.width()) + "x" +
+                                std::to_string(dl.height()));
+  if (options.tile_size < 4 || options.tile_size > 1024) throw std::invalid_argument("tile size must be in 4..1024");
+  if (options.batch_primitives < 1 || options.batch_primitives > (1u << 28))
+    throw std::invalid_argument("batch size must be in 1..2^28 primitives");
+  if (options.threads < 0 || options.threads > 1024) throw std::invalid_argument("thread count must be in 0..1024");
+  enforce_fp_environment();
+  const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  tbb::task_arena arena(threads);
+  RasterStats stats;
+  arena.execute([&] {
+    Rasterizer r(dl, fb, options);
+    stats = r.run();
+  });
+  return stats;
+}
+
+}  // namespace refsplat

@@ -1,0 +1,97 @@
+// Primitive setup results (private header): what binning and the per-tile
+// raster loops need, computed once per primitive.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/drawlist.h"
+#include "raster/line_coverage.h"
+
+namespace refsplat::detail {
+
+// Sub-pixel precision of triangle vertices (GL's "8 sub-pixel bits").
+constexpr int kSubpixelBits = 8;
+constexpr int kSubpixelOne = 1 << kSubpixelBits;
+// Vertices must lie inside +-kMaxCoord pixels; primitives outside are dropped
+// (counted as rejected) so that every fixed-point product fits in int64.
+constexpr float kMaxCoord = 32768.0f;
+
+// An attribute as a plane in window space, evaluated at offsets X, Y of the
+// pixel centre from the triangle's reference vertex. The evaluation order is
+// part of the determinism contract: ((c + dx * X) + dy * Y).
+struct Plane {
+  float c = 0, dx = 0, dy = 0;
+  float at(float X, float Y) const { return (c + dx * X) + dy * Y; }
+};
+
+struct PixelRect {
+  int x0, y0, x1, y1;  // inclusive
+  bool empty() const { return x0 > x1 || y0 > y1; }
+};
+
+struct TriangleSetup {
+  PixelRect box;              // pixel bounds, clipped to the framebuffer
+  int64_t ea[3], eb[3], ec[3];  // edge i: E = ea*px + eb*py + ec; inside iff every E >= 0
+  float x0, y0;               // the reference vertex (vertex 0, snapped)
+  Plane z, q;
+  Plane color[4];
+  Plane s, t;
+  bool color_perspective;  // colour planes hold colour * q
+  bool tex_perspective;    // s, t planes hold s * q, t * q
+  TexFilter filter;        // the min or mag filter, chosen once per triangle
+  uint32_t state;
+};
+
+// Row span of a triangle: the pixels px in [lo, hi] of row py are inside.
+// Exact integer arithmetic, so every path walks the same pixels.
+inline bool triangle_row_span(const TriangleSetup& t, int py, int xmin, int xmax, int& lo, int& hi) {
+  int64_t l = xmin, h = xmax;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t e = t.eb[i] * py + t.ec[i];  // E at px = 0
+    const int64_t a = t.ea[i];
+    if (a == 0) {
+      if (e < 0) return false;
+    } else if (a > 0) {
+      // a*px + e >= 0  <=>  px >= ceil(-e / a)
+      const int64_t n = -e;
+      const int64_t q = n >= 0 ? (n + a - 1) / a : -((-n) / a);
+      if (q > l) l = q;
+    } else {
+      // a*px + e >= 0  <=>  px <= floor(e / -a)
+      const int64_t d = -a;
+      const int64_t q = e >= 0 ? e / d : -((-e + d - 1) / d);
+      if (q < h) h = q;
+    }
+  }
+  if (l > h) return false;
+  lo = int(l);
+  hi = int(h);
+  return true;
+}
+
+struct LineSetup {
+  PixelRect box;
+  float x0, y0, x1, y1;  // window coordinates as given
+  float z0, z1;
+  float c0[4], c1[4];
+  float dx, dy, len2;    // for the colour parameter t
+  bool smooth;
+  SmoothLineGeometry geom;  // smooth lines
+  // Aliased lines, in 1/2048 pixel units with GL's endpoint perturbation
+  // built in (see line_raster.cpp).
+  int64_t ax, ay, bx, by;
+  int width;      // aliased: rounded width
+  bool x_major;
+  uint32_t state;
+};
+
+struct PointSetup {
+  PixelRect box;  // the fragments of the point (before clipping to a tile)
+  float z;
+  float c[4];
+  uint32_t state;
+};
+
+enum class PrimKind : uint8_t { Triangle, Line, Point };
+
+}  // namespace refsplat::detail

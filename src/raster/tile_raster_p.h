@@ -1,0 +1,26 @@
+// Per-tile raster entry points (private header). Each draws the part of one
+// set-up primitive that falls inside `clip` and returns the number of
+// fragments that reached the per-fragment operations.
+#pragma once
+
+#include "raster/framebuffer.h"
+#include "raster/setup_p.h"
+
+namespace refsplat::detail {
+
+uint64_t raster_triangle_reference(const TriangleSetup& t, const PipelineState& st, const Texture* tex,
+                                   Framebuffer& fb, const PixelRect& clip);
+uint64_t raster_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip);
+uint64_t raster_point(const PointSetup& p, const PipelineState& st, Framebuffer& fb, const PixelRect& clip);
+
+// A triangle raster routine specialised for one class of states.
+using TriangleRasterFn = uint64_t (*)(const TriangleSetup&, const PipelineState&, const Texture*, Framebuffer&,
+                                      const PixelRect&);
+// The fast routine for a state, or nullptr when only the reference applies.
+TriangleRasterFn select_fast_triangle_path(const PipelineState& st, const Texture* tex, ColorFormat fb_format);
+
+inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  return {a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1};
+}
+
+}  // namespace refsplat::detail

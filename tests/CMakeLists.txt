@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(refsplat_tests
+  test_util.cpp
+  texture_env_test.cpp
+  texture_sample_test.cpp
+  fragment_ops_test.cpp
+  triangle_test.cpp
+  line_coverage_test.cpp
+  line_test.cpp
+  determinism_test.cpp
+  drawlist_file_test.cpp
+  image_io_test.cpp
+)
+target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo GTest::gtest GTest::gtest_main)
+target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)
+gtest_discover_tests(refsplat_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,97 @@
+// The .rsdl file: exact round trips, and clear errors for bad files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/drawlist_file.h"
+#include "io/image_hash.h"
+#include "test_util.h"
+
+using namespace refsplat;
+
+namespace {
+
+std::string what_of(const std::vector<uint8_t>& bytes) {
+  try {
+    decode_drawlist(bytes.data(), bytes.size());
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DrawListFile, RoundTripIsExactAndRendersTheSameBytes) {
+  const DrawList dl = test::random_drawlist(31, 160, 120, 2000);
+  const std::vector<uint8_t> bytes = encode_drawlist(dl);
+  const DrawList back = decode_drawlist(bytes.data(), bytes.size());
+  EXPECT_TRUE(back == dl);
+  EXPECT_EQ(encode_drawlist(back), bytes);
+  EXPECT_TRUE(test::same_pixels(test::render(dl), test::render(back)));
+
+  const std::string path = (std::filesystem::temp_directory_path() / "refsplat_roundtrip.rsdl").string();
+  write_drawlist_file(dl, path);
+  EXPECT_TRUE(read_drawlist_file(path) == dl);
+  std::filesystem::remove(path);
+}
+
+TEST(DrawListFile, EveryTruncationIsRejected) {
+  DrawList dl(16, 16);
+  dl.upload_texture(Texture::from_u8(TexFormat::LuminanceAlpha, 3, 3, std::vector<uint8_t>(18, 7)));
+  dl.line({1, 1, 0, 1, 1, 1, 1}, {5, 5, 0, 1, 1, 1, 1});
+  const std::vector<uint8_t> bytes = encode_drawlist(dl);
+  for (size_t n = 0; n < bytes.size(); ++n) {
+    std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + n);
+    EXPECT_FALSE(what_of(cut).empty()) << "truncated to " << n << " bytes was accepted";
+  }
+}
+
+TEST(DrawListFile, CorruptionAndBadHeadersHaveClearMessages) {
+  DrawList dl(16, 16);
+  dl.line({1, 1, 0, 1, 1, 1, 1}, {5, 5, 0, 1, 1, 1, 1});
+  std::vector<uint8_t> bytes = encode_drawlist(dl);
+
+  std::vector<uint8_t> flipped = bytes;
+  flipped[100] ^= 0x40;
+  EXPECT_NE(what_of(flipped).find("checksum"), std::string::npos);
+
+  std::vector<uint8_t> magic = bytes;
+  magic[0] = 'X';
+  EXPECT_NE(what_of(magic).find("magic"), std::string::npos);
+
+  // A version from the future, with a valid checksum.
+  auto reseal = [](std::vector<uint8_t> b) {
+    uint64_t h = 0xcbf29ce484222325ull;
+    for (size_t i = 0; i + 8 < b.size(); ++i) {
+      h ^= b[i];
+      h *= 0x100000001b3ull;
+    }
+    for (int i = 0; i < 8; ++i) b[b.size() - 8 + i] = uint8_t(h >> (8 * i));
+    return b;
+  };
+  std::vector<uint8_t> version = bytes;
+  version[8] = 99;
+  EXPECT_NE(what_of(reseal(version)).find("unsupported version 99"), std::string::npos);
+
+  // An absurd vertex count is refused before anything is allocated.
+  std::vector<uint8_t> absurd = bytes;
+  for (int i = 0; i < 8; ++i) absurd[56 + i] = 0xff;
+  EXPECT_NE(what_of(reseal(absurd)).find("absurd line vertex count"), std::string::npos);
+
+  // A command that points outside the vertex table.
+  std::vector<uint8_t> range = bytes;
+  const size_t cmd = range.size() - 8 - 12;  // the last command
+  range[cmd + 4] = 200;
+  EXPECT_NE(what_of(reseal(range)).find("vertex range out of bounds"), std::string::npos);
+
+  EXPECT_THROW(read_drawlist_file("/nonexistent/refsplat.rsdl"), std::runtime_error);
+}
+
+TEST(DrawListFile, TexturesBoundBeforeUploadAreRejected) {
+  DrawList dl(4, 4);
+  PipelineState st;
+  st.texture_enable = true;
+  st.texture = 0;
+  EXPECT_THROW(dl.set_state(st), std::invalid_argument);
+}
+
+}  // namespace

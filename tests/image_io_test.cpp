@@ -1,0 +1,53 @@
+// Image output: PNG/EXR written through OpenImageIO read back as written,
+// and a failed write leaves no file behind.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "demo_scene.h"
+#include "io/image_io.h"
+#include "test_util.h"
+
+using namespace refsplat;
+namespace fs = std::filesystem;
+
+namespace {
+
+TEST(ImageIo, PngAndExrRoundTrip) {
+  const DrawList dl = make_demo_drawlist(64, 48);
+  const Framebuffer fb = test::render(dl);
+  const fs::path dir = fs::temp_directory_path() / "refsplat_image_io";
+  fs::create_directories(dir);
+  const std::string png = (dir / "a.png").string(), exr = (dir / "a.exr").string();
+  write_image(fb, png);
+  write_image(fb, exr);
+  const ImageF p = read_image(png), e = read_image(exr);
+  ASSERT_EQ(p.width, 64);
+  ASSERT_EQ(p.height, 48);
+  const std::vector<uint8_t> rgba8 = to_rgba8_top_down(fb);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x)
+      for (int k = 0; k < 4; ++k) {
+        const size_t i = (size_t(y) * 64 + x) * 4 + k;
+        EXPECT_EQ(std::lround(p.rgba[i] * 255), rgba8[i]);
+        EXPECT_EQ(e.rgba[i], fb.color(x, 47 - y)[k]);  // top-down file, bottom-up buffer
+      }
+  // No temporary files are left behind.
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 2);
+  fs::remove_all(dir);
+}
+
+TEST(ImageIo, FailedWritesLeaveNothing) {
+  const Framebuffer fb(8, 8);
+  EXPECT_THROW(write_image(fb, "/nonexistent-dir/x.png"), std::runtime_error);
+  const fs::path dir = fs::temp_directory_path() / "refsplat_image_io_bad";
+  fs::create_directories(dir);
+  EXPECT_THROW(write_image(fb, (dir / "x.bmpx").string()), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+}  // namespace

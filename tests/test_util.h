@@ -1,0 +1,44 @@
+// Helpers shared by the tests: a seeded random DrawList generator and small
+// rendering shortcuts.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "raster/drawlist.h"
+#include "raster/framebuffer.h"
+#include "raster/renderer.h"
+
+namespace refsplat::test {
+
+// SplitMix64: a tiny specified generator, so test inputs are the same on
+// every platform (std distributions are implementation-defined).
+struct Rng {
+  uint64_t s;
+  uint64_t next_u64() {
+    uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return double(next_u64() >> 11) * (1.0 / 9007199254740992.0); }
+  float range(float lo, float hi) { return lo + float(uniform()) * (hi - lo); }
+  int index(int n) { return int(next_u64() % uint64_t(n)); }
+  bool coin(double p = 0.5) { return uniform() < p; }
+};
+
+// A random DrawList mixing every primitive kind and state class: textured
+// and untextured triangles and quads (some perspective), smooth and aliased
+// lines of several widths, points, all blend factors, depth funcs, alpha
+// tests, env modes, filters and wraps, and clears.
+DrawList random_drawlist(uint64_t seed, int width, int height, int primitives);
+
+// Renders dl into a new framebuffer of the given format.
+Framebuffer render(const DrawList& dl, ColorFormat format = ColorFormat::Float32, const RasterOptions& opt = {});
+
+bool same_pixels(const Framebuffer& a, const Framebuffer& b);
+
+// The first pixel where two framebuffers differ, as "x,y: a vs b" (or "").
+std::string first_difference(const Framebuffer& a, const Framebuffer& b);
+
+}  // namespace refsplat::test
