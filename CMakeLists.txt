@@ -42,7 +42,9 @@ add_library(refsplat
   src/raster/setup.cpp
   src/raster/line_coverage.cpp
   src/raster/triangle_raster.cpp
+  src/raster/texture_taps.cpp
   src/raster/fast_triangle.cpp
+  src/raster/fast_triangle_avx2.cpp
   src/raster/line_raster.cpp
   src/raster/renderer.cpp
   src/io/atomic_file.cpp

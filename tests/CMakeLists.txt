@@ -10,6 +10,7 @@ add_executable(refsplat_tests
   line_coverage_test.cpp
   line_test.cpp
   determinism_test.cpp
+  raster_paths_test.cpp
   drawlist_file_test.cpp
   image_io_test.cpp
 )

@@ -51,11 +51,11 @@ TEST(DrawListFile, CorruptionAndBadHeadersHaveClearMessages) {
   std::vector<uint8_t> bytes = encode_drawlist(dl);
 
   std::vector<uint8_t> flipped = bytes;
-  flipped[100] ^= 0x40;
+  flipped.at(100) ^= 0x40;
   EXPECT_NE(what_of(flipped).find("checksum"), std::string::npos);
 
   std::vector<uint8_t> magic = bytes;
-  magic[0] = 'X';
+  magic.at(0) = uint8_t(0x58);
   EXPECT_NE(what_of(magic).find("magic"), std::string::npos);
 
   // A version from the future, with a valid checksum.
@@ -69,18 +69,18 @@ TEST(DrawListFile, CorruptionAndBadHeadersHaveClearMessages) {
     return b;
   };
   std::vector<uint8_t> version = bytes;
-  version[8] = 99;
+  version.at(8) = 99;
   EXPECT_NE(what_of(reseal(version)).find("unsupported version 99"), std::string::npos);
 
   // An absurd vertex count is refused before anything is allocated.
   std::vector<uint8_t> absurd = bytes;
-  for (int i = 0; i < 8; ++i) absurd[56 + i] = 0xff;
+  for (int i = 0; i < 8; ++i) absurd.at(56 + i) = 0xff;
   EXPECT_NE(what_of(reseal(absurd)).find("absurd line vertex count"), std::string::npos);
 
   // A command that points outside the vertex table.
   std::vector<uint8_t> range = bytes;
   const size_t cmd = range.size() - 8 - 12;  // the last command
-  range[cmd + 4] = 200;
+  range.at(cmd + 4) = 200;
   EXPECT_NE(what_of(reseal(range)).find("vertex range out of bounds"), std::string::npos);
 
   EXPECT_THROW(read_drawlist_file("/nonexistent/refsplat.rsdl"), std::runtime_error);

@@ -201,7 +201,7 @@ TEST(Unorm8, ConversionAndBlendRounding) {
   const float s[4] = {0.9f, 0.9f, 0.9f, 0.25f};
   full_quad(dl, 0.5f, s);
   const Framebuffer fb = test::render(dl, ColorFormat::Unorm8);
-  EXPECT_EQ(fb.color_u8()[0], 96);  // 0.9 * 0.25 + (51/255) * 0.75 = 0.375 -> 95.625 -> 96
+  EXPECT_EQ(fb.plane_u8(0)[0], 96);  // 0.9 * 0.25 + (51/255) * 0.75 = 0.375 -> 95.625 -> 96
   // Emission saturates at 255 in 8 bits.
   DrawList add(2, 2);
   PipelineState ad;
@@ -210,7 +210,7 @@ TEST(Unorm8, ConversionAndBlendRounding) {
   add.set_state(ad);
   full_quad(add, 0.5f, s);
   full_quad(add, 0.5f, s);
-  EXPECT_EQ(test::render(add, ColorFormat::Unorm8).color_u8()[0], 255);
+  EXPECT_EQ(test::render(add, ColorFormat::Unorm8).plane_u8(0)[0], 255);
 }
 
 }  // namespace

@@ -43,11 +43,15 @@ std::vector<uint8_t> to_rgba8_top_down(const Framebuffer& fb) {
   std::vector<uint8_t> out(size_t(w) * h * 4);
   for (int y = 0; y < h; ++y) {
     uint8_t* dst = out.data() + size_t(h - 1 - y) * w * 4;
-    if (fb.format() == ColorFormat::Unorm8) {
-      std::copy_n(fb.color_u8() + size_t(y) * w * 4, size_t(w) * 4, dst);
-    } else {
-      const float* src = fb.color_f32() + size_t(y) * w * 4;
-      for (int i = 0; i < w * 4; ++i) dst[i] = float_to_unorm8(src[i]);
+    const size_t row = size_t(y) * w;
+    for (int k = 0; k < 4; ++k) {
+      if (fb.format() == ColorFormat::Unorm8) {
+        const uint8_t* src = fb.plane_u8(k) + row;
+        for (int x = 0; x < w; ++x) dst[x * 4 + k] = src[x];
+      } else {
+        const float* src = fb.plane_f32(k) + row;
+        for (int x = 0; x < w; ++x) dst[x * 4 + k] = float_to_unorm8(src[x]);
+      }
     }
   }
   return out;

@@ -1,8 +1,215 @@
-// Specialised triangle raster routines (filled in below).
+// Specialised triangle raster routines.
+//
+// A routine is chosen once per pipeline state (never per pixel) for the
+// state classes splatting uses: a texture format and env mode, one of four
+// blend setups and a depth mode, no alpha test. It calls the very same inline
+// arithmetic as the reference path (fragment_p.h, texture_sample_p.h) with
+// the state folded into constants, and hoists what is constant along a row
+// or a column:
+//  - constant colours (per-splat colour) are evaluated once per triangle;
+//  - for screen-aligned textures (s independent of y, t independent of x,
+//    no perspective: every splat square of an orthographic view) the LINEAR
+//    taps of each column and each row are computed once.
+// Both are exact: a plane with dy == 0 evaluates to the same value in every
+// row (adding a zero product changes at most the sign of a zero, which no
+// later operation can see), so the results equal the reference bit for bit;
+// tests/raster_paths_test.cpp checks it on random streams.
+#include <array>
+#include <cstdlib>
+#include <utility>
+
+#include "raster/fragment_p.h"
+#include "raster/texture_sample_p.h"
+#include "raster/texture_taps_p.h"
 #include "raster/tile_raster_p.h"
 
 namespace refsplat::detail {
 
-TriangleRasterFn select_fast_triangle_path(const PipelineState&, const Texture*, ColorFormat) { return nullptr; }
+namespace {
+
+enum class TexKind { None, LA_Blend, LA_Modulate, L_Modulate, RGBA_Modulate, Count };
+enum class BlendKind { None, Over, PremultipliedOver, Add, Count };
+enum class DepthKind { Off, LessNoWrite, LessWrite, Count };
+
+constexpr TexFormat format_of(TexKind k) {
+  return k == TexKind::L_Modulate      ? TexFormat::Luminance
+         : k == TexKind::RGBA_Modulate ? TexFormat::Rgba
+                                       : TexFormat::LuminanceAlpha;
+}
+constexpr TexEnvMode env_of(TexKind k) { return k == TexKind::LA_Blend ? TexEnvMode::Blend : TexEnvMode::Modulate; }
+
+// The LINEAR taps along one axis for one coordinate value.
+struct AxisTaps {
+  int raw;       // unwrapped index, for the tap table
+  int i0, i1;    // wrapped indices
+  float w0, w1;  // 1 - alpha, alpha
+};
+
+inline AxisTaps axis_taps(float s, TexWrap wrap, int n) {
+  AxisTaps a;
+  float alpha;
+  linear_axis_raw(s, wrap, n, a.raw, alpha);
+  a.i0 = wrap_index(a.raw, wrap, n);
+  a.i1 = wrap_index(a.raw + 1, wrap, n);
+  a.w1 = alpha;
+  a.w0 = 1.0f - alpha;
+  return a;
+}
+
+template <TexKind TK, BlendKind BK, DepthKind DK>
+uint64_t raster_fast(const TriangleSetup& t, const PipelineState& st, const Texture* tex, const TapTable* taps,
+                     Framebuffer& fb, const PixelRect& clip) {
+  constexpr bool kTextured = TK != TexKind::None;
+  const PixelRect r = intersect(t.box, clip);
+  if (r.empty()) return 0;
+  const bool perspective = t.color_perspective || t.tex_perspective;
+  const bool constant_color = !t.color_perspective && t.color[0].dx == 0 && t.color[0].dy == 0 && t.color[1].dx == 0 &&
+                              t.color[1].dy == 0 && t.color[2].dx == 0 && t.color[2].dy == 0 && t.color[3].dx == 0 &&
+                              t.color[3].dy == 0;
+  float cconst[4];
+  for (int k = 0; k < 4; ++k) cconst[k] = clamp01(t.color[k].c);
+  const bool linear = kTextured && t.filter == TexFilter::Linear;
+  const bool aligned = linear && !t.tex_perspective && t.s.dy == 0 && t.t.dx == 0;
+  const SamplerState smp{t.filter, st.wrap_s, st.wrap_t, st.border_color};
+  const int width = fb.width();
+
+  // Column taps of an aligned texture, for the columns of this tile.
+  std::array<AxisTaps, 1024> col;
+  if (aligned) {
+    for (int px = r.x0; px <= r.x1; ++px) {
+      const float X = (float(px) + 0.5f) - t.x0;
+      col[px - r.x0] = axis_taps(t.s.at(X, 0.0f), st.wrap_s, tex->width());
+    }
+  }
+
+  uint64_t n = 0;
+  for (int py = r.y0; py <= r.y1; ++py) {
+    int los[2], his[2];
+    const int spans = triangle_row_spans(t, py, r.x0, r.x1, los, his);
+    if (spans == 0) continue;
+    const float Y = (float(py) + 0.5f) - t.y0;
+    AxisTaps row{};
+    if (aligned) row = axis_taps(t.t.at(0.0f, Y), st.wrap_t, tex->height());
+    for (int sp = 0; sp < spans; ++sp) {
+      const int lo = los[sp], hi = his[sp];
+      for (int px = lo; px <= hi; ++px) {
+        const float X = (float(px) + 0.5f) - t.x0;
+        const size_t pixel = size_t(py) * width + px;
+        const float z = clamp01(t.z.at(X, Y));
+        if constexpr (DK != DepthKind::Off) {
+          // The depth test does not depend on the colour: test first, skip the
+          // texture work of hidden fragments (the result is the same).
+          float& d = fb.depth_data()[pixel];
+          if (!(z < d)) {
+            ++n;
+            continue;
+          }
+          if constexpr (DK == DepthKind::LessWrite) d = z;
+        }
+        float c[4];
+        if (constant_color) {
+          for (int k = 0; k < 4; ++k) c[k] = cconst[k];
+        } else {
+          const float w = perspective ? 1.0f / t.q.at(X, Y) : 1.0f;
+          for (int k = 0; k < 4; ++k)
+            c[k] = clamp01(t.color_perspective ? t.color[k].at(X, Y) * w : t.color[k].at(X, Y));
+        }
+        if constexpr (kTextured) {
+          TexelValue tv;
+          if (aligned) {
+            const AxisTaps& a = col[px - r.x0];
+            const float w00 = a.w0 * row.w0, w10 = a.w1 * row.w0, w01 = a.w0 * row.w1, w11 = a.w1 * row.w1;
+            constexpr int nc = channel_count(format_of(TK));
+            if (taps != nullptr) {
+              const float* e = taps->entry(a.raw, row.raw);
+              for (int ch = 0; ch < nc; ++ch)
+                tv.v[ch] = w00 * e[ch] + w10 * e[nc + ch] + w01 * e[2 * nc + ch] + w11 * e[3 * nc + ch];
+            } else {
+              const LinearTaps k{a.i0, a.i1, row.i0, row.i1, w00, w10, w01, w11};
+              for (int ch = 0; ch < nc; ++ch) tv.v[ch] = linear_channel(*tex, smp.border, k, ch);
+            }
+          } else {
+            const float w = t.tex_perspective ? 1.0f / t.q.at(X, Y) : 1.0f;
+            const float s = t.tex_perspective ? t.s.at(X, Y) * w : t.s.at(X, Y);
+            const float tt = t.tex_perspective ? t.t.at(X, Y) * w : t.t.at(X, Y);
+            tv = sample(*tex, smp, s, tt);
+          }
+          texture_env(env_of(TK), format_of(TK), st.env_color, tv, c);
+        }
+        if constexpr (BK == BlendKind::None) {
+          store_color(fb, pixel, c);
+        } else {
+          float dst[4];
+          load_dst(fb, pixel, dst);
+          float out[4];
+          for (int k = 0; k < 4; ++k) {
+            if constexpr (BK == BlendKind::Over) out[k] = blend_channel(c[k], c[3], dst[k], 1.0f - c[3]);
+            if constexpr (BK == BlendKind::PremultipliedOver) out[k] = blend_channel(c[k], 1.0f, dst[k], 1.0f - c[3]);
+            if constexpr (BK == BlendKind::Add) out[k] = blend_channel(c[k], 1.0f, dst[k], 1.0f);
+          }
+          store_color(fb, pixel, out);
+        }
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+constexpr int kTex = int(TexKind::Count), kBlend = int(BlendKind::Count), kDepth = int(DepthKind::Count);
+
+template <size_t I>
+constexpr TriangleRasterFn entry() {
+  return &raster_fast<TexKind(I / (kBlend * kDepth)), BlendKind((I / kDepth) % kBlend), DepthKind(I % kDepth)>;
+}
+
+template <size_t... I>
+constexpr std::array<TriangleRasterFn, sizeof...(I)> make_table(std::index_sequence<I...>) {
+  return {entry<I>()...};
+}
+
+constexpr auto kTable = make_table(std::make_index_sequence<kTex * kBlend * kDepth>{});
+
+}  // namespace
+
+TriangleRasterFn select_fast_triangle_path(const PipelineState& st, const Texture* tex, ColorFormat fb_format,
+                                           bool taps) {
+  if (std::getenv("REFSPLAT_NO_SIMD") == nullptr)
+    if (TriangleRasterFn f = select_avx2_triangle_path(st, tex, fb_format, taps)) return f;
+  if (st.alpha_test) return nullptr;
+  TexKind tk = TexKind::None;
+  if (st.texture_enable && tex != nullptr) {
+    const TexFormat f = tex->format();
+    if (f == TexFormat::LuminanceAlpha && st.env_mode == TexEnvMode::Blend)
+      tk = TexKind::LA_Blend;
+    else if (f == TexFormat::LuminanceAlpha && st.env_mode == TexEnvMode::Modulate)
+      tk = TexKind::LA_Modulate;
+    else if (f == TexFormat::Luminance && st.env_mode == TexEnvMode::Modulate)
+      tk = TexKind::L_Modulate;
+    else if (f == TexFormat::Rgba && st.env_mode == TexEnvMode::Modulate)
+      tk = TexKind::RGBA_Modulate;
+    else
+      return nullptr;
+  }
+  BlendKind bk;
+  if (!st.blend_enable)
+    bk = BlendKind::None;
+  else if (st.blend_src == BlendFactor::SrcAlpha && st.blend_dst == BlendFactor::OneMinusSrcAlpha)
+    bk = BlendKind::Over;
+  else if (st.blend_src == BlendFactor::One && st.blend_dst == BlendFactor::OneMinusSrcAlpha)
+    bk = BlendKind::PremultipliedOver;
+  else if (st.blend_src == BlendFactor::One && st.blend_dst == BlendFactor::One)
+    bk = BlendKind::Add;
+  else
+    return nullptr;
+  DepthKind dk;
+  if (!st.depth_test)
+    dk = DepthKind::Off;
+  else if (st.depth_func == CompareFunc::Less)
+    dk = st.depth_write ? DepthKind::LessWrite : DepthKind::LessNoWrite;
+  else
+    return nullptr;
+  return kTable[size_t(tk) * kBlend * kDepth + size_t(bk) * kDepth + size_t(dk)];
+}
 
 }  // namespace refsplat::detail

@@ -11,11 +11,16 @@
 #include "raster/state.h"
 #include "raster/texture.h"
 
+#ifndef REFSPLAT_INLINE
+// The per-fragment helpers must inline into the raster loops.
+#define REFSPLAT_INLINE inline __attribute__((always_inline))
+#endif
+
 namespace refsplat::detail {
 
-inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+REFSPLAT_INLINE float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
-inline bool compare(CompareFunc f, float a, float b) {
+REFSPLAT_INLINE bool compare(CompareFunc f, float a, float b) {
   switch (f) {
     case CompareFunc::Never:
       return false;
@@ -39,7 +44,7 @@ inline bool compare(CompareFunc f, float a, float b) {
 
 // GL 1.5 tables 3.22 / 3.23 for the base formats L, LA and RGBA.
 // c holds the fragment colour Cf/Af on entry and Cv/Av on return.
-inline void texture_env(TexEnvMode mode, TexFormat fmt, const Rgba& cc, const TexelValue& t, float c[4]) {
+REFSPLAT_INLINE void texture_env(TexEnvMode mode, TexFormat fmt, const Rgba& cc, const TexelValue& t, float c[4]) {
   switch (fmt) {
     case TexFormat::Luminance: {
       const float lt = t.v[0];
@@ -100,7 +105,7 @@ inline void texture_env(TexEnvMode mode, TexFormat fmt, const Rgba& cc, const Te
 }
 
 // The factor for colour channel k (0..3) of src (fragment) and dst (buffer).
-inline float blend_factor(BlendFactor f, int k, const float src[4], const float dst[4]) {
+REFSPLAT_INLINE float blend_factor(BlendFactor f, int k, const float src[4], const float dst[4]) {
   switch (f) {
     case BlendFactor::Zero:
       return 0.0f;
@@ -132,32 +137,28 @@ inline float blend_factor(BlendFactor f, int k, const float src[4], const float 
 }
 
 // One channel of the blend equation; every path computes it this way.
-inline float blend_channel(float s, float sf, float d, float df) { return s * sf + d * df; }
+REFSPLAT_INLINE float blend_channel(float s, float sf, float d, float df) { return s * sf + d * df; }
 
 // Loads the destination colour as float.
-inline void load_dst(const Framebuffer& fb, size_t pixel, float dst[4]) {
+REFSPLAT_INLINE void load_dst(const Framebuffer& fb, size_t pixel, float dst[4]) {
   if (fb.format() == ColorFormat::Float32) {
-    const float* p = fb.color_f32() + pixel * 4;
-    for (int k = 0; k < 4; ++k) dst[k] = p[k];
+    for (int k = 0; k < 4; ++k) dst[k] = fb.plane_f32(k)[pixel];
   } else {
-    const uint8_t* p = fb.color_u8() + pixel * 4;
-    for (int k = 0; k < 4; ++k) dst[k] = kUnorm8ToFloat[p[k]];
+    for (int k = 0; k < 4; ++k) dst[k] = kUnorm8ToFloat[fb.plane_u8(k)[pixel]];
   }
 }
 
-inline void store_color(Framebuffer& fb, size_t pixel, const float c[4]) {
+REFSPLAT_INLINE void store_color(Framebuffer& fb, size_t pixel, const float c[4]) {
   if (fb.format() == ColorFormat::Float32) {
-    float* p = fb.color_f32() + pixel * 4;
-    for (int k = 0; k < 4; ++k) p[k] = c[k];
+    for (int k = 0; k < 4; ++k) fb.plane_f32(k)[pixel] = c[k];
   } else {
-    uint8_t* p = fb.color_u8() + pixel * 4;
-    for (int k = 0; k < 4; ++k) p[k] = float_to_unorm8(c[k]);
+    for (int k = 0; k < 4; ++k) fb.plane_u8(k)[pixel] = float_to_unorm8(c[k]);
   }
 }
 
 // Alpha test, depth test (+ write), blend and write for a textured-and-
 // covered fragment colour c at depth z. Returns whether it was written.
-inline bool fragment_ops(const PipelineState& st, Framebuffer& fb, int x, int y, float c[4], float z) {
+REFSPLAT_INLINE bool fragment_ops(const PipelineState& st, Framebuffer& fb, int x, int y, float c[4], float z) {
   if (st.alpha_test && !compare(st.alpha_func, c[3], clamp01(st.alpha_ref))) return false;
   const size_t pixel = size_t(y) * fb.width() + x;
   if (st.depth_test) {

@@ -1,5 +1,6 @@
 #include "raster/framebuffer.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -46,13 +47,11 @@ void Framebuffer::clear_color(const Rgba& c) {
     // GL clamps the clear colour to [0, 1].
     float v[4];
     for (int k = 0; k < 4; ++k) v[k] = c[k] > 0.0f ? (c[k] < 1.0f ? c[k] : 1.0f) : 0.0f;
-    for (size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 4; ++k) f32_[i * 4 + k] = v[k];
+    for (int k = 0; k < 4; ++k) std::fill_n(plane_f32(k), n, v[k]);
   } else {
     uint8_t v[4];
     for (int k = 0; k < 4; ++k) v[k] = float_to_unorm8(c[k]);
-    for (size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 4; ++k) u8_[i * 4 + k] = v[k];
+    for (int k = 0; k < 4; ++k) std::fill_n(plane_u8(k), n, v[k]);
   }
 }
 
@@ -62,9 +61,11 @@ void Framebuffer::clear_depth(float d) {
 }
 
 Rgba Framebuffer::color(int x, int y) const {
-  const size_t i = (size_t(y) * width_ + x) * 4;
-  if (format_ == ColorFormat::Float32) return {f32_[i], f32_[i + 1], f32_[i + 2], f32_[i + 3]};
-  return {kUnorm8ToFloat[u8_[i]], kUnorm8ToFloat[u8_[i + 1]], kUnorm8ToFloat[u8_[i + 2]], kUnorm8ToFloat[u8_[i + 3]]};
+  const size_t i = size_t(y) * width_ + x;
+  Rgba c;
+  for (int k = 0; k < 4; ++k)
+    c[k] = format_ == ColorFormat::Float32 ? plane_f32(k)[i] : kUnorm8ToFloat[plane_u8(k)[i]];
+  return c;
 }
 
 const uint8_t* Framebuffer::color_bytes() const {

@@ -2,7 +2,9 @@
 //
 // Rows are stored bottom-up as in GL window coordinates: pixel (x, y) has its
 // centre at (x + 1/2, y + 1/2) and row 0 is the bottom of the image. Image
-// writers flip to top-down.
+// writers flip to top-down. Colour is planar (one plane per channel R, G, B,
+// A, each width * height values) so that span kernels load and store eight
+// pixels of one channel at once.
 #pragma once
 
 #include <cstddef>
@@ -37,10 +39,12 @@ class Framebuffer {
   Rgba color(int x, int y) const;
   float depth(int x, int y) const { return depth_[size_t(y) * width_ + x]; }
 
-  float* color_f32() { return f32_.data(); }
-  const float* color_f32() const { return f32_.data(); }
-  uint8_t* color_u8() { return u8_.data(); }
-  const uint8_t* color_u8() const { return u8_.data(); }
+  size_t pixel_count() const { return size_t(width_) * size_t(height_); }
+  // Channel plane k (0..3) of a Float32 / Unorm8 framebuffer.
+  float* plane_f32(int k) { return f32_.data() + size_t(k) * pixel_count(); }
+  const float* plane_f32(int k) const { return f32_.data() + size_t(k) * pixel_count(); }
+  uint8_t* plane_u8(int k) { return u8_.data() + size_t(k) * pixel_count(); }
+  const uint8_t* plane_u8(int k) const { return u8_.data() + size_t(k) * pixel_count(); }
   float* depth_data() { return depth_.data(); }
   const float* depth_data() const { return depth_.data(); }
 

@@ -16,12 +16,16 @@
 #include <tbb/task_arena.h>
 
 #include <cstdlib>
+#include <map>
+#include <memory>
 #include <stdexcept>
+#include <tuple>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "raster/setup_functions_p.h"
+#include "raster/texture_taps_p.h"
 #include "raster/tile_raster_p.h"
 #include "util/fp_env.h"
 
@@ -64,11 +68,17 @@ class Rasterizer {
     tiles_x_ = (fb.width() + ts_ - 1) / ts_;
     tiles_y_ = (fb.height() + ts_ - 1) / ts_;
     reference_ = opt.reference || reference_forced_by_environment();
-    // Fast routines are chosen once per state, not per pixel.
+    // Fast routines are chosen once per state, not per pixel; tap tables are
+    // built once per (texture, wraps, border), however many states share it.
     fast_.resize(dl.states().size(), nullptr);
+    taps_of_state_.resize(dl.states().size(), nullptr);
     if (!reference_) {
-      for (size_t i = 0; i < dl.states().size(); ++i)
-        fast_[i] = detail::select_fast_triangle_path(dl.states()[i], texture_of(dl.states()[i]), fb.format());
+      for (size_t i = 0; i < dl.states().size(); ++i) {
+        const PipelineState& st = dl.states()[i];
+        const Texture* tex = texture_of(st);
+        if (tex != nullptr && detail::tap_table_fits(*tex)) taps_of_state_[i] = taps_for(st);
+        fast_[i] = detail::select_fast_triangle_path(st, tex, fb.format(), taps_of_state_[i] != nullptr);
+      }
     }
   }
 
@@ -110,6 +120,17 @@ class Rasterizer {
   const Texture* texture_of(const PipelineState& st) const {
     if (!st.texture_enable || st.texture == kNoTexture || st.texture >= dl_.textures().size()) return nullptr;
     return &dl_.textures()[st.texture];
+  }
+
+  const detail::TapTable* taps_for(const PipelineState& st) {
+    const auto key = std::make_tuple(st.texture, st.wrap_s, st.wrap_t, st.border_color);
+    auto it = tap_tables_.find(key);
+    if (it == tap_tables_.end()) {
+      auto table = std::make_unique<detail::TapTable>(
+          detail::build_tap_table(dl_.textures()[st.texture], st.wrap_s, st.wrap_t, st.border_color));
+      it = tap_tables_.emplace(key, std::move(table)).first;
+    }
+    return it->second.get();
   }
 
   void push(const PendingPrim& p) {
@@ -187,23 +208,55 @@ class Rasterizer {
     const size_t chunks = (n + kChunk - 1) / kChunk;
     if (bins_.size() < chunks) bins_.resize(chunks);
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
-    std::vector<uint64_t> culled(chunks, 0);
+    std::vector<uint64_t> culled(chunks, 0), paired(chunks, 0);
 
     tbb::parallel_for(size_t(0), chunks, [&](size_t k) {
       enforce_fp_environment();
       ChunkBins& b = bins_[k];
       b.scratch.clear();
       const size_t end = std::min(n, (k + 1) * kChunk);
+      auto bin = [&](size_t i) {
+        const PendingPrim& p = pending_[i];
+        const PixelRect& r = box_of(p.kind, slot_[i]);
+        const uint32_t id = (uint32_t(p.kind) << kKindShift) | slot_[i];
+        for (int ty = r.y0 / ts_; ty <= r.y1 / ts_; ++ty)
+          for (int tx = r.x0 / ts_; tx <= r.x1 / ts_; ++tx) b.scratch.push_back({uint32_t(ty * tiles_x_ + tx), id});
+      };
       for (size_t i = k * kChunk; i < end; ++i) {
         const PendingPrim& p = pending_[i];
         if (!setup(p, slot_[i])) {
           ++culled[k];
           continue;
         }
-        const PixelRect& r = box_of(p.kind, slot_[i]);
-        const uint32_t id = (uint32_t(p.kind) << kKindShift) | slot_[i];
-        for (int ty = r.y0 / ts_; ty <= r.y1 / ts_; ++ty)
-          for (int tx = r.x0 / ts_; tx <= r.x1 / ts_; ++tx) b.scratch.push_back({uint32_t(ty * tiles_x_ + tx), id});
+        // The two halves of a quad drawn by a fast path: set up the second
+        // here too, and let the first draw both when their planes match.
+        const bool pairable = p.sub == 1 && i + 1 < end && pending_[i + 1].sub == 2 &&
+                              pending_[i + 1].vertex == p.vertex && fast_[p.state] != nullptr;
+        bin(i);
+        if (!pairable) continue;
+        ++i;
+        if (!setup(pending_[i], slot_[i])) {
+          ++culled[k];
+          continue;
+        }
+        TriangleSetup& a = triangles_[slot_[i - 1]];
+        const TriangleSetup& second = triangles_[slot_[i]];
+        if (!detail::same_attributes(a, second)) {
+          bin(i);
+          continue;
+        }
+        a.paired = true;
+        ++paired[k];
+        std::copy(second.ea, second.ea + 3, a.ea2);
+        std::copy(second.eb, second.eb + 3, a.eb2);
+        std::copy(second.ec, second.ec + 3, a.ec2);
+        const PixelRect old = a.box;
+        a.box = {std::min(old.x0, second.box.x0), std::min(old.y0, second.box.y0), std::max(old.x1, second.box.x1),
+                 std::max(old.y1, second.box.y1)};
+        // Re-bin the first half with the joined box (its entries are last).
+        while (!b.scratch.empty() && b.scratch.back().second == ((uint32_t(PrimKind::Triangle) << kKindShift) | slot_[i - 1]))
+          b.scratch.pop_back();
+        bin(i - 1);
       }
       // Counting sort by tile; stable, so each bin keeps submission order.
       b.offsets.assign(tiles + 1, 0);
@@ -231,7 +284,7 @@ class Rasterizer {
               const TriangleSetup& t = triangles_[index];
               const PipelineState& st = dl_.states()[t.state];
               if (detail::TriangleRasterFn f = fast_[t.state]) {
-                nf += f(t, st, texture_of(st), fb_, clip);
+                nf += f(t, st, texture_of(st), taps_of_state_[t.state], fb_, clip);
                 ++nfast;
               } else {
                 nf += detail::raster_triangle_reference(t, st, texture_of(st), fb_, clip);
@@ -258,6 +311,7 @@ class Rasterizer {
     stats_.primitives += n;
     stats_.batches += 1;
     for (uint64_t c : culled) stats_.culled += c;
+    for (uint64_t c : paired) stats_.paired_quads += c;
     for (size_t t = 0; t < tiles; ++t) {
       stats_.fragments += frags[t];
       stats_.fast_path_primitives += fast[t];
@@ -271,6 +325,8 @@ class Rasterizer {
   int ts_, tiles_x_, tiles_y_;
   bool reference_;
   std::vector<detail::TriangleRasterFn> fast_;
+  std::vector<const detail::TapTable*> taps_of_state_;
+  std::map<std::tuple<uint32_t, TexWrap, TexWrap, Rgba>, std::unique_ptr<detail::TapTable>> tap_tables_;
   std::vector<PendingPrim> pending_;
   std::vector<uint32_t> slot_;
   std::vector<TriangleSetup> triangles_;

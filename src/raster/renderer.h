@@ -23,7 +23,8 @@ struct RasterStats {
   uint64_t culled = 0;      // dropped at setup: off-screen, degenerate or invalid
   uint64_t fragments = 0;   // fragments that reached the per-fragment operations
   uint64_t batches = 0;
-  uint64_t fast_path_primitives = 0;  // triangles drawn by a specialised routine
+  uint64_t fast_path_primitives = 0;  // triangle tile jobs drawn by a specialised routine
+  uint64_t paired_quads = 0;          // quads drawn as one primitive (see TriangleSetup::paired)
 };
 
 // Renders dl into fb, whose size must equal the DrawList's. The result is the

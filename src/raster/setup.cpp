@@ -135,6 +135,7 @@ bool setup_triangle(const Vertex* const v[3], const Vertex& provoking, const Pip
     t.filter = rho2 <= 1.0 ? st.mag_filter : st.min_filter;
   }
   t.state = state;
+  t.paired = false;
   return true;
 }
 

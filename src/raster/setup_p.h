@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include "raster/drawlist.h"
 #include "raster/line_coverage.h"
@@ -40,15 +41,24 @@ struct TriangleSetup {
   bool tex_perspective;    // s, t planes hold s * q, t * q
   TexFilter filter;        // the min or mag filter, chosen once per triangle
   uint32_t state;
+  // A quad whose two triangles have bit-identical attribute planes (every
+  // screen-aligned splat square) is drawn as one primitive by the fast paths:
+  // the second triangle's edges are kept here, and pixels are those of
+  // either triangle. This changes no pixel value (the planes are the same
+  // bits) and saves the partial spans along the diagonal.
+  bool paired = false;
+  int64_t ea2[3], eb2[3], ec2[3];
 };
 
-// Row span of a triangle: the pixels px in [lo, hi] of row py are inside.
-// Exact integer arithmetic, so every path walks the same pixels.
-inline bool triangle_row_span(const TriangleSetup& t, int py, int xmin, int xmax, int& lo, int& hi) {
+// Row span of one edge triple: the pixels px in [lo, hi] of row py whose
+// centres pass all three edge tests. Exact integer arithmetic, so every path
+// walks the same pixels.
+inline bool edge_row_span(const int64_t* ea, const int64_t* eb, const int64_t* ec, int py, int xmin, int xmax, int& lo,
+                          int& hi) {
   int64_t l = xmin, h = xmax;
   for (int i = 0; i < 3; ++i) {
-    const int64_t e = t.eb[i] * py + t.ec[i];  // E at px = 0
-    const int64_t a = t.ea[i];
+    const int64_t e = eb[i] * py + ec[i];  // E at px = 0
+    const int64_t a = ea[i];
     if (a == 0) {
       if (e < 0) return false;
     } else if (a > 0) {
@@ -67,6 +77,43 @@ inline bool triangle_row_span(const TriangleSetup& t, int py, int xmin, int xmax
   lo = int(l);
   hi = int(h);
   return true;
+}
+
+// The spans of row py of a triangle (or of both triangles of a paired quad,
+// joined when they touch). Returns how many of lo/hi[0..1] are filled.
+inline int triangle_row_spans(const TriangleSetup& t, int py, int xmin, int xmax, int lo[2], int hi[2]) {
+  int n = edge_row_span(t.ea, t.eb, t.ec, py, xmin, xmax, lo[0], hi[0]) ? 1 : 0;
+  if (!t.paired) return n;
+  int l2, h2;
+  if (!edge_row_span(t.ea2, t.eb2, t.ec2, py, xmin, xmax, l2, h2)) return n;
+  if (n == 0) {
+    lo[0] = l2, hi[0] = h2;
+    return 1;
+  }
+  if (l2 == hi[0] + 1) {
+    hi[0] = h2;
+    return 1;
+  }
+  if (h2 + 1 == lo[0]) {
+    lo[0] = l2;
+    return 1;
+  }
+  lo[1] = l2, hi[1] = h2;
+  return 2;
+}
+
+// True when two triangles' attributes are the same bits, so that one set of
+// planes serves both (see TriangleSetup::paired).
+inline bool same_attributes(const TriangleSetup& a, const TriangleSetup& b) {
+  auto same = [](const Plane& p, const Plane& q) {
+    return std::memcmp(&p, &q, sizeof(Plane)) == 0;
+  };
+  if (std::memcmp(&a.x0, &b.x0, sizeof(float)) != 0 || std::memcmp(&a.y0, &b.y0, sizeof(float)) != 0) return false;
+  if (!same(a.z, b.z) || !same(a.q, b.q) || !same(a.s, b.s) || !same(a.t, b.t)) return false;
+  for (int k = 0; k < 4; ++k)
+    if (!same(a.color[k], b.color[k])) return false;
+  return a.color_perspective == b.color_perspective && a.tex_perspective == b.tex_perspective &&
+         a.filter == b.filter && a.state == b.state;
 }
 
 struct LineSetup {

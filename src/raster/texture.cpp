@@ -7,18 +7,6 @@
 
 namespace refsplat {
 
-int channel_count(TexFormat f) {
-  switch (f) {
-    case TexFormat::Luminance:
-      return 1;
-    case TexFormat::LuminanceAlpha:
-      return 2;
-    case TexFormat::Rgba:
-      return 4;
-  }
-  return 0;
-}
-
 const char* to_string(TexFormat f) {
   switch (f) {
     case TexFormat::Luminance:

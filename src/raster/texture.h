@@ -14,7 +14,7 @@ namespace refsplat {
 enum class TexFormat : uint8_t { Luminance, LuminanceAlpha, Rgba };
 enum class TexelType : uint8_t { U8, F32 };
 
-int channel_count(TexFormat f);
+constexpr int channel_count(TexFormat f) { return f == TexFormat::Luminance ? 1 : f == TexFormat::LuminanceAlpha ? 2 : 4; }
 const char* to_string(TexFormat f);
 
 // An immutable texture image. The texels as uploaded are kept (for the

@@ -7,15 +7,20 @@
 
 #include "raster/texture.h"
 
+#ifndef REFSPLAT_INLINE
+// The per-fragment helpers must inline into the raster loops.
+#define REFSPLAT_INLINE inline __attribute__((always_inline))
+#endif
+
 namespace refsplat::detail {
 
 // A non-finite coordinate samples as 0 (GL leaves it undefined; this keeps
 // every later integer conversion defined).
-inline float finite_or_zero(float s) { return std::fabs(s) <= 3.0e38f ? s : 0.0f; }
+REFSPLAT_INLINE float finite_or_zero(float s) { return std::fabs(s) <= 3.0e38f ? s : 0.0f; }
 
 // The coordinate after the wrap mode's clamp (GL 1.5 3.8.7); REPEAT keeps
 // only the fractional part so that huge coordinates stay exact in int.
-inline float wrap_coordinate(float s, TexWrap wrap, int n) {
+REFSPLAT_INLINE float wrap_coordinate(float s, TexWrap wrap, int n) {
   s = finite_or_zero(s);
   switch (wrap) {
     case TexWrap::Repeat:
@@ -32,9 +37,10 @@ inline float wrap_coordinate(float s, TexWrap wrap, int n) {
 }
 
 // Texel index after wrapping; -1 means "outside: read the border colour".
-inline int wrap_index(int i, TexWrap wrap, int n) {
+REFSPLAT_INLINE int wrap_index(int i, TexWrap wrap, int n) {
   switch (wrap) {
     case TexWrap::Repeat:
+      if ((n & (n - 1)) == 0) return i & (n - 1);  // the same value, without a division
       return ((i % n) + n) % n;
     case TexWrap::Clamp:
       return (i < 0 || i >= n) ? -1 : i;
@@ -46,14 +52,14 @@ inline int wrap_index(int i, TexWrap wrap, int n) {
 
 // NEAREST never reads the border: floor(u) is clamped into the image for
 // CLAMP as well (u = n happens at s = 1).
-inline int nearest_index(float u, TexWrap wrap, int n) {
+REFSPLAT_INLINE int nearest_index(float u, TexWrap wrap, int n) {
   int i = int(std::floor(u));
   if (wrap == TexWrap::Repeat) return ((i % n) + n) % n;
   return i < 0 ? 0 : (i >= n ? n - 1 : i);
 }
 
 // The border colour in the texture's base format (L = R, A = A).
-inline float border_channel(const Rgba& border, TexFormat f, int c) {
+REFSPLAT_INLINE float border_channel(const Rgba& border, TexFormat f, int c) {
   switch (f) {
     case TexFormat::Luminance:
       return border[0];
@@ -65,7 +71,7 @@ inline float border_channel(const Rgba& border, TexFormat f, int c) {
   return 0.0f;
 }
 
-inline float fetch(const Texture& tex, const Rgba& border, int i, int j, int c) {
+REFSPLAT_INLINE float fetch(const Texture& tex, const Rgba& border, int i, int j, int c) {
   if (i < 0 || j < 0) return border_channel(border, tex.format(), c);
   return tex.texel(i, j, c);
 }
@@ -76,17 +82,24 @@ struct LinearTaps {
   float w00, w10, w01, w11;
 };
 
-inline void linear_axis(float s, TexWrap wrap, int n, int& i0, int& i1, float& alpha) {
+// The unwrapped index floor(u - 1/2), in [-1, n - 1] for every wrap mode
+// (wrap_coordinate bounds u to [0, n]), and the weight alpha of index + 1.
+REFSPLAT_INLINE void linear_axis_raw(float s, TexWrap wrap, int n, int& raw, float& alpha) {
   const float u = wrap_coordinate(s, wrap, n) * float(n);
   const float a = u - 0.5f;
   const float fl = std::floor(a);
   alpha = a - fl;
-  const int i = int(fl);
+  raw = int(fl);
+}
+
+REFSPLAT_INLINE void linear_axis(float s, TexWrap wrap, int n, int& i0, int& i1, float& alpha) {
+  int i;
+  linear_axis_raw(s, wrap, n, i, alpha);
   i0 = wrap_index(i, wrap, n);
   i1 = wrap_index(i + 1, wrap, n);
 }
 
-inline LinearTaps linear_taps(const Texture& tex, const SamplerState& smp, float s, float t) {
+REFSPLAT_INLINE LinearTaps linear_taps(const Texture& tex, const SamplerState& smp, float s, float t) {
   LinearTaps k;
   float a, b;
   linear_axis(s, smp.wrap_s, tex.width(), k.i0, k.i1, a);
@@ -99,12 +112,12 @@ inline LinearTaps linear_taps(const Texture& tex, const SamplerState& smp, float
   return k;
 }
 
-inline float linear_channel(const Texture& tex, const Rgba& border, const LinearTaps& k, int c) {
+REFSPLAT_INLINE float linear_channel(const Texture& tex, const Rgba& border, const LinearTaps& k, int c) {
   return k.w00 * fetch(tex, border, k.i0, k.j0, c) + k.w10 * fetch(tex, border, k.i1, k.j0, c) +
          k.w01 * fetch(tex, border, k.i0, k.j1, c) + k.w11 * fetch(tex, border, k.i1, k.j1, c);
 }
 
-inline TexelValue sample(const Texture& tex, const SamplerState& smp, float s, float t) {
+REFSPLAT_INLINE TexelValue sample(const Texture& tex, const SamplerState& smp, float s, float t) {
   TexelValue out{{0, 0, 0, 0}};
   const int nc = tex.channels();
   if (smp.filter == TexFilter::Nearest) {

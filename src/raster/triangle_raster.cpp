@@ -6,29 +6,33 @@
 
 namespace refsplat::detail {
 
-uint64_t raster_triangle_reference(const TriangleSetup& t, const PipelineState& st, const Texture* tex,
-                                   Framebuffer& fb, const PixelRect& clip) {
+uint64_t raster_triangle_reference(const TriangleSetup& t, const PipelineState& st, const Texture* tex, Framebuffer& fb,
+                                   const PixelRect& clip) {
   const PixelRect r = intersect(t.box, clip);
   const bool textured = st.texture_enable && tex != nullptr;
   const SamplerState smp{t.filter, st.wrap_s, st.wrap_t, st.border_color};
   uint64_t n = 0;
   for (int py = r.y0; py <= r.y1; ++py) {
-    int lo, hi;
-    if (!triangle_row_span(t, py, r.x0, r.x1, lo, hi)) continue;
+    int los[2], his[2];
+    const int spans = triangle_row_spans(t, py, r.x0, r.x1, los, his);
+    if (spans == 0) continue;
     const float Y = (float(py) + 0.5f) - t.y0;
-    for (int px = lo; px <= hi; ++px) {
-      const float X = (float(px) + 0.5f) - t.x0;
-      const float z = clamp01(t.z.at(X, Y));
-      const float w = (t.color_perspective || t.tex_perspective) ? 1.0f / t.q.at(X, Y) : 1.0f;
-      float c[4];
-      for (int k = 0; k < 4; ++k) c[k] = clamp01(t.color_perspective ? t.color[k].at(X, Y) * w : t.color[k].at(X, Y));
-      if (textured) {
-        const float s = t.tex_perspective ? t.s.at(X, Y) * w : t.s.at(X, Y);
-        const float tt = t.tex_perspective ? t.t.at(X, Y) * w : t.t.at(X, Y);
-        texture_env(st.env_mode, tex->format(), st.env_color, sample(*tex, smp, s, tt), c);
+    for (int sp = 0; sp < spans; ++sp) {
+      const int lo = los[sp], hi = his[sp];
+      for (int px = lo; px <= hi; ++px) {
+        const float X = (float(px) + 0.5f) - t.x0;
+        const float z = clamp01(t.z.at(X, Y));
+        const float w = (t.color_perspective || t.tex_perspective) ? 1.0f / t.q.at(X, Y) : 1.0f;
+        float c[4];
+        for (int k = 0; k < 4; ++k) c[k] = clamp01(t.color_perspective ? t.color[k].at(X, Y) * w : t.color[k].at(X, Y));
+        if (textured) {
+          const float s = t.tex_perspective ? t.s.at(X, Y) * w : t.s.at(X, Y);
+          const float tt = t.tex_perspective ? t.t.at(X, Y) * w : t.t.at(X, Y);
+          texture_env(st.env_mode, tex->format(), st.env_color, sample(*tex, smp, s, tt), c);
+        }
+        fragment_ops(st, fb, px, py, c, z);
+        ++n;
       }
-      fragment_ops(st, fb, px, py, c, z);
-      ++n;
     }
   }
   return n;

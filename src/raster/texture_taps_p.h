@@ -1,0 +1,32 @@
+// Bilinear tap tables (private header): for one texture, wrap pair and
+// border colour, the 2x2 texels a LINEAR fetch reads, for every unwrapped
+// index pair (i, j) in [-1, w - 1] x [-1, h - 1], with wrapping and the border
+// colour built in. A fetch becomes one contiguous load of 4 * channels
+// floats instead of four wrapped, bounds-checked reads (PERF-NOTES: this
+// beat hardware gathers by about 35 %). The values are exactly those the
+// reference path's fetch() reads, so filtering with them is bit-exact.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "raster/texture.h"
+
+namespace refsplat::detail {
+
+struct TapTable {
+  int width = 0, height = 0, channels = 0;
+  int stride = 0;  // floats per entry: taps (i,j) (i+1,j) (i,j+1) (i+1,j+1), each `channels` values
+  std::vector<float> data;
+  const float* entry(int i, int j) const {
+    return data.data() + (size_t(j + 1) * size_t(width + 1) + size_t(i + 1)) * size_t(stride);
+  }
+};
+
+// Tables above this size are not built (the fast paths then fetch directly).
+constexpr size_t kMaxTapTableBytes = size_t(8) << 20;
+
+bool tap_table_fits(const Texture& tex);
+TapTable build_tap_table(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, const Rgba& border);
+
+}  // namespace refsplat::detail

@@ -1,0 +1,96 @@
+// Fast paths against the reference path, on random streams restricted to
+// the states the fast paths specialise, so that they really are exercised.
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+using namespace refsplat;
+
+namespace {
+
+DrawList fast_path_stream(uint64_t seed, int n) {
+  test::Rng rng{seed};
+  DrawList dl(150, 110);
+  dl.clear({{0.2f, 0.1f, 0.0f, 0.3f}, 0.8f, true, true});
+  std::vector<uint32_t> tex;
+  const TexFormat formats[] = {TexFormat::Luminance, TexFormat::LuminanceAlpha, TexFormat::Rgba};
+  for (int i = 0; i < 6; ++i) {
+    const TexFormat f = formats[i % 3];
+    const int w = 1 + rng.index(33), h = 1 + rng.index(33);  // not only powers of two
+    std::vector<uint8_t> t(size_t(w) * h * channel_count(f));
+    for (auto& v : t) v = uint8_t(rng.index(256));
+    tex.push_back(dl.upload_texture(Texture::from_u8(f, w, h, std::move(t))));
+  }
+  const std::pair<BlendFactor, BlendFactor> blends[] = {{BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha},
+                                                        {BlendFactor::One, BlendFactor::OneMinusSrcAlpha},
+                                                        {BlendFactor::One, BlendFactor::One}};
+  for (int i = 0; i < n; ++i) {
+    if (i % 7 == 0) {
+      PipelineState st;
+      st.blend_enable = rng.coin(0.85);
+      std::tie(st.blend_src, st.blend_dst) = blends[rng.index(3)];
+      st.depth_test = rng.coin(0.7);
+      st.depth_func = CompareFunc::Less;
+      st.depth_write = rng.coin(0.3);
+      st.texture_enable = rng.coin(0.9);
+      st.texture = tex[rng.index(6)];
+      st.env_mode = rng.coin() ? TexEnvMode::Blend : TexEnvMode::Modulate;
+      st.env_color = {rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)};
+      st.min_filter = rng.coin(0.8) ? TexFilter::Linear : TexFilter::Nearest;
+      st.mag_filter = rng.coin(0.8) ? TexFilter::Linear : TexFilter::Nearest;
+      st.wrap_s = TexWrap(rng.index(3));
+      st.wrap_t = TexWrap(rng.index(3));
+      st.border_color = {rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)};
+      dl.set_state(st);
+    }
+    const float cx = rng.range(-10, 160), cy = rng.range(-10, 120), h = rng.range(0.3f, 30);
+    const float z = rng.range(0, 1), a = rng.range(0, 1);
+    const float s0 = rng.range(-2, 2), s1 = s0 + rng.range(-3, 3), t0 = rng.range(-2, 2), t1 = t0 + rng.range(-3, 3);
+    const int kind = rng.index(4);
+    Vertex v[4];
+    const float xs[4] = {cx - h, cx + h, cx + h, cx - h}, ys[4] = {cy - h, cy - h, cy + h, cy + h};
+    const float ss[4] = {s0, s1, s1, s0}, ts[4] = {t0, t0, t1, t1};
+    for (int k = 0; k < 4; ++k) {
+      v[k] = {xs[k], ys[k], z, 1, 0.9f, 0.5f, 0.2f, a, ss[k], ts[k]};
+      if (kind == 1) {  // rotated: the general per-pixel path
+        const float dx = xs[k] - cx, dy = ys[k] - cy;
+        v[k].x = cx + 0.8f * dx - 0.6f * dy;
+        v[k].y = cy + 0.6f * dx + 0.8f * dy;
+      }
+      if (kind == 2) {  // perspective and per-vertex colour
+        v[k].q = rng.range(0.3f, 3);
+        v[k].r = rng.range(0, 1);
+        v[k].a = rng.range(0, 1);
+      }
+      if (kind == 3) v[k].z = rng.range(0, 1);
+    }
+    dl.quads(v);
+  }
+  return dl;
+}
+
+TEST(RasterPaths, FastEqualsReferenceOnRandomSplatStreams) {
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    const DrawList dl = fast_path_stream(seed, 4000);
+    for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+      RasterOptions ref;
+      ref.reference = true;
+      ref.threads = 1;
+      Framebuffer a(dl.width(), dl.height(), f), b(dl.width(), dl.height(), f);
+      const RasterStats sa = rasterize(dl, a, ref);
+      RasterOptions fast;
+      fast.threads = 2;
+      fast.tile_size = 32;
+      const RasterStats sb = rasterize(dl, b, fast);
+      EXPECT_EQ(sa.fast_path_primitives, 0u);
+      EXPECT_GT(sb.fast_path_primitives, sb.primitives / 2) << "the fast paths were not exercised";
+      EXPECT_GT(sb.paired_quads, sb.primitives / 16) << "no quads were paired";
+      EXPECT_EQ(sa.paired_quads, 0u);
+      EXPECT_EQ(sa.fragments, sb.fragments);
+      EXPECT_TRUE(test::same_pixels(a, b)) << "seed " << seed << " " << to_string(f) << ": first difference at "
+                                           << test::first_difference(a, b);
+    }
+  }
+}
+
+}  // namespace
