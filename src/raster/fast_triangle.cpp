@@ -18,7 +18,7 @@
 #include <cstdlib>
 #include <utility>
 
-#include "raster/fragment_p.h"
+#include "raster/fragment_classes_p.h"
 #include "raster/texture_sample_p.h"
 #include "raster/texture_taps_p.h"
 #include "raster/tile_raster_p.h"
@@ -28,8 +28,6 @@ namespace refsplat::detail {
 namespace {
 
 enum class TexKind { None, LA_Blend, LA_Modulate, L_Modulate, RGBA_Modulate, Count };
-enum class BlendKind { None, Over, PremultipliedOver, Add, Count };
-enum class DepthKind { Off, LessNoWrite, LessWrite, Count };
 
 constexpr TexFormat format_of(TexKind k) {
   return k == TexKind::L_Modulate      ? TexFormat::Luminance
@@ -96,15 +94,11 @@ uint64_t raster_fast(const TriangleSetup& t, const PipelineState& st, const Text
         const float X = (float(px) + 0.5f) - t.x0;
         const size_t pixel = size_t(py) * width + px;
         const float z = clamp01(t.z.at(X, Y));
-        if constexpr (DK != DepthKind::Off) {
-          // The depth test does not depend on the colour: test first, skip the
-          // texture work of hidden fragments (the result is the same).
-          float& d = fb.depth_data()[pixel];
-          if (!(z < d)) {
-            ++n;
-            continue;
-          }
-          if constexpr (DK == DepthKind::LessWrite) d = z;
+        // The depth test does not depend on the colour: test first, skip the
+        // texture work of hidden fragments (the result is the same).
+        if (!depth_pass<DK>(fb, pixel, z)) {
+          ++n;
+          continue;
         }
         float c[4];
         if (constant_color) {
@@ -136,19 +130,7 @@ uint64_t raster_fast(const TriangleSetup& t, const PipelineState& st, const Text
           }
           texture_env(env_of(TK), format_of(TK), st.env_color, tv, c);
         }
-        if constexpr (BK == BlendKind::None) {
-          store_color(fb, pixel, c);
-        } else {
-          float dst[4];
-          load_dst(fb, pixel, dst);
-          float out[4];
-          for (int k = 0; k < 4; ++k) {
-            if constexpr (BK == BlendKind::Over) out[k] = blend_channel(c[k], c[3], dst[k], 1.0f - c[3]);
-            if constexpr (BK == BlendKind::PremultipliedOver) out[k] = blend_channel(c[k], 1.0f, dst[k], 1.0f - c[3]);
-            if constexpr (BK == BlendKind::Add) out[k] = blend_channel(c[k], 1.0f, dst[k], 1.0f);
-          }
-          store_color(fb, pixel, out);
-        }
+        blend_store<BK>(fb, pixel, c);
         ++n;
       }
     }
@@ -176,7 +158,6 @@ TriangleRasterFn select_fast_triangle_path(const PipelineState& st, const Textur
                                            bool taps) {
   if (std::getenv("REFSPLAT_NO_SIMD") == nullptr)
     if (TriangleRasterFn f = select_avx2_triangle_path(st, tex, fb_format, taps)) return f;
-  if (st.alpha_test) return nullptr;
   TexKind tk = TexKind::None;
   if (st.texture_enable && tex != nullptr) {
     const TexFormat f = tex->format();
@@ -192,23 +173,8 @@ TriangleRasterFn select_fast_triangle_path(const PipelineState& st, const Textur
       return nullptr;
   }
   BlendKind bk;
-  if (!st.blend_enable)
-    bk = BlendKind::None;
-  else if (st.blend_src == BlendFactor::SrcAlpha && st.blend_dst == BlendFactor::OneMinusSrcAlpha)
-    bk = BlendKind::Over;
-  else if (st.blend_src == BlendFactor::One && st.blend_dst == BlendFactor::OneMinusSrcAlpha)
-    bk = BlendKind::PremultipliedOver;
-  else if (st.blend_src == BlendFactor::One && st.blend_dst == BlendFactor::One)
-    bk = BlendKind::Add;
-  else
-    return nullptr;
   DepthKind dk;
-  if (!st.depth_test)
-    dk = DepthKind::Off;
-  else if (st.depth_func == CompareFunc::Less)
-    dk = st.depth_write ? DepthKind::LessWrite : DepthKind::LessNoWrite;
-  else
-    return nullptr;
+  if (!classify_fragment_state(st, bk, dk)) return nullptr;
   return kTable[size_t(tk) * kBlend * kDepth + size_t(bk) * kDepth + size_t(dk)];
 }
 

@@ -1,44 +1,55 @@
 // Lines: smooth lines by exact area coverage (GL 1.5 3.4.2), aliased lines
 // by the diamond-exit rule (3.4.1), wide aliased lines by replicating
-// fragments in the minor direction.
+// fragments in the minor direction; and points.
+//
+// The raster loops are templates over the fragment writer: the reference
+// instantiation calls fragment_ops() with the run-time state, the fast ones
+// write_fragment<B, D>() with the state folded in. Coverage, colour and depth
+// are computed by the same code in both, so they agree bit for bit.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-#include "raster/fragment_p.h"
+#include "raster/fragment_classes_p.h"
+#include "raster/line_coverage_p.h"
 #include "raster/tile_raster_p.h"
 
 namespace refsplat::detail {
 
 namespace {
 
-void line_color(const LineSetup& l, float t, float c[4]) {
+REFSPLAT_INLINE void line_color(const LineSetup& l, float t, float c[4]) {
   for (int k = 0; k < 4; ++k) c[k] = clamp01(l.c0[k] * (1.0f - t) + l.c1[k] * t);
 }
 
-float line_depth(const LineSetup& l, float t) { return clamp01(l.z0 * (1.0f - t) + l.z1 * t); }
+REFSPLAT_INLINE float line_depth(const LineSetup& l, float t) { return clamp01(l.z0 * (1.0f - t) + l.z1 * t); }
 
-// x range of the line's rectangle within the row band [py, py + 1].
-bool smooth_row_range(const LineSetup& l, int py, int& lo, int& hi) {
-  const SmoothLineGeometry& g = l.geom;
-  const float hx = -g.uy * g.hw, hy = g.ux * g.hw;
-  const float cx[4] = {l.x0 + hx, l.x1 + hx, l.x1 - hx, l.x0 - hx};
-  const float cy[4] = {l.y0 + hy, l.y1 + hy, l.y1 - hy, l.y0 - hy};
+REFSPLAT_INLINE float min2(float a, float b) { return b < a ? b : a; }
+REFSPLAT_INLINE float max2(float a, float b) { return b > a ? b : a; }
+
+// x range of the line's rectangle (corners from setup) within the row band
+// [py, py + 1].
+REFSPLAT_INLINE bool smooth_row_range(const LineSetup& l, int py, int& lo, int& hi) {
+  const float* cx = l.corner_x;
+  const float* cy = l.corner_y;
   const float b0 = float(py), b1 = float(py) + 1.0f;
   float xmin = 3.0e38f, xmax = -3.0e38f;
   for (int i = 0; i < 4; ++i) {
-    const int j = (i + 1) % 4;
+    const int j = (i + 1) & 3;
     if (cy[i] >= b0 && cy[i] <= b1) {
-      xmin = std::fmin(xmin, cx[i]);
-      xmax = std::fmax(xmax, cx[i]);
+      xmin = min2(xmin, cx[i]);
+      xmax = max2(xmax, cx[i]);
     }
-    const float ylo = std::fmin(cy[i], cy[j]), yhi = std::fmax(cy[i], cy[j]);
-    for (float b : {b0, b1}) {
-      if (b > ylo && b < yhi) {
-        const float x = cx[i] + (b - cy[i]) / (cy[j] - cy[i]) * (cx[j] - cx[i]);
-        xmin = std::fmin(xmin, x);
-        xmax = std::fmax(xmax, x);
-      }
+    const float ylo = min2(cy[i], cy[j]), yhi = max2(cy[i], cy[j]);
+    if (b0 > ylo && b0 < yhi) {
+      const float x = cx[i] + (b0 - cy[i]) * l.edge_slope[i];
+      xmin = min2(xmin, x);
+      xmax = max2(xmax, x);
+    }
+    if (b1 > ylo && b1 < yhi) {
+      const float x = cx[i] + (b1 - cy[i]) * l.edge_slope[i];
+      xmin = min2(xmin, x);
+      xmax = max2(xmax, x);
     }
   }
   if (xmin > xmax) return false;
@@ -48,7 +59,8 @@ bool smooth_row_range(const LineSetup& l, int py, int& lo, int& hi) {
   return true;
 }
 
-uint64_t raster_smooth_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& r) {
+template <class Write>
+REFSPLAT_INLINE uint64_t raster_smooth_line(const LineSetup& l, const PixelRect& r, Write&& write) {
   uint64_t n = 0;
   for (int py = r.y0; py <= r.y1; ++py) {
     int lo, hi;
@@ -56,13 +68,13 @@ uint64_t raster_smooth_line(const LineSetup& l, const PipelineState& st, Framebu
     if (lo < r.x0) lo = r.x0;
     if (hi > r.x1) hi = r.x1;
     for (int px = lo; px <= hi; ++px) {
-      const float cov = smooth_line_coverage(l.geom, px, py);
+      const float cov = coverage(l.geom, px, py);
       if (!(cov > 0.0f)) continue;
-      const float t = smooth_line_parameter(l.geom, px, py);
+      const float t = parameter(l.geom, px, py);
       float c[4];
       line_color(l, t, c);
       c[3] = c[3] * cov;
-      fragment_ops(st, fb, px, py, c, line_depth(l, t));
+      write(px, py, c, line_depth(l, t));
       ++n;
     }
   }
@@ -92,7 +104,8 @@ bool segment_meets_diamond(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64
   return crossing(-u0, du) || crossing(-v0, dv);
 }
 
-uint64_t raster_aliased_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& r) {
+template <class Write>
+uint64_t raster_aliased_line(const LineSetup& l, const PixelRect& r, Write&& write) {
   if (l.ax == l.bx && l.ay == l.by) return 0;  // a zero-length line produces nothing
   // Work in (major, minor) coordinates so one loop serves both orientations.
   const bool xm = l.x_major;
@@ -108,7 +121,7 @@ uint64_t raster_aliased_line(const LineSetup& l, const PipelineState& st, Frameb
   uint64_t n = 0;
   for (int64_t i = i0; i <= i1; ++i) {
     // Minor-coordinate range of the segment across this column.
-    double m0 = double(std::max(mmin, i * kUnit)), m1 = double(std::min(mmax, (i + 1) * kUnit));
+    const double m0 = double(std::max(mmin, i * kUnit)), m1 = double(std::min(mmax, (i + 1) * kUnit));
     const double y0 = double(an) + (m0 - double(am)) * slope, y1 = double(an) + (m1 - double(am)) * slope;
     const int64_t j0 = floor_div(int64_t(std::floor(std::min(y0, y1))), kUnit) - 1;
     const int64_t j1 = floor_div(int64_t(std::ceil(std::max(y0, y1))), kUnit) + 1;
@@ -127,9 +140,8 @@ uint64_t raster_aliased_line(const LineSetup& l, const PipelineState& st, Frameb
       for (int k = 0; k < l.width; ++k) {
         const int64_t mn = j + k;
         if (mn < minor_lo || mn > minor_hi) continue;
-        float c[4] = {base[0], base[1], base[2], base[3]};
-        const int px = xm ? int(i) : int(mn), py = xm ? int(mn) : int(i);
-        fragment_ops(st, fb, px, py, c, z);
+        const float c[4] = {base[0], base[1], base[2], base[3]};
+        write(xm ? int(i) : int(mn), xm ? int(mn) : int(i), c, z);
         ++n;
       }
     }
@@ -137,12 +149,53 @@ uint64_t raster_aliased_line(const LineSetup& l, const PipelineState& st, Frameb
   return n;
 }
 
+template <class Write>
+uint64_t raster_line_with(const LineSetup& l, const PixelRect& clip, Write&& write) {
+  const PixelRect r = intersect(l.box, clip);
+  if (r.empty()) return 0;
+  return l.smooth ? raster_smooth_line(l, r, write) : raster_aliased_line(l, r, write);
+}
+
+template <BlendKind BK, DepthKind DK>
+uint64_t raster_line_fast(const LineSetup& l, const PipelineState&, Framebuffer& fb, const PixelRect& clip) {
+  return raster_line_with(l, clip, [&](int x, int y, const float c[4], float z) { write_fragment<BK, DK>(fb, x, y, c, z); });
+}
+
+template <BlendKind BK>
+LineRasterFn pick_line_depth(DepthKind dk) {
+  switch (dk) {
+    case DepthKind::Off:
+      return &raster_line_fast<BK, DepthKind::Off>;
+    case DepthKind::LessNoWrite:
+      return &raster_line_fast<BK, DepthKind::LessNoWrite>;
+    default:
+      return &raster_line_fast<BK, DepthKind::LessWrite>;
+  }
+}
+
 }  // namespace
 
 uint64_t raster_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
-  const PixelRect r = intersect(l.box, clip);
-  if (r.empty()) return 0;
-  return l.smooth ? raster_smooth_line(l, st, fb, r) : raster_aliased_line(l, st, fb, r);
+  return raster_line_with(l, clip, [&](int x, int y, const float c[4], float z) {
+    float cc[4] = {c[0], c[1], c[2], c[3]};
+    fragment_ops(st, fb, x, y, cc, z);
+  });
+}
+
+LineRasterFn select_fast_line_path(const PipelineState& st) {
+  BlendKind bk;
+  DepthKind dk;
+  if (!classify_fragment_state(st, bk, dk)) return nullptr;
+  switch (bk) {
+    case BlendKind::None:
+      return pick_line_depth<BlendKind::None>(dk);
+    case BlendKind::Over:
+      return pick_line_depth<BlendKind::Over>(dk);
+    case BlendKind::PremultipliedOver:
+      return pick_line_depth<BlendKind::PremultipliedOver>(dk);
+    default:
+      return pick_line_depth<BlendKind::Add>(dk);
+  }
 }
 
 uint64_t raster_point(const PointSetup& p, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {

@@ -59,11 +59,34 @@ struct ChunkBins {
   std::vector<uint32_t> offsets;  // per tile, into ids (size tiles + 1)
   std::vector<uint32_t> ids;      // (kind << 30) | index into the batch's setups
   std::vector<std::pair<uint32_t, uint32_t>> scratch;  // (tile, id)
+  std::vector<uint32_t> cursor;
+};
+
+// The per-batch working memory. It is kept between rasterize() calls (one
+// set per calling thread): fresh allocations every frame cost page faults
+// that measured 10-15 % of a frame.
+struct BatchBuffers {
+  std::vector<PendingPrim> pending;
+  std::vector<uint32_t> slot;
+  std::vector<TriangleSetup> triangles;
+  std::vector<LineSetup> lines;
+  std::vector<PointSetup> points;
+  std::vector<ChunkBins> bins;
 };
 
 class Rasterizer {
  public:
-  Rasterizer(const DrawList& dl, Framebuffer& fb, const RasterOptions& opt) : dl_(dl), fb_(fb), opt_(opt) {
+  Rasterizer(const DrawList& dl, Framebuffer& fb, const RasterOptions& opt, BatchBuffers& buffers)
+      : dl_(dl),
+        fb_(fb),
+        opt_(opt),
+        pending_(buffers.pending),
+        slot_(buffers.slot),
+        triangles_(buffers.triangles),
+        lines_(buffers.lines),
+        points_(buffers.points),
+        bins_(buffers.bins) {
+    pending_.clear();
     ts_ = opt.tile_size;
     tiles_x_ = (fb.width() + ts_ - 1) / ts_;
     tiles_y_ = (fb.height() + ts_ - 1) / ts_;
@@ -71,6 +94,7 @@ class Rasterizer {
     // Fast routines are chosen once per state, not per pixel; tap tables are
     // built once per (texture, wraps, border), however many states share it.
     fast_.resize(dl.states().size(), nullptr);
+    fast_lines_.resize(dl.states().size(), nullptr);
     taps_of_state_.resize(dl.states().size(), nullptr);
     if (!reference_) {
       for (size_t i = 0; i < dl.states().size(); ++i) {
@@ -78,6 +102,7 @@ class Rasterizer {
         const Texture* tex = texture_of(st);
         if (tex != nullptr && detail::tap_table_fits(*tex)) taps_of_state_[i] = taps_for(st);
         fast_[i] = detail::select_fast_triangle_path(st, tex, fb.format(), taps_of_state_[i] != nullptr);
+        fast_lines_[i] = detail::select_fast_line_path(st);
       }
     }
   }
@@ -263,8 +288,8 @@ class Rasterizer {
       for (const auto& e : b.scratch) ++b.offsets[e.first + 1];
       for (size_t t = 0; t < tiles; ++t) b.offsets[t + 1] += b.offsets[t];
       b.ids.resize(b.scratch.size());
-      std::vector<uint32_t> cursor(b.offsets.begin(), b.offsets.end() - 1);
-      for (const auto& e : b.scratch) b.ids[cursor[e.first]++] = e.second;
+      b.cursor.assign(b.offsets.begin(), b.offsets.end() - 1);
+      for (const auto& e : b.scratch) b.ids[b.cursor[e.first]++] = e.second;
     });
 
     std::vector<uint64_t> frags(tiles, 0), fast(tiles, 0);
@@ -293,7 +318,13 @@ class Rasterizer {
             }
             case PrimKind::Line: {
               const LineSetup& l = lines_[index];
-              nf += detail::raster_line(l, dl_.states()[l.state], fb_, clip);
+              const PipelineState& st = dl_.states()[l.state];
+              if (detail::LineRasterFn f = fast_lines_[l.state]) {
+                nf += f(l, st, fb_, clip);
+                ++nfast;
+              } else {
+                nf += detail::raster_line(l, st, fb_, clip);
+              }
               break;
             }
             case PrimKind::Point: {
@@ -325,14 +356,15 @@ class Rasterizer {
   int ts_, tiles_x_, tiles_y_;
   bool reference_;
   std::vector<detail::TriangleRasterFn> fast_;
+  std::vector<detail::LineRasterFn> fast_lines_;
   std::vector<const detail::TapTable*> taps_of_state_;
   std::map<std::tuple<uint32_t, TexWrap, TexWrap, Rgba>, std::unique_ptr<detail::TapTable>> tap_tables_;
-  std::vector<PendingPrim> pending_;
-  std::vector<uint32_t> slot_;
-  std::vector<TriangleSetup> triangles_;
-  std::vector<LineSetup> lines_;
-  std::vector<PointSetup> points_;
-  std::vector<ChunkBins> bins_;
+  std::vector<PendingPrim>& pending_;
+  std::vector<uint32_t>& slot_;
+  std::vector<TriangleSetup>& triangles_;
+  std::vector<LineSetup>& lines_;
+  std::vector<PointSetup>& points_;
+  std::vector<ChunkBins>& bins_;
   RasterStats stats_;
 };
 
@@ -352,7 +384,8 @@ RasterStats rasterize(const DrawList& dl, Framebuffer& fb, const RasterOptions& 
   tbb::task_arena arena(threads);
   RasterStats stats;
   arena.execute([&] {
-    Rasterizer r(dl, fb, options);
+    thread_local BatchBuffers buffers;
+    Rasterizer r(dl, fb, options, buffers);
     stats = r.run();
   });
   return stats;

@@ -164,8 +164,14 @@ bool setup_line(const LineVertex& a, const LineVertex& b, const PipelineState& s
     if (!make_smooth_line_geometry(a.x, a.y, b.x, b.y, st.line_width, l.geom)) return false;
     // Bounds of the rectangle's corners; pixels whose square meets it.
     const float hx = -l.geom.uy * l.geom.hw, hy = l.geom.ux * l.geom.hw;
-    const float xs[4] = {a.x + hx, a.x - hx, b.x + hx, b.x - hx};
-    const float ys[4] = {a.y + hy, a.y - hy, b.y + hy, b.y - hy};
+    const float xs[4] = {a.x + hx, b.x + hx, b.x - hx, a.x - hx};
+    const float ys[4] = {a.y + hy, b.y + hy, b.y - hy, a.y - hy};
+    std::copy(xs, xs + 4, l.corner_x);
+    std::copy(ys, ys + 4, l.corner_y);
+    for (int i = 0; i < 4; ++i) {
+      const int j = (i + 1) & 3;
+      l.edge_slope[i] = ys[j] != ys[i] ? (xs[j] - xs[i]) / (ys[j] - ys[i]) : 0.0f;
+    }
     float x0 = xs[0], x1 = xs[0], y0 = ys[0], y1 = ys[0];
     for (int i = 1; i < 4; ++i) {
       x0 = std::min(x0, xs[i]);

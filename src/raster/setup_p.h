@@ -124,6 +124,8 @@ struct LineSetup {
   float dx, dy, len2;    // for the colour parameter t
   bool smooth;
   SmoothLineGeometry geom;  // smooth lines
+  float corner_x[4], corner_y[4];  // the rectangle's corners, in order around it
+  float edge_slope[4];             // dx/dy of edge i (corner i to i + 1); 0 when horizontal
   // Aliased lines, in 1/2048 pixel units with GL's endpoint perturbation
   // built in (see line_raster.cpp).
   int64_t ax, ay, bx, by;

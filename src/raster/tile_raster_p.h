@@ -15,6 +15,10 @@ uint64_t raster_point(const PointSetup& p, const PipelineState& st, Framebuffer&
 
 struct TapTable;
 
+// A line raster routine specialised for one class of states, or nullptr.
+using LineRasterFn = uint64_t (*)(const LineSetup&, const PipelineState&, Framebuffer&, const PixelRect&);
+LineRasterFn select_fast_line_path(const PipelineState& st);
+
 // A triangle raster routine specialised for one class of states. taps is the
 // bilinear tap table of the bound texture under the state's wrap modes and
 // border colour, or nullptr when none was built.
