@@ -2,6 +2,8 @@
 // the states the fast paths specialise, so that they really are exercised.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_util.h"
 
 using namespace refsplat;
@@ -46,6 +48,18 @@ DrawList fast_path_stream(uint64_t seed, int n) {
     const float cx = rng.range(-10, 160), cy = rng.range(-10, 120), h = rng.range(0.3f, 30);
     const float z = rng.range(0, 1), a = rng.range(0, 1);
     const float s0 = rng.range(-2, 2), s1 = s0 + rng.range(-3, 3), t0 = rng.range(-2, 2), t1 = t0 + rng.range(-3, 3);
+    if (rng.coin(0.3)) {
+      // Lines under the same states: smooth and aliased, several widths.
+      PipelineState st = dl.state();
+      st.line_smooth = rng.coin(0.7);
+      st.line_width = rng.coin() ? 1.0f : rng.range(0.5f, 3.5f);
+      dl.set_state(st);
+      const float len = rng.coin(0.1) ? rng.range(0, 0.2f) : rng.range(0.2f, 20), ang = rng.range(0, 6.2831853f);
+      dl.line({cx, cy, z, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), a},
+              {cx + len * std::cos(ang), cy + len * std::sin(ang), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1),
+               rng.range(0, 1), rng.range(0, 1)});
+      continue;
+    }
     const int kind = rng.index(4);
     Vertex v[4];
     const float xs[4] = {cx - h, cx + h, cx + h, cx - h}, ys[4] = {cy - h, cy - h, cy + h, cy + h};

@@ -18,7 +18,7 @@
 
 #include <cstdlib>
 
-#include "raster/fragment_p.h"
+#include "raster/fragment_classes_p.h"
 #include "raster/texture_sample_p.h"
 #include "raster/texture_taps_p.h"
 #include "raster/tile_raster_p.h"
@@ -28,8 +28,8 @@ namespace refsplat::detail {
 namespace {
 
 enum class Tex { None, LA_Blend, LA_Modulate };
-enum class Blend { None, Over, PremultipliedOver, Add };
-enum class Depth { Off, LessNoWrite, LessWrite };
+using Blend = BlendKind;
+using Depth = DepthKind;
 
 #define AVX2 __attribute__((target("avx2"), always_inline)) inline
 
@@ -270,21 +270,29 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
 #undef AVX2
 
 template <Tex TX, Blend BL>
-TriangleRasterFn pick_depth(const PipelineState& st) {
-  if (!st.depth_test) return &raster_avx2<TX, BL, Depth::Off>;
-  if (st.depth_func != CompareFunc::Less) return nullptr;
-  return st.depth_write ? &raster_avx2<TX, BL, Depth::LessWrite> : &raster_avx2<TX, BL, Depth::LessNoWrite>;
+TriangleRasterFn pick_depth(DepthKind dk) {
+  switch (dk) {
+    case Depth::Off:
+      return &raster_avx2<TX, BL, Depth::Off>;
+    case Depth::LessNoWrite:
+      return &raster_avx2<TX, BL, Depth::LessNoWrite>;
+    default:
+      return &raster_avx2<TX, BL, Depth::LessWrite>;
+  }
 }
 
 template <Tex TX>
-TriangleRasterFn pick_blend(const PipelineState& st) {
-  if (!st.blend_enable) return pick_depth<TX, Blend::None>(st);
-  if (st.blend_src == BlendFactor::SrcAlpha && st.blend_dst == BlendFactor::OneMinusSrcAlpha)
-    return pick_depth<TX, Blend::Over>(st);
-  if (st.blend_src == BlendFactor::One && st.blend_dst == BlendFactor::OneMinusSrcAlpha)
-    return pick_depth<TX, Blend::PremultipliedOver>(st);
-  if (st.blend_src == BlendFactor::One && st.blend_dst == BlendFactor::One) return pick_depth<TX, Blend::Add>(st);
-  return nullptr;
+TriangleRasterFn pick(BlendKind bk, DepthKind dk) {
+  switch (bk) {
+    case Blend::None:
+      return pick_depth<TX, Blend::None>(dk);
+    case Blend::Over:
+      return pick_depth<TX, Blend::Over>(dk);
+    case Blend::PremultipliedOver:
+      return pick_depth<TX, Blend::PremultipliedOver>(dk);
+    default:
+      return pick_depth<TX, Blend::Add>(dk);
+  }
 }
 
 }  // namespace
@@ -292,14 +300,16 @@ TriangleRasterFn pick_blend(const PipelineState& st) {
 TriangleRasterFn select_avx2_triangle_path(const PipelineState& st, const Texture* tex, ColorFormat fb_format,
                                            bool taps) {
   static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
-  if (!cpu_has_avx2 || fb_format != ColorFormat::Float32 || st.alpha_test) return nullptr;
+  BlendKind bk;
+  DepthKind dk;
+  if (!cpu_has_avx2 || fb_format != ColorFormat::Float32 || !classify_fragment_state(st, bk, dk)) return nullptr;
   if (st.texture_enable && tex != nullptr) {
     if (tex->format() != TexFormat::LuminanceAlpha || !taps) return nullptr;
-    if (st.env_mode == TexEnvMode::Blend) return pick_blend<Tex::LA_Blend>(st);
-    if (st.env_mode == TexEnvMode::Modulate) return pick_blend<Tex::LA_Modulate>(st);
+    if (st.env_mode == TexEnvMode::Blend) return pick<Tex::LA_Blend>(bk, dk);
+    if (st.env_mode == TexEnvMode::Modulate) return pick<Tex::LA_Modulate>(bk, dk);
     return nullptr;
   }
-  return pick_blend<Tex::None>(st);
+  return pick<Tex::None>(bk, dk);
 }
 
 }  // namespace refsplat::detail
