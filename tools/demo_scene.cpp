@@ -91,7 +91,7 @@ DrawList make_demo_drawlist(int width, int height) {
     const float t0 = i * 0.05f, t1 = t0 + 0.05f;
     const float r0 = 4 + t0 * W / 50, r1 = 4 + t1 * W / 50;
     const float c = float(i) / 400;
-    dl.line({cx + r0 * std::cos(t0), cy + r0 * std::sin(t0), 0, 1, c, 1 - c, 0},
+    dl.line({cx + r0 * std::cos(t0), cy + r0 * std::sin(t0), 0, 1, c, 1 - c, 0.25f},
             {cx + r1 * std::cos(t1), cy + r1 * std::sin(t1), 0, 1, 1, 1 - c, 1});
   }
 

@@ -1,5 +1,7 @@
 #include "io/atomic_file.h"
 
+#include <fmt/core.h>
+
 #include <unistd.h>
 
 #include <atomic>
@@ -21,6 +23,10 @@ std::string temporary_path_for(const std::string& path) {
 }
 
 void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+    throw std::runtime_error(fmt::format("cannot write {}: directory {} does not exist", path, dir.string()));
   const std::string tmp = temporary_path_for(path);
   try {
     write(tmp);
