@@ -17,8 +17,8 @@ namespace refsplat {
 std::string temporary_path_for(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path p(path);
-  const std::string name = "." + p.stem().string() + ".tmp" + std::to_string(getpid()) + "-" +
-                           std::to_string(counter++) + p.extension().string();
+  const std::string name =
+      fmt::format(".{}.tmp{}-{}{}", p.stem().string(), getpid(), counter++, p.extension().string());
   return (p.parent_path() / name).string();
 }
 
@@ -37,30 +37,30 @@ void write_atomically(const std::string& path, const std::function<void(const st
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + why);
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path, why));
   }
 }
 
 void write_bytes_atomically(const std::string& path, const std::vector<uint8_t>& bytes) {
   write_atomically(path, [&](const std::string& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
     const size_t n = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), f);
     const bool ok = n == bytes.size() && std::fflush(f) == 0;
     const int err = errno;
-    if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write " + path + ": " + std::strerror(err));
+    if (std::fclose(f) != 0 || !ok) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err)));
   });
 }
 
 std::vector<uint8_t> read_file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  if (!in) throw std::runtime_error(fmt::format("cannot open {}: {}", path, std::strerror(errno)));
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
-  if (size < 0) throw std::runtime_error("cannot read " + path);
+  if (size < 0) throw std::runtime_error(fmt::format("cannot read {}", path));
   in.seekg(0);
   std::vector<uint8_t> bytes(static_cast<size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw std::runtime_error("cannot read " + path);
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw std::runtime_error(fmt::format("cannot read {}", path));
   return bytes;
 }
 
