@@ -1,5 +1,7 @@
 #include "workloads.h"
 
+#include "demo_scene.h"
+
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -29,19 +31,6 @@ PipelineState splat_state() {
   return st;
 }
 
-Texture radial_bump(int n) {
-  std::vector<uint8_t> t(size_t(n) * n * 2);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double x = (i + 0.5) / n * 2 - 1, y = (j + 0.5) / n * 2 - 1;
-      const double r2 = x * x + y * y;
-      const double v = r2 < 1 ? (1 - r2) * (1 - r2) : 0;
-      t[(size_t(j) * n + i) * 2] = uint8_t(std::lround(255 * std::sqrt(v)));
-      t[(size_t(j) * n + i) * 2 + 1] = uint8_t(std::lround(255 * v));
-    }
-  return Texture::from_u8(TexFormat::LuminanceAlpha, n, n, std::move(t));
-}
-
 }  // namespace
 
 DrawList textured_quads_workload(int quads) {
@@ -49,7 +38,7 @@ DrawList textured_quads_workload(int quads) {
   dl.clear({{0, 0, 0, 1}, 1.0f, true, true});
   PipelineState st = splat_state();
   st.texture_enable = true;
-  st.texture = dl.upload_texture(radial_bump(32));
+  st.texture = dl.upload_texture(radial_bump_texture(32));
   st.env_mode = TexEnvMode::Blend;
   st.env_color = {1.0f, 0.8f, 0.3f, 1.0f};
   dl.set_state(st);

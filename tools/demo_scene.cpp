@@ -8,21 +8,6 @@ namespace refsplat {
 
 namespace {
 
-// A smooth radial bump as LUMINANCE_ALPHA: intensity and opacity fall off
-// together, as a splat footprint does.
-Texture bump_texture(int n) {
-  std::vector<uint8_t> texels(size_t(n) * n * 2);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double x = (i + 0.5) / n * 2 - 1, y = (j + 0.5) / n * 2 - 1;
-      const double r2 = x * x + y * y;
-      const double v = r2 < 1 ? (1 - r2) * (1 - r2) : 0;
-      texels[(size_t(j) * n + i) * 2 + 0] = uint8_t(std::lround(255 * std::sqrt(v)));
-      texels[(size_t(j) * n + i) * 2 + 1] = uint8_t(std::lround(255 * v));
-    }
-  return Texture::from_u8(TexFormat::LuminanceAlpha, n, n, std::move(texels));
-}
-
 // A small deterministic generator (xorshift), so the demo is the same everywhere.
 struct Rng {
   uint64_t s;
@@ -35,6 +20,19 @@ struct Rng {
 };
 
 }  // namespace
+
+Texture radial_bump_texture(int n) {
+  std::vector<uint8_t> texels(size_t(n) * n * 2);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n * 2 - 1, y = (j + 0.5) / n * 2 - 1;
+      const double r2 = x * x + y * y;
+      const double v = r2 < 1 ? (1 - r2) * (1 - r2) : 0;
+      texels[(size_t(j) * n + i) * 2 + 0] = uint8_t(std::lround(255 * std::sqrt(v)));
+      texels[(size_t(j) * n + i) * 2 + 1] = uint8_t(std::lround(255 * v));
+    }
+  return Texture::from_u8(TexFormat::LuminanceAlpha, n, n, std::move(texels));
+}
 
 DrawList make_demo_drawlist(int width, int height) {
   DrawList dl(width, height);
@@ -52,7 +50,7 @@ DrawList make_demo_drawlist(int width, int height) {
 
   // Translucent splats behind (z = 0.7) and in front of (z = 0.3) the floor:
   // depth test on, depth write off, BLEND env with a per-splat env colour.
-  const uint32_t tex = dl.upload_texture(bump_texture(32));
+  const uint32_t tex = dl.upload_texture(radial_bump_texture(32));
   PipelineState splat;
   splat.blend_enable = true;
   splat.blend_src = BlendFactor::SrcAlpha;

@@ -9,4 +9,9 @@ namespace refsplat {
 
 DrawList make_demo_drawlist(int width, int height);
 
+// A smooth radial bump as an n x n LUMINANCE_ALPHA 8-bit texture: intensity
+// sqrt((1 - r^2)^2), opacity (1 - r^2)^2 inside the unit disc. A stand-in
+// splat footprint for the demo and the raster benchmarks.
+Texture radial_bump_texture(int n);
+
 }  // namespace refsplat
