@@ -13,6 +13,7 @@ add_executable(refsplat_tests
   raster_paths_test.cpp
   drawlist_file_test.cpp
   image_io_test.cpp
+  golden_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)

@@ -1,0 +1,28 @@
+// Golden hashes: any change to what the raster core draws changes these, and
+// must be explained in the commit that updates them. The hash covers the
+// colour and depth planes (io/image_hash.h).
+#include <gtest/gtest.h>
+
+#include "demo_scene.h"
+#include "io/image_hash.h"
+#include "test_util.h"
+
+using namespace refsplat;
+
+namespace {
+
+std::string hash_of(const DrawList& dl, ColorFormat f) { return hex64(hash_framebuffer(test::render(dl, f))); }
+
+TEST(Golden, DemoScene) {
+  const DrawList dl = make_demo_drawlist(256, 256);
+  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "22f6fab6b9c3686c");
+  EXPECT_EQ(hash_of(dl, ColorFormat::Unorm8), "89f1d5daa21674b1");
+}
+
+TEST(Golden, RandomStream) {
+  const DrawList dl = test::random_drawlist(42, 96, 64, 1500);
+  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "9684daaff9768a00");
+  EXPECT_EQ(hash_of(dl, ColorFormat::Unorm8), "e44e84ee89365fee");
+}
+
+}  // namespace
