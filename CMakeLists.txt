@@ -25,6 +25,7 @@ if(REFSPLAT_SANITIZE)
 endif()
 
 find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
 # Debian 12's OpenImageIO CMake package names /usr/include/opencv4 among its
 # include directories, which exists only with OpenCV installed; its pkg-config
 # file is correct, so use that.
@@ -47,13 +48,22 @@ add_library(refsplat
   src/raster/fast_triangle_avx2.cpp
   src/raster/line_raster.cpp
   src/raster/renderer.cpp
+  src/volume/grid.cpp
+  src/volume/field.cpp
+  src/volume/derived.cpp
+  src/volume/procedural.cpp
+  src/volume/octree.cpp
+  src/volume/selection.cpp
+  src/volume/camera.cpp
+  src/volume/traversal.cpp
+  src/volume/colormap.cpp
   src/io/atomic_file.cpp
   src/io/drawlist_file.cpp
   src/io/image_io.cpp
   src/io/image_hash.cpp
 )
 target_include_directories(refsplat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(refsplat PUBLIC TBB::tbb PRIVATE PkgConfig::OIIO fmt::fmt)
+target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO fmt::fmt)
 
 # The built-in demo scene is shared by the command line and the tests.
 add_library(refsplat_demo STATIC tools/demo_scene.cpp)

@@ -14,6 +14,10 @@ add_executable(refsplat_tests
   drawlist_file_test.cpp
   image_io_test.cpp
   golden_test.cpp
+  grid_field_test.cpp
+  procedural_test.cpp
+  traversal_test.cpp
+  camera_colormap_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)

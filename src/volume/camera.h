@@ -1,0 +1,77 @@
+// Cameras: look-at, orthographic or perspective, with the image size and the
+// GL window mapping; an orbit helper for animations; the view-space
+// transform of vectors (thesis 6.3).
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace refsplat {
+
+enum class Projection { Orthographic, Perspective };
+
+// A point in GL window coordinates: x, y in pixels (origin bottom-left), z
+// in [0, 1] between the near and far planes, q = 1/w (1 for orthographic).
+struct WindowPoint {
+  double x, y, z, q;
+  bool in_front;  // in front of the eye (w > 0)
+};
+
+class Camera {
+ public:
+  // Throws std::invalid_argument for a degenerate frame (eye == target, up
+  // parallel to the view direction), sizes outside 1..16384, or bad planes.
+  Camera(glm::dvec3 eye, glm::dvec3 target, glm::dvec3 up, Projection projection, int width, int height);
+
+  // Orthographic: the world-space height of the view; perspective: the
+  // vertical field of view in degrees (0, 180).
+  Camera& set_ortho_height(double h);
+  Camera& set_fovy_degrees(double deg);
+  Camera& set_clip_planes(double near_distance, double far_distance);
+  // Fits the box: the ortho height (or nothing for perspective) and the clip
+  // planes so that the whole box is visible and inside [near, far].
+  Camera& frame_box(glm::dvec3 lower, glm::dvec3 upper, double margin = 1.05);
+
+  // The camera orbited about the target around the up vector by
+  // 360 * frame / frames degrees (frame `frames` equals frame 0).
+  Camera orbited(int frame, int frames) const;
+
+  const glm::dvec3& eye() const { return eye_; }
+  const glm::dvec3& target() const { return target_; }
+  const glm::dvec3& up() const { return up_; }
+  Projection projection() const { return projection_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double ortho_height() const { return ortho_height_; }
+  double fovy_degrees() const { return fovy_deg_; }
+  double near_distance() const { return near_; }
+  double far_distance() const { return far_; }
+
+  // Unit vector from the eye towards the target.
+  glm::dvec3 direction() const { return forward_; }
+  glm::dmat4 view_matrix() const;
+  glm::dmat4 projection_matrix() const;
+  WindowPoint to_window(const glm::dvec3& world) const;
+  // A world-space vector in view space (x right, y up, z towards the
+  // viewer): the rotation part of the view transform only.
+  glm::dvec3 to_view_vector(const glm::dvec3& v) const;
+  // The view-space basis in world space.
+  const glm::dvec3& right() const { return right_; }
+  const glm::dvec3& true_up() const { return true_up_; }
+  // World units per pixel at a point (for sizing splats in perspective).
+  double pixels_per_world_unit(const glm::dvec3& world) const;
+  // Distance along the view direction (orthographic) or from the eye
+  // (perspective): the depth used to sort splat centres.
+  double sort_depth(const glm::dvec3& world) const;
+
+ private:
+  void update();
+
+  glm::dvec3 eye_, target_, up_;
+  Projection projection_;
+  int width_, height_;
+  double ortho_height_ = 2.0, fovy_deg_ = 30.0, near_ = 0.01, far_ = 100.0;
+  glm::dvec3 forward_, right_, true_up_;
+};
+
+}  // namespace refsplat

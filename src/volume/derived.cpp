@@ -1,0 +1,100 @@
+#include "volume/derived.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace refsplat {
+
+namespace {
+
+void need(const Field& f, FieldKind k, const char* what) {
+  if (f.kind != k)
+    throw std::invalid_argument(std::string(what) + " needs a " + (k == FieldKind::Scalar ? "scalar" : "vector") +
+                                " field, '" + f.name + "' is not one");
+}
+
+}  // namespace
+
+Field magnitude(const Field& v, std::string name) {
+  need(v, FieldKind::Vector, "magnitude");
+  Field out{name.empty() ? v.name + "_magnitude" : std::move(name), FieldKind::Scalar, {}, v.missing};
+  const size_t n = v.data.size() / 3;
+  out.data.resize(n);
+  for (size_t p = 0; p < n; ++p) {
+    const double x = v.data[3 * p], y = v.data[3 * p + 1], z = v.data[3 * p + 2];
+    out.data[p] = float(std::sqrt(x * x + y * y + z * z));  // NaN stays NaN
+  }
+  return out;
+}
+
+Field component(const Field& v, int c, std::string name) {
+  need(v, FieldKind::Vector, "component");
+  if (c < 0 || c > 2) throw std::invalid_argument("component index must be 0, 1 or 2");
+  Field out{name.empty() ? v.name + "_" + "xyz"[c] : std::move(name), FieldKind::Scalar, {}, v.missing};
+  const size_t n = v.data.size() / 3;
+  out.data.resize(n);
+  for (size_t p = 0; p < n; ++p) out.data[p] = v.data[3 * p + size_t(c)];
+  return out;
+}
+
+Field gradient(const Grid& g, const Field& f, std::string name) {
+  need(f, FieldKind::Scalar, "gradient");
+  if (f.data.size() != g.point_count()) throw std::invalid_argument("gradient: field and grid sizes differ");
+  Field out{name.empty() ? f.name + "_gradient" : std::move(name), FieldKind::Vector, {}, 0};
+  out.data.assign(3 * f.data.size(), 0.0f);
+  const auto& d = g.dims();
+  const size_t stride[3] = {1, size_t(d[0]), size_t(d[0]) * size_t(d[1])};
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) {
+        const size_t p = g.index(i, j, k);
+        float* o = &out.data[3 * p];
+        if (std::isnan(f.data[p])) {
+          o[0] = o[1] = o[2] = std::nanf("");
+          ++out.missing;
+          continue;
+        }
+        const int idx[3] = {i, j, k};
+        bool known = true;
+        for (int a = 0; a < 3; ++a) {
+          const int n = idx[a], m = d[a];
+          const bool has_lo = n > 0 && !std::isnan(f.data[p - stride[a]]);
+          const bool has_hi = n < m - 1 && !std::isnan(f.data[p + stride[a]]);
+          const double v = f.data[p];
+          double grad = 0;
+          if (has_lo && has_hi)
+            grad = (double(f.data[p + stride[a]]) - double(f.data[p - stride[a]])) / (g.coord(a, n + 1) - g.coord(a, n - 1));
+          else if (has_hi)
+            grad = (double(f.data[p + stride[a]]) - v) / (g.coord(a, n + 1) - g.coord(a, n));
+          else if (has_lo)
+            grad = (v - double(f.data[p - stride[a]])) / (g.coord(a, n) - g.coord(a, n - 1));
+          else if (m > 1)
+            known = false;  // both neighbours missing: the derivative is unknown
+          o[a] = float(grad);
+        }
+        if (!known) {
+          o[0] = o[1] = o[2] = std::nanf("");
+          ++out.missing;
+        }
+      }
+  return out;
+}
+
+Field unit_vectors(const Field& v, std::string name) {
+  need(v, FieldKind::Vector, "unit_vectors");
+  Field out{name.empty() ? v.name + "_unit" : std::move(name), FieldKind::Vector, v.data, v.missing};
+  const size_t n = v.data.size() / 3;
+  for (size_t p = 0; p < n; ++p) {
+    float* o = &out.data[3 * p];
+    const double len = std::sqrt(double(o[0]) * o[0] + double(o[1]) * o[1] + double(o[2]) * o[2]);
+    if (std::isnan(len)) continue;
+    if (len == 0) {
+      o[0] = o[1] = o[2] = 0.0f;
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) o[c] = float(o[c] / len);
+  }
+  return out;
+}
+
+}  // namespace refsplat

@@ -1,0 +1,74 @@
+// Fields on a grid: named scalar and 3-vector variables, a Volume holding
+// several of them, and a time series of volumes sharing one grid.
+//
+// Missing data is NaN. Values equal to a fill value, and non-finite values
+// (Inf), become NaN when a field is added; a point whose value (or any
+// vector component) is NaN is never splatted.
+#pragma once
+
+#include <cmath>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "volume/grid.h"
+
+namespace refsplat {
+
+enum class FieldKind { Scalar, Vector };
+
+struct Field {
+  std::string name;
+  FieldKind kind = FieldKind::Scalar;
+  std::vector<float> data;  // point_count values, or 3 * point_count (x, y, z interleaved)
+  size_t missing = 0;       // points with missing data
+
+  int components() const { return kind == FieldKind::Scalar ? 1 : 3; }
+  float scalar(size_t p) const { return data[p]; }
+  glm::vec3 vector(size_t p) const { return {data[3 * p], data[3 * p + 1], data[3 * p + 2]}; }
+  bool is_missing(size_t p) const {
+    if (kind == FieldKind::Scalar) return std::isnan(data[p]);
+    return std::isnan(data[3 * p]) || std::isnan(data[3 * p + 1]) || std::isnan(data[3 * p + 2]);
+  }
+};
+
+class Volume {
+ public:
+  explicit Volume(Grid grid);
+  explicit Volume(std::shared_ptr<const Grid> grid);
+
+  const Grid& grid() const { return *grid_; }
+  std::shared_ptr<const Grid> shared_grid() const { return grid_; }
+
+  // Throw std::invalid_argument when the length does not match the grid, the
+  // name is empty or already used.
+  const Field& add_scalar(std::string name, std::vector<float> data, std::optional<float> fill_value = {});
+  const Field& add_vector(std::string name, std::vector<float> xyz, std::optional<float> fill_value = {});
+  const Field& add(Field f);
+
+  bool has(const std::string& name) const;
+  // Throws std::invalid_argument naming the available fields.
+  const Field& field(const std::string& name) const;
+  const std::deque<Field>& fields() const { return fields_; }
+
+ private:
+  std::shared_ptr<const Grid> grid_;
+  std::deque<Field> fields_;  // a deque: references to fields stay valid as fields are added
+};
+
+// A sequence of time steps on one grid.
+struct TimeSeries {
+  std::shared_ptr<const Grid> grid;
+  std::vector<double> times;
+  std::vector<Volume> steps;
+};
+
+// The minimum and maximum of a scalar field over its non-missing points;
+// nullopt when every point is missing.
+std::optional<std::pair<float, float>> value_range(const Field& scalar);
+
+}  // namespace refsplat

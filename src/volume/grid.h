@@ -1,0 +1,61 @@
+// Structured grids: regular (origin + spacing per axis) and rectilinear (one
+// coordinate array per axis). Data lives at the nodes, indexed (i, j, k)
+// with i fastest. A curvilinear grid is demoted to its ijk lattice by a
+// reader (thesis 2.1), giving a regular grid of unit spacing.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace refsplat {
+
+// The largest grid accepted (points per axis), so that point indices and
+// octree codes fit their integer types.
+constexpr int kMaxGridAxis = 1 << 16;
+constexpr uint64_t kMaxGridPoints = uint64_t(1) << 32;
+
+class Grid {
+ public:
+  Grid() = default;
+  // Throws std::invalid_argument for empty or oversized dims, or spacings
+  // that are zero or not finite.
+  static Grid regular(std::array<int, 3> dims, glm::dvec3 origin = {0, 0, 0}, glm::dvec3 spacing = {1, 1, 1});
+  // Coordinates must be finite and strictly monotonic (increasing or
+  // decreasing, as pressure levels are) along each axis.
+  static Grid rectilinear(std::vector<double> x, std::vector<double> y, std::vector<double> z);
+
+  const std::array<int, 3>& dims() const { return dims_; }
+  int dim(int axis) const { return dims_[axis]; }
+  size_t point_count() const { return size_t(dims_[0]) * size_t(dims_[1]) * size_t(dims_[2]); }
+  size_t index(int i, int j, int k) const { return (size_t(k) * size_t(dims_[1]) + size_t(j)) * size_t(dims_[0]) + size_t(i); }
+  bool is_regular() const { return regular_; }
+
+  // World coordinate of index n along an axis, and the node position.
+  double coord(int axis, int n) const { return coords_[axis][size_t(n)]; }
+  glm::dvec3 position(int i, int j, int k) const { return {coord(0, i), coord(1, j), coord(2, k)}; }
+  // The distance between neighbouring nodes around n (one-sided at the
+  // ends; 1 for an axis with a single node), always positive.
+  double spacing_at(int axis, int n) const;
+  // The cell of node n along an axis: halfway to each neighbour, and half a
+  // spacing beyond the ends. Returned as (low, high) world coordinates.
+  std::array<double, 2> cell(int axis, int n) const;
+  // True when world coordinates increase with the index along the axis.
+  bool increasing(int axis) const { return increasing_[axis]; }
+  // World-space bounds of all cells.
+  glm::dvec3 lower() const;
+  glm::dvec3 upper() const;
+  // The smallest node spacing over the axes (a "grid unit" for sizes).
+  double min_spacing() const;
+
+ private:
+  std::array<int, 3> dims_{0, 0, 0};
+  std::array<std::vector<double>, 3> coords_;
+  std::array<bool, 3> increasing_{true, true, true};
+  bool regular_ = true;
+};
+
+}  // namespace refsplat

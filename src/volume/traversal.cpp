@@ -1,0 +1,153 @@
+#include "volume/traversal.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+namespace refsplat {
+
+namespace {
+
+class Walker {
+ public:
+  Walker(const Octree& o, const Camera& cam, const Selection& sel) : o_(o), g_(o.grid()), sel_(sel), cam_(cam) {
+    perspective_ = cam.projection() == Projection::Perspective;
+    for (int a = 0; a < 3; ++a) {
+      const double sign = g_.increasing(a) ? 1.0 : -1.0;
+      // Orthographic: the high-index child is nearer when +index points
+      // back towards the eye.
+      ortho_high_near_[a] = cam.direction()[a] * sign < 0;
+    }
+  }
+
+  // Bit a set when the high-index child of the node is nearer on axis a.
+  int near_mask(int level, int x, int y, int z) const {
+    const int xyz[3] = {x, y, z};
+    int m = 0;
+    for (int a = 0; a < 3; ++a) {
+      bool high_near;
+      if (!perspective_) {
+        high_near = ortho_high_near_[a];
+      } else {
+        const int mid = (2 * xyz[a] + 1) << (level - 1);
+        if (mid >= g_.dim(a)) continue;  // no high child: nothing to order
+        const double split = 0.5 * (g_.coord(a, mid - 1) + g_.coord(a, mid));
+        high_near = g_.increasing(a) ? cam_.eye()[a] > split : cam_.eye()[a] < split;
+      }
+      if (high_near) m |= 1 << a;
+    }
+    return m;
+  }
+
+  void visit(int level, int x, int y, int z, std::vector<uint32_t>& out) const {
+    if (!sel_.may_contain(o_, level, x, y, z)) return;
+    const int near = near_mask(level, x, y, z);
+    if (level == 1) {
+      for (int i = 7; i >= 0; --i) {
+        const int c = i ^ near;
+        const int px = 2 * x + (c & 1), py = 2 * y + ((c >> 1) & 1), pz = 2 * z + (c >> 2);
+        if (px >= g_.dim(0) || py >= g_.dim(1) || pz >= g_.dim(2)) continue;
+        const size_t p = g_.index(px, py, pz);
+        if (sel_.accepts(g_, p, px, py, pz)) out.push_back(uint32_t(p));
+      }
+      return;
+    }
+    for (int i = 7; i >= 0; --i) {
+      const int c = i ^ near;
+      const int cx = 2 * x + (c & 1), cy = 2 * y + ((c >> 1) & 1), cz = 2 * z + (c >> 2);
+      if (o_.exists(level - 1, cx, cy, cz)) visit(level - 1, cx, cy, cz, out);
+    }
+  }
+
+  // The nodes of `level` in back-to-front order (for splitting the work).
+  void collect(int level, int at, int x, int y, int z, std::vector<std::array<int, 3>>& out) const {
+    if (!sel_.may_contain(o_, at, x, y, z)) return;
+    if (at == level) {
+      out.push_back({x, y, z});
+      return;
+    }
+    const int near = near_mask(at, x, y, z);
+    for (int i = 7; i >= 0; --i) {
+      const int c = i ^ near;
+      const int cx = 2 * x + (c & 1), cy = 2 * y + ((c >> 1) & 1), cz = 2 * z + (c >> 2);
+      if (o_.exists(at - 1, cx, cy, cz)) collect(level, at - 1, cx, cy, cz, out);
+    }
+  }
+
+ private:
+  const Octree& o_;
+  const Grid& g_;
+  const Selection& sel_;
+  const Camera& cam_;
+  bool perspective_;
+  bool ortho_high_near_[3];
+};
+
+}  // namespace
+
+std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, const Selection& selection,
+                                    DrawOrder order, int threads) {
+  const Grid& g = octree.grid();
+  std::vector<uint32_t> out;
+  const Walker w(octree, camera, selection);
+  const int top = octree.top_level();
+  const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  tbb::task_arena arena(nthreads);
+  if (top == 0) {
+    if (selection.accepts(g, 0, 0, 0, 0)) out.push_back(0);
+  } else if (top < 4 || nthreads == 1) {
+    w.visit(top, 0, 0, 0, out);
+  } else {
+    // Subtrees three levels below the root, in back-to-front order, walked
+    // in parallel into their own lists and joined in that order.
+    const int split = top - 3;
+    std::vector<std::array<int, 3>> nodes;
+    w.collect(split, top, 0, 0, 0, nodes);
+    std::vector<std::vector<uint32_t>> parts(nodes.size());
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), nodes.size(), [&](size_t n) {
+        const auto& c = nodes[n];
+        if (split == 0) {
+          const size_t p = g.index(c[0], c[1], c[2]);
+          if (selection.accepts(g, p, c[0], c[1], c[2])) parts[n].push_back(uint32_t(p));
+        } else {
+          w.visit(split, c[0], c[1], c[2], parts[n]);
+        }
+      });
+    });
+    size_t total = 0;
+    for (const auto& p : parts) total += p.size();
+    out.reserve(total);
+    for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  }
+  if (order == DrawOrder::DepthSorted) {
+    struct Key {
+      double depth;
+      uint32_t index;
+    };
+    std::vector<Key> keys(out.size());
+    const auto& d = g.dims();
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), out.size(), [&](size_t n) {
+        const uint32_t p = out[n];
+        const int i = int(p % uint32_t(d[0])), j = int((p / uint32_t(d[0])) % uint32_t(d[1])),
+                  k = int(p / (uint32_t(d[0]) * uint32_t(d[1])));
+        keys[n] = {camera.sort_depth(g.position(i, j, k)), p};
+      });
+      // A total order (depth, then index), so the unstable parallel sort is
+      // deterministic.
+      tbb::parallel_sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+        return a.depth > b.depth || (a.depth == b.depth && a.index < b.index);
+      });
+    });
+    for (size_t n = 0; n < keys.size(); ++n) out[n] = keys[n].index;
+  }
+  return out;
+}
+
+}  // namespace refsplat

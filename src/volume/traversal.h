@@ -1,0 +1,32 @@
+// Back-to-front traversal of the selected points for a camera.
+//
+// DrawOrder::Octree is the thesis's order (5.2): at every node the children
+// are visited farthest first, which is a valid visibility order for the
+// cells (the box of one grid spacing around each point) in orthographic and
+// perspective views, eye inside or outside the volume. Ties cannot occur:
+// the order is a function of the camera alone.
+//
+// DrawOrder::DepthSorted sorts the points by the depth of their centres
+// (distance along the view direction; distance from the eye in perspective),
+// farthest first, ties broken by grid index. Splat footprints are wider than
+// cells, so neither order draws every overlapping pair farther-first; the
+// octree order changes less abruptly under rotation, the sorted order pops
+// less for large footprints (thesis 3.6, 5.4).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "volume/camera.h"
+#include "volume/selection.h"
+
+namespace refsplat {
+
+enum class DrawOrder { Octree, DepthSorted };
+
+// Grid linear indices of the selected points, the first to draw first. The
+// result does not depend on the thread count (0 = all cores).
+std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, const Selection& selection,
+                                    DrawOrder order = DrawOrder::Octree, int threads = 0);
+
+}  // namespace refsplat

@@ -1,0 +1,111 @@
+// Grids, fields, derived fields and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_util.h"
+#include "volume/derived.h"
+#include "volume/field.h"
+
+using namespace refsplat;
+
+namespace {
+
+TEST(Grid, RegularAndRectilinearCoordinatesAndCells) {
+  const Grid g = Grid::regular({4, 3, 2}, {1, 2, 3}, {0.5, 1, 2});
+  EXPECT_EQ(g.point_count(), 24u);
+  EXPECT_EQ(g.position(3, 2, 1), glm::dvec3(2.5, 4, 5));
+  EXPECT_EQ(g.cell(0, 0)[0], 0.75);
+  EXPECT_EQ(g.cell(0, 3)[1], 2.75);
+  const Grid r = Grid::rectilinear({0, 1, 3, 7}, {10, 5, 0}, {2});
+  EXPECT_FALSE(r.increasing(1));
+  EXPECT_EQ(r.cell(0, 1)[0], 0.5);
+  EXPECT_EQ(r.cell(0, 1)[1], 2.0);
+  EXPECT_EQ(r.cell(1, 1)[0], 2.5);  // decreasing axis: (low, high) still ordered
+  EXPECT_EQ(r.cell(1, 1)[1], 7.5);
+  EXPECT_EQ(r.spacing_at(0, 2), 3.0);
+  EXPECT_EQ(r.lower(), glm::dvec3(-0.5, -2.5, 1.5));
+}
+
+TEST(Grid, BadGridsAreRejected) {
+  EXPECT_THROW(Grid::regular({0, 4, 4}), std::invalid_argument);
+  EXPECT_THROW(Grid::regular({4, 4, -1}), std::invalid_argument);
+  EXPECT_THROW(Grid::regular({70000, 1, 1}), std::invalid_argument);
+  EXPECT_THROW(Grid::regular({4, 4, 4}, {0, 0, 0}, {1, 0, 1}), std::invalid_argument);
+  EXPECT_THROW(Grid::regular({4, 4, 4}, {0, 0, 0}, {1, std::nan(""), 1}), std::invalid_argument);
+  EXPECT_THROW(Grid::rectilinear({0, 1, 1}, {0}, {0}), std::invalid_argument);  // not strictly monotonic
+  EXPECT_THROW(Grid::rectilinear({0, 2, 1}, {0}, {0}), std::invalid_argument);
+  EXPECT_THROW(Grid::rectilinear({}, {0}, {0}), std::invalid_argument);
+  EXPECT_THROW(Grid::rectilinear({0, INFINITY}, {0}, {0}), std::invalid_argument);
+}
+
+TEST(Field, LengthsNamesAndMissingData) {
+  Volume v(Grid::regular({2, 2, 2}));
+  EXPECT_THROW(v.add_scalar("a", std::vector<float>(7)), std::invalid_argument);
+  EXPECT_THROW(v.add_vector("b", std::vector<float>(8)), std::invalid_argument);
+  EXPECT_THROW(v.add_scalar("", std::vector<float>(8)), std::invalid_argument);
+  const Field& f = v.add_scalar("t", {1, -999, 3, NAN, INFINITY, 6, 7, 8}, -999.0f);
+  EXPECT_EQ(f.missing, 3u);  // the fill value, NaN and Inf
+  EXPECT_TRUE(f.is_missing(1));
+  EXPECT_TRUE(f.is_missing(4));
+  EXPECT_FALSE(f.is_missing(0));
+  EXPECT_THROW(v.add_scalar("t", std::vector<float>(8)), std::invalid_argument);
+  const Field& w = v.add_vector("w", {1, 2, 3, 1, NAN, 3, 0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4, 5, 5, 5});
+  EXPECT_EQ(w.missing, 1u);
+  EXPECT_TRUE(std::isnan(w.data[3]));  // a vector with one NaN component is missing whole
+  try {
+    v.field("nope");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("t, w"), std::string::npos) << e.what();
+  }
+  const auto r = value_range(f);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->first, 1.0f);
+  EXPECT_EQ(r->second, 8.0f);
+}
+
+TEST(Derived, GradientIsExactOnLinearFieldsWithRectilinearSpacing) {
+  const Grid g = Grid::rectilinear({0, 0.1, 0.5, 0.6, 2.0}, {3, 2, 0.5, -1}, {0, 1, 1.25});
+  Volume v(g);
+  std::vector<float> f(g.point_count());
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 5; ++i) {
+        const glm::dvec3 p = g.position(i, j, k);
+        f[g.index(i, j, k)] = float(2 * p.x - 3 * p.y + 0.5 * p.z + 1);
+      }
+  f[g.index(2, 1, 1)] = NAN;  // a hole: its neighbours use one-sided differences
+  const Field& s = v.add_scalar("f", f);
+  const Field grad = gradient(g, s);
+  // The hole, and the points whose only neighbour along an axis is the hole:
+  // (2, 0, 1) along y, (2, 1, 0) and (2, 1, 2) along z.
+  EXPECT_EQ(grad.missing, 4u);
+  for (auto [i, j, k] : {std::array{2, 0, 1}, {2, 1, 0}, {2, 1, 2}}) EXPECT_TRUE(grad.is_missing(g.index(i, j, k)));
+  for (size_t p = 0; p < g.point_count(); ++p) {
+    if (grad.is_missing(p)) continue;
+    const glm::vec3 d = grad.vector(p);
+    EXPECT_NEAR(d.x, 2.0f, 2e-5f);
+    EXPECT_NEAR(d.y, -3.0f, 2e-5f);
+    EXPECT_NEAR(d.z, 0.5f, 2e-5f);
+  }
+}
+
+TEST(Derived, MagnitudeComponentAndUnitVectors) {
+  Volume v(Grid::regular({3, 1, 1}));
+  const Field& w = v.add_vector("w", {3, 4, 0, 0, 0, 0, NAN, 1, 1});
+  const Field m = magnitude(w);
+  EXPECT_EQ(m.data[0], 5.0f);
+  EXPECT_EQ(m.data[1], 0.0f);
+  EXPECT_TRUE(std::isnan(m.data[2]));
+  EXPECT_EQ(component(w, 1).data[0], 4.0f);
+  EXPECT_THROW(component(w, 3), std::invalid_argument);
+  const Field u = unit_vectors(w);
+  EXPECT_FLOAT_EQ(u.data[0], 0.6f);
+  EXPECT_EQ(u.data[3], 0.0f);  // a zero vector stays zero, not NaN
+  EXPECT_FALSE(std::isnan(u.data[4]));
+  EXPECT_TRUE(u.is_missing(2));
+  EXPECT_THROW(magnitude(m), std::invalid_argument);
+}
+
+}  // namespace
