@@ -26,7 +26,7 @@ class Selection {
   bool accepts(const Grid& g, size_t p, int i, int j, int k) const {
     if (stride_ > 1 && (i % stride_ || j % stride_ || k % stride_)) return false;
     for (const Field* f : required_)
-      if (f->is_missing(p)) return false;
+      if (f->missing != 0 && f->is_missing(p)) return false;  // complete fields need no look
     for (const RangeCond& r : ranges_) {
       const float v = r.field->data[p];
       if (!(v >= r.lo && v <= r.hi)) return false;

@@ -92,15 +92,22 @@ class Walker {
 
 std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, const Selection& selection,
                                     DrawOrder order, int threads) {
-  const Grid& g = octree.grid();
   std::vector<uint32_t> out;
+  back_to_front(octree, camera, selection, order, threads, out);
+  return out;
+}
+
+void back_to_front(const Octree& octree, const Camera& camera, const Selection& selection, DrawOrder order,
+                   int threads, std::vector<uint32_t>& out) {
+  const Grid& g = octree.grid();
+  out.clear();
   const Walker w(octree, camera, selection);
   const int top = octree.top_level();
   const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(nthreads);
   if (top == 0) {
     if (selection.accepts(g, 0, 0, 0, 0)) out.push_back(0);
-  } else if (top < 4 || nthreads == 1) {
+  } else if (top < 4) {
     w.visit(top, 0, 0, 0, out);
   } else {
     // Subtrees three levels below the root, in back-to-front order, walked
@@ -108,7 +115,12 @@ std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, 
     const int split = top - 3;
     std::vector<std::array<int, 3>> nodes;
     w.collect(split, top, 0, 0, 0, nodes);
-    std::vector<std::vector<uint32_t>> parts(nodes.size());
+    // Per-subtree lists, kept between calls on this thread (see the header).
+    // (A thread_local is not captured by a lambda: name it through a reference.)
+    thread_local std::vector<std::vector<uint32_t>> kept_parts;
+    std::vector<std::vector<uint32_t>>& parts = kept_parts;
+    if (parts.size() < nodes.size()) parts.resize(nodes.size());
+    for (size_t n = 0; n < nodes.size(); ++n) parts[n].clear();
     arena.execute([&] {
       tbb::parallel_for(size_t(0), nodes.size(), [&](size_t n) {
         const auto& c = nodes[n];
@@ -121,16 +133,24 @@ std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, 
       });
     });
     size_t total = 0;
-    for (const auto& p : parts) total += p.size();
-    out.reserve(total);
-    for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+    for (size_t n = 0; n < nodes.size(); ++n) total += parts[n].size();
+    out.resize(total);
+    // Join in order; the copies are independent, so run them in parallel.
+    std::vector<size_t> start(nodes.size() + 1, 0);
+    for (size_t n = 0; n < nodes.size(); ++n) start[n + 1] = start[n] + parts[n].size();
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), nodes.size(),
+                        [&](size_t n) { std::copy(parts[n].begin(), parts[n].end(), out.begin() + start[n]); });
+    });
   }
   if (order == DrawOrder::DepthSorted) {
     struct Key {
       double depth;
       uint32_t index;
     };
-    std::vector<Key> keys(out.size());
+    thread_local std::vector<Key> kept_keys;
+    std::vector<Key>& keys = kept_keys;
+    keys.resize(out.size());
     const auto& d = g.dims();
     arena.execute([&] {
       tbb::parallel_for(size_t(0), out.size(), [&](size_t n) {
@@ -147,7 +167,6 @@ std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, 
     });
     for (size_t n = 0; n < keys.size(); ++n) out[n] = keys[n].index;
   }
-  return out;
 }
 
 }  // namespace refsplat

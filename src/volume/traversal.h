@@ -28,5 +28,9 @@ enum class DrawOrder { Octree, DepthSorted };
 // result does not depend on the thread count (0 = all cores).
 std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, const Selection& selection,
                                     DrawOrder order = DrawOrder::Octree, int threads = 0);
+// The same into `out`, reusing its memory: a frame loop that keeps `out`
+// avoids reallocating (and page-faulting) tens of megabytes per frame.
+void back_to_front(const Octree& octree, const Camera& camera, const Selection& selection, DrawOrder order,
+                   int threads, std::vector<uint32_t>& out);
 
 }  // namespace refsplat
