@@ -57,13 +57,20 @@ add_library(refsplat
   src/volume/camera.cpp
   src/volume/traversal.cpp
   src/volume/colormap.cpp
+  src/splat/kernels.cpp
+  src/splat/footprint_texture.cpp
+  src/splat/scene.cpp
+  src/splat/scalar_splats.cpp
+  src/splat/opaque.cpp
+  src/splat/frame.cpp
+  src/io/scene_file.cpp
   src/io/atomic_file.cpp
   src/io/drawlist_file.cpp
   src/io/image_io.cpp
   src/io/image_hash.cpp
 )
 target_include_directories(refsplat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO fmt::fmt)
+target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO fmt::fmt nlohmann_json::nlohmann_json)
 
 # The built-in demo scene is shared by the command line and the tests.
 add_library(refsplat_demo STATIC tools/demo_scene.cpp)

@@ -1,6 +1,7 @@
 // The refsplat command line.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -11,39 +12,89 @@
 #include "io/drawlist_file.h"
 #include "io/image_hash.h"
 #include "io/image_io.h"
+#include "io/scene_file.h"
 #include "raster/renderer.h"
+#include "splat/frame.h"
 
 using namespace refsplat;
 
 namespace {
+
+// A progress bar on stderr, only when stderr is a terminal.
+class Progress {
+ public:
+  explicit Progress(std::string label) : label_(std::move(label)), on_(isatty(2)) {}
+  ~Progress() {
+    if (on_ && shown_) std::fprintf(stderr, "\r\033[K");
+  }
+  void operator()(uint64_t done, uint64_t total) {
+    if (!on_ || total == 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    shown_ = true;
+    const int width = 30, filled = int(width * double(done) / double(total));
+    std::fprintf(stderr, "\r%s [%s%s] %3d%%", label_.c_str(), std::string(size_t(filled), '#').c_str(),
+                 std::string(size_t(width - filled), ' ').c_str(), int(100.0 * double(done) / double(total)));
+    std::fflush(stderr);
+  }
+
+ private:
+  std::string label_;
+  bool on_, shown_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
 
 struct RasterFlags {
   int threads = 0;
   int tile = 64;
   size_t batch = 1 << 16;
   bool reference = false;
-  std::string format = "float";
+  std::string format;
 
-  void add_to(CLI::App* cmd) {
-    cmd->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  void add_to(CLI::App* cmd, bool with_format = true) {
+    cmd->add_option("--threads", threads, "worker threads (0: all cores, or the scene's setting)")->check(CLI::Range(0, 1024));
     cmd->add_option("--tile", tile, "tile size in pixels")->check(CLI::Range(4, 1024));
     cmd->add_option("--batch", batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28));
     cmd->add_flag("--reference", reference, "force the generic reference raster path");
-    cmd->add_option("--framebuffer", format, "colour buffer: float (32-bit) or unorm8 (8-bit, as a GPU read-back)")
-        ->check(CLI::IsMember({"float", "unorm8"}));
+    if (with_format)
+      cmd->add_option("--framebuffer", format, "colour buffer: float (32-bit) or unorm8 (8-bit, as a GPU read-back)")
+          ->check(CLI::IsMember({"float", "unorm8"}));
   }
-  RasterOptions options() const { return {threads, tile, batch, reference}; }
-  ColorFormat color_format() const { return format == "unorm8" ? ColorFormat::Unorm8 : ColorFormat::Float32; }
+  RasterOptions options() const {
+    RasterOptions o;
+    o.threads = threads;
+    o.tile_size = tile;
+    o.batch_primitives = batch;
+    o.reference = reference;
+    return o;
+  }
+  ColorFormat color_format(ColorFormat def) const {
+    if (format.empty()) return def;
+    return format == "unorm8" ? ColorFormat::Unorm8 : ColorFormat::Float32;
+  }
 };
 
-void render_and_write(const DrawList& dl, const RasterFlags& flags, const std::string& out) {
-  Framebuffer fb(dl.width(), dl.height(), flags.color_format());
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat format, const std::string& out) {
+  Framebuffer fb(dl.width(), dl.height(), format);
   const auto t0 = std::chrono::steady_clock::now();
-  const RasterStats st = rasterize(dl, fb, flags.options());
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RasterOptions opt = flags.options();
+  Progress bar("raster");
+  opt.progress = [&](uint64_t d, uint64_t t) { bar(d, t); };
+  const RasterStats st = rasterize(dl, fb, opt);
+  const double secs = seconds_since(t0);
   write_image(fb, out);
   fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", out, dl.width(), dl.height(),
              st.primitives, st.culled, st.fragments, secs, hex64(hash_framebuffer(fb)));
+}
+
+Scene load_scene(const std::string& file, const std::string& example) {
+  if (!example.empty()) return example_scene(example);
+  return read_scene_file(file);
 }
 
 }  // namespace
@@ -53,6 +104,36 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "refsplat 0.1.0 (DrawList file version " + std::to_string(kDrawListFileVersion) + ")");
 
+  // render
+  auto* render = app.add_subcommand("render", "render a scene file (or a built-in example) to an image");
+  std::string render_scene, render_example, render_out;
+  int render_frame = 0;
+  RasterFlags render_flags;
+  render->add_option("scene", render_scene, "the scene file (JSON, docs/scene-file.md)")->check(CLI::ExistingFile);
+  render->add_option("--example", render_example, "a built-in scene instead of a file: tornado")
+      ->check(CLI::IsMember(example_names()));
+  render->add_option("-o,--output", render_out, "output image (.png, .exr, .tif)")->required();
+  render->add_option("--frame", render_frame, "frame index (for orbiting cameras)")->check(CLI::NonNegativeNumber);
+  render_flags.add_to(render);
+
+  // record
+  auto* record = app.add_subcommand("record", "write the DrawList a scene draws (.rsdl, docs/drawlist-format.md)");
+  std::string record_scene, record_example, record_out;
+  int record_frame = 0;
+  record->add_option("scene", record_scene, "the scene file")->check(CLI::ExistingFile);
+  record->add_option("--example", record_example, "a built-in scene instead of a file: tornado")
+      ->check(CLI::IsMember(example_names()));
+  record->add_option("-o,--output", record_out, "output DrawList file (.rsdl)")->required();
+  record->add_option("--frame", record_frame, "frame index")->check(CLI::NonNegativeNumber);
+
+  // info
+  auto* info = app.add_subcommand("info", "say what a scene will draw: counts, bounds, memory");
+  std::string info_scene, info_example;
+  info->add_option("scene", info_scene, "the scene file")->check(CLI::ExistingFile);
+  info->add_option("--example", info_example, "a built-in scene instead of a file: tornado")
+      ->check(CLI::IsMember(example_names()));
+
+  // demo and replay: the raster core on its own
   auto* demo = app.add_subcommand("demo", "render the built-in raster demo DrawList (no data needed)");
   std::string demo_out, demo_record;
   int demo_size = 512;
@@ -75,13 +156,62 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
+  auto need_one = [](const std::string& file, const std::string& example) {
+    if (file.empty() == example.empty()) throw std::runtime_error("give either a scene file or --example NAME");
+  };
   try {
-    if (*demo) {
+    if (*render) {
+      need_one(render_scene, render_example);
+      Scene scene = load_scene(render_scene, render_example);
+      if (render_flags.threads) scene.threads = render_flags.threads;
+      scene.framebuffer = render_flags.color_format(scene.framebuffer);
+      const auto t0 = std::chrono::steady_clock::now();
+      const SceneRenderer sr(scene);
+      FrameInfo fi;
+      const DrawList dl = sr.draw_list(render_frame, &fi);
+      const double t_build = seconds_since(t0);
+      fmt::print("{} points, {} selected, {} splats, {} opaque triangles, DrawList built in {:.3f} s\n", fi.points,
+                 fi.selected, fi.splats, fi.opaque_triangles, t_build);
+      render_drawlist(dl, render_flags, scene.framebuffer, render_out);
+    } else if (*record) {
+      need_one(record_scene, record_example);
+      const SceneRenderer sr(load_scene(record_scene, record_example));
+      FrameInfo fi;
+      const DrawList dl = sr.draw_list(record_frame, &fi);
+      write_drawlist_file(dl, record_out);
+      fmt::print("{}: {} primitives ({} splats), {} states, {} textures\n", record_out, dl.primitive_count(), fi.splats,
+                 dl.states().size(), dl.textures().size());
+    } else if (*info) {
+      need_one(info_scene, info_example);
+      const Scene scene = load_scene(info_scene, info_example);
+      const SceneRenderer sr(scene);
+      FrameInfo fi;
+      const DrawList dl = sr.draw_list(0, &fi);
+      const Grid& g = sr.volume().grid();
+      fmt::print("data: {} {}x{}x{} ({} points), bounds ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g})\n", scene.procedural,
+                 g.dim(0), g.dim(1), g.dim(2), g.point_count(), g.lower().x, g.lower().y, g.lower().z, g.upper().x,
+                 g.upper().y, g.upper().z);
+      for (const Field& f : sr.volume().fields()) {
+        if (f.kind == FieldKind::Scalar) {
+          const auto r = value_range(f);
+          fmt::print("  {} (scalar): range {}, {} missing\n", f.name,
+                     r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing);
+        } else {
+          fmt::print("  {} (vector): {} missing\n", f.name, f.missing);
+        }
+      }
+      fmt::print("draws: {} splats ({}, {} kernel, {}) of {} selected points, {} opaque triangles\n", fi.splats,
+                 to_string(scene.kind), to_string(scene.kernel), to_string(scene.model), fi.selected,
+                 fi.opaque_triangles);
+      fmt::print("image: {}x{}, {} primitives; memory: scene {:.1f} MB, DrawList {:.1f} MB\n", scene.width, scene.height,
+                 dl.primitive_count(), sr.memory_bytes() / 1e6, encode_drawlist(dl).size() / 1e6);
+    } else if (*demo) {
       const DrawList dl = make_demo_drawlist(demo_size, demo_size);
       if (!demo_record.empty()) write_drawlist_file(dl, demo_record);
-      render_and_write(dl, demo_flags, demo_out);
+      render_drawlist(dl, demo_flags, demo_flags.color_format(ColorFormat::Float32), demo_out);
     } else if (*replay) {
-      render_and_write(read_drawlist_file(replay_in), replay_flags, replay_out);
+      render_drawlist(read_drawlist_file(replay_in), replay_flags, replay_flags.color_format(ColorFormat::Float32),
+                      replay_out);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "refsplat: error: %s\n", e.what());

@@ -109,6 +109,8 @@ class Rasterizer {
 
   RasterStats run() {
     uint32_t state = 0;
+    for (const Command& c : dl_.commands())
+      total_primitives_ += c.op == Op::Triangles ? c.count / 3 : c.op == Op::Quads ? c.count / 2 : c.op == Op::Lines ? c.count / 2 : c.op == Op::Points ? c.count : 0;
     for (const Command& c : dl_.commands()) {
       switch (c.op) {
         case Op::Clear:
@@ -341,6 +343,7 @@ class Rasterizer {
 
     stats_.primitives += n;
     stats_.batches += 1;
+    if (opt_.progress) opt_.progress(stats_.primitives, total_primitives_);
     for (uint64_t c : culled) stats_.culled += c;
     for (uint64_t c : paired) stats_.paired_quads += c;
     for (size_t t = 0; t < tiles; ++t) {
@@ -366,6 +369,7 @@ class Rasterizer {
   std::vector<PointSetup>& points_;
   std::vector<ChunkBins>& bins_;
   RasterStats stats_;
+  uint64_t total_primitives_ = 0;  // as RasterStats counts them (a quad is two triangles)
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 
 #include "raster/drawlist.h"
 #include "raster/framebuffer.h"
@@ -16,6 +17,9 @@ struct RasterOptions {
   // Forces the generic reference path for every primitive. The environment
   // variable REFSPLAT_REFERENCE=1 forces it too.
   bool reference = false;
+  // Called on the calling thread after each batch with the primitives done
+  // and the total (for progress reports); may be empty.
+  std::function<void(uint64_t done, uint64_t total)> progress;
 };
 
 struct RasterStats {

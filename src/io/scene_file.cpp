@@ -1,0 +1,290 @@
+#include "io/scene_file.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "volume/colormap.h"
+
+namespace refsplat {
+
+namespace {
+
+using nlohmann::json;
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string hint(const std::string& got, const std::vector<std::string>& known) {
+  std::string best;
+  size_t bd = 1000;
+  for (const auto& k : known) {
+    const size_t d = edit_distance(got, k);
+    if (d < bd) bd = d, best = k;
+  }
+  return bd <= std::max<size_t>(2, got.size() / 3) ? fmt::format(" (did you mean \"{}\"?)", best) : "";
+}
+
+std::string type_name(const json& j) {
+  if (j.is_null()) return "null";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_number_integer() || j.is_number_unsigned()) return "an integer";
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_array()) return "an array";
+  return "an object";
+}
+
+// One JSON object being read, with its path for messages.
+class Obj {
+ public:
+  Obj(const json& j, std::string path) : j_(j), path_(std::move(path)) {
+    if (!j.is_object()) fail(path_, "expected an object, got " + type_name(j));
+  }
+
+  [[noreturn]] static void fail(const std::string& path, const std::string& why) {
+    throw std::runtime_error(path + ": " + why);
+  }
+
+  // Rejects keys outside `known`.
+  void only(const std::vector<std::string>& known) const {
+    for (auto it = j_.begin(); it != j_.end(); ++it)
+      if (std::find(known.begin(), known.end(), it.key()) == known.end())
+        fail(path_ + "." + it.key(), "unknown key" + hint(it.key(), known));
+  }
+
+  bool has(const char* k) const { return j_.contains(k); }
+  const json& at(const char* k) const { return j_.at(k); }
+  std::string path(const char* k) const { return path_ + "." + k; }
+
+  Obj object(const char* k) const { return Obj(j_.at(k), path(k)); }
+
+  double number(const char* k, double lo, double hi, double def, bool open_lo = false) const {
+    if (!has(k)) return def;
+    const json& v = at(k);
+    if (!v.is_number()) fail(path(k), "expected a number, got " + type_name(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d) || d < lo || d > hi || (open_lo && d == lo))
+      fail(path(k), fmt::format("must be in {}{}, {}], got {}", open_lo ? "(" : "[", lo, hi, d));
+    return d;
+  }
+
+  int64_t integer(const char* k, int64_t lo, int64_t hi, int64_t def) const {
+    if (!has(k)) return def;
+    const json& v = at(k);
+    if (!(v.is_number_integer() || v.is_number_unsigned())) fail(path(k), "expected an integer, got " + type_name(v));
+    const int64_t n = v.is_number_unsigned() ? int64_t(std::min<uint64_t>(v.get<uint64_t>(), uint64_t(INT64_MAX))) : v.get<int64_t>();
+    if (n < lo || n > hi) fail(path(k), fmt::format("must be in {}..{}, got {}", lo, hi, n));
+    return n;
+  }
+
+  std::string choice(const char* k, const std::vector<std::string>& options, const std::string& def) const {
+    if (!has(k)) return def;
+    const json& v = at(k);
+    if (!v.is_string()) fail(path(k), "expected a string, got " + type_name(v));
+    const std::string s = v.get<std::string>();
+    if (std::find(options.begin(), options.end(), s) == options.end()) {
+      std::string all;
+      for (const auto& o : options) all += (all.empty() ? "" : ", ") + o;
+      fail(path(k), "expected one of " + all + "; got \"" + s + "\"" + hint(s, options));
+    }
+    return s;
+  }
+
+  std::string text(const char* k, const std::string& def) const {
+    if (!has(k)) return def;
+    const json& v = at(k);
+    if (!v.is_string() || v.get<std::string>().empty()) fail(path(k), "expected a non-empty string, got " + type_name(v));
+    return v.get<std::string>();
+  }
+
+  std::vector<double> numbers(const json& v, const std::string& p, size_t n, double lo = -1e300, double hi = 1e300) const {
+    if (!v.is_array() || v.size() != n) fail(p, fmt::format("expected an array of {} numbers, got {}", n, type_name(v)));
+    std::vector<double> out;
+    for (size_t i = 0; i < n; ++i) {
+      if (!v[i].is_number()) fail(fmt::format("{}[{}]", p, i), "expected a number, got " + type_name(v[i]));
+      const double d = v[i].get<double>();
+      if (!std::isfinite(d) || d < lo || d > hi) fail(fmt::format("{}[{}]", p, i), fmt::format("must be in [{}, {}], got {}", lo, hi, d));
+      out.push_back(d);
+    }
+    return out;
+  }
+
+  glm::dvec3 vec3(const char* k, glm::dvec3 def) const {
+    if (!has(k)) return def;
+    const auto v = numbers(at(k), path(k), 3);
+    return {v[0], v[1], v[2]};
+  }
+
+  glm::vec3 color3(const char* k, glm::vec3 def) const {
+    if (!has(k)) return def;
+    const auto v = numbers(at(k), path(k), 3, 0, 1);
+    return {float(v[0]), float(v[1]), float(v[2])};
+  }
+
+ private:
+  const json& j_;
+  std::string path_;
+};
+
+Scene parse(const json& root) {
+  Scene s;
+  const Obj top(root, "scene");
+  top.only({"refsplat_scene", "data", "scalar", "transfer_function", "selection", "splat", "optical_model", "order",
+            "camera", "image", "opaque", "seed", "threads"});
+  top.integer("refsplat_scene", 1, 1, 1);
+  if (top.has("data")) {
+    const Obj d = top.object("data");
+    d.only({"procedural", "size", "time"});
+    s.procedural = d.choice("procedural", {"tornado", "gravity", "sines"}, s.procedural);
+    s.size = int(d.integer("size", 2, 1024, s.size));
+    s.time = d.number("time", -1e9, 1e9, s.time);
+  }
+  s.scalar = top.text("scalar", s.procedural == "tornado" ? "magnitude" : s.procedural == "gravity" ? "potential" : "sines");
+  if (top.has("transfer_function")) {
+    const Obj t = top.object("transfer_function");
+    t.only({"colormap", "range", "opacity", "opacity_scale"});
+    s.colormap = t.choice("colormap", ColorMap::names(), s.colormap);
+    if (t.has("range")) {
+      const json& r = t.at("range");
+      if (!(r.is_string() && r.get<std::string>() == "data")) {
+        if (r.is_string()) Obj::fail(t.path("range"), "expected \"data\" or [lo, hi]");
+        const auto v = t.numbers(r, t.path("range"), 2);
+        if (!(v[1] >= v[0])) Obj::fail(t.path("range"), "needs lo <= hi");
+        s.range = std::make_pair(float(v[0]), float(v[1]));
+      }
+    }
+    if (t.has("opacity")) {
+      const json& o = t.at("opacity");
+      if (!o.is_array()) Obj::fail(t.path("opacity"), "expected an array of [value, alpha] pairs, got " + type_name(o));
+      for (size_t i = 0; i < o.size(); ++i) {
+        const std::string p = fmt::format("{}[{}]", t.path("opacity"), i);
+        if (!o[i].is_array() || o[i].size() != 2) Obj::fail(p, "expected a [value, alpha] pair");
+        const auto v = t.numbers(o[i], p, 2);
+        if (v[1] < 0 || v[1] > 1) Obj::fail(p + "[1]", fmt::format("alpha must be in [0, 1], got {}", v[1]));
+        if (!s.opacity.empty() && !(float(v[0]) > s.opacity.back().first))
+          Obj::fail(p + "[0]", "opacity points must be in increasing value order");
+        s.opacity.push_back({float(v[0]), float(v[1])});
+      }
+    }
+    s.opacity_scale = float(t.number("opacity_scale", 0, 1000, s.opacity_scale));
+  }
+  if (top.has("selection")) {
+    const Obj t = top.object("selection");
+    t.only({"range", "stride"});
+    if (t.has("range")) {
+      const auto v = t.numbers(t.at("range"), t.path("range"), 2);
+      if (!(v[1] >= v[0])) Obj::fail(t.path("range"), "needs lo <= hi");
+      s.select_range = std::make_pair(float(v[0]), float(v[1]));
+    }
+    s.stride = int(t.integer("stride", 1, 1024, s.stride));
+  }
+  if (top.has("splat")) {
+    const Obj t = top.object("splat");
+    t.only({"kind", "kernel", "size", "texture_size", "texture_type", "extent"});
+    s.kind = splat_kind_from_string(t.choice("kind", {"constant", "polygon", "gaussian-mesh", "texture"}, "texture"));
+    s.kernel = kernel_from_string(t.choice("kernel", {"crawfis-max", "gaussian", "max-quadratic"}, "crawfis-max"));
+    s.splat_size = t.number("size", 0, 10, s.splat_size, true);
+    s.texture_size = int(t.integer("texture_size", 2, 1024, s.texture_size));
+    s.texture_type = t.choice("texture_type", {"u8", "float"}, "u8") == "u8" ? TexelType::U8 : TexelType::F32;
+    s.texture_extent = t.number("extent", 0.1, 10, s.texture_extent, true);
+  }
+  s.model = optical_model_from_string(top.choice("optical_model", {"over", "emission", "absorption"}, "over"));
+  s.order = top.choice("order", {"octree", "depth"}, "octree") == "octree" ? DrawOrder::Octree : DrawOrder::DepthSorted;
+  if (top.has("camera")) {
+    const Obj c = top.object("camera");
+    c.only({"projection", "eye", "target", "up", "fovy", "orbit_frames"});
+    s.projection = c.choice("projection", {"orthographic", "perspective"}, "orthographic") == "orthographic"
+                       ? Projection::Orthographic
+                       : Projection::Perspective;
+    if (c.has("eye")) s.eye = c.vec3("eye", {});
+    if (c.has("target")) s.target = c.vec3("target", {});
+    s.up = c.vec3("up", s.up);
+    s.fovy = c.number("fovy", 0, 179, s.fovy, true);
+    s.orbit_frames = int(c.integer("orbit_frames", 0, 100000, 0));
+  }
+  if (top.has("image")) {
+    const Obj i = top.object("image");
+    i.only({"width", "height", "background", "framebuffer"});
+    s.width = int(i.integer("width", 1, 16384, s.width));
+    s.height = int(i.integer("height", 1, 16384, s.height));
+    if (i.has("background")) {
+      const auto v = i.numbers(i.at("background"), i.path("background"), 4, 0, 1);
+      s.background = {float(v[0]), float(v[1]), float(v[2]), float(v[3])};
+    }
+    s.framebuffer = i.choice("framebuffer", {"float", "unorm8"}, "float") == "float" ? ColorFormat::Float32 : ColorFormat::Unorm8;
+  }
+  if (top.has("opaque")) {
+    const Obj o = top.object("opaque");
+    o.only({"planes", "isosurface"});
+    if (o.has("planes")) {
+      const json& ps = o.at("planes");
+      if (!ps.is_array()) Obj::fail(o.path("planes"), "expected an array of planes, got " + type_name(ps));
+      for (size_t n = 0; n < ps.size(); ++n) {
+        const Obj p(ps[n], fmt::format("{}[{}]", o.path("planes"), n));
+        p.only({"center", "normal", "size", "color"});
+        PlaneSpec plane;
+        plane.center = p.vec3("center", plane.center);
+        plane.normal = p.vec3("normal", plane.normal);
+        if (!(glm::length(plane.normal) > 0)) Obj::fail(p.path("normal"), "must not be zero");
+        plane.size = p.number("size", 0, 1e6, plane.size, true);
+        plane.color = p.color3("color", plane.color);
+        s.planes.push_back(plane);
+      }
+    }
+    if (o.has("isosurface")) {
+      const Obj p = o.object("isosurface");
+      p.only({"field", "value", "color"});
+      IsosurfaceSpec iso;
+      iso.field = p.text("field", s.scalar);
+      if (!p.has("value")) Obj::fail(p.path("value"), "missing: the isosurface needs a value");
+      iso.value = float(p.number("value", -1e30, 1e30, 0));
+      iso.color = p.color3("color", iso.color);
+      s.isosurface = iso;
+    }
+  }
+  s.seed = uint64_t(top.integer("seed", 0, INT64_MAX, 1));
+  s.threads = int(top.integer("threads", 0, 1024, 0));
+  return s;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error(std::string("scene: not valid JSON: ") + e.what());
+  }
+  try {
+    return parse(root);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("scene: ") + e.what());
+  }
+}
+
+Scene read_scene_file(const std::string& path) {
+  const std::vector<uint8_t> bytes = read_file_bytes(path);
+  try {
+    return parse_scene(std::string(bytes.begin(), bytes.end()));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace refsplat

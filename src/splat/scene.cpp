@@ -1,0 +1,76 @@
+#include "splat/scene.h"
+
+#include <stdexcept>
+
+namespace refsplat {
+
+SplatKind splat_kind_from_string(const std::string& s) {
+  if (s == "constant") return SplatKind::Constant;
+  if (s == "polygon") return SplatKind::Polygon;
+  if (s == "gaussian-mesh") return SplatKind::GaussianMesh;
+  if (s == "texture") return SplatKind::Texture;
+  throw std::invalid_argument("unknown splat kind '" + s + "' (known: constant, polygon, gaussian-mesh, texture)");
+}
+
+OpticalModel optical_model_from_string(const std::string& s) {
+  if (s == "over") return OpticalModel::Over;
+  if (s == "emission") return OpticalModel::Emission;
+  if (s == "absorption") return OpticalModel::Absorption;
+  throw std::invalid_argument("unknown optical model '" + s + "' (known: over, emission, absorption)");
+}
+
+const char* to_string(SplatKind k) {
+  switch (k) {
+    case SplatKind::Constant:
+      return "constant";
+    case SplatKind::Polygon:
+      return "polygon";
+    case SplatKind::GaussianMesh:
+      return "gaussian-mesh";
+    case SplatKind::Texture:
+      return "texture";
+  }
+  return "?";
+}
+
+const char* to_string(OpticalModel m) {
+  switch (m) {
+    case OpticalModel::Over:
+      return "over";
+    case OpticalModel::Emission:
+      return "emission";
+    case OpticalModel::Absorption:
+      return "absorption";
+  }
+  return "?";
+}
+
+std::vector<std::string> example_names() { return {"tornado"}; }
+
+Scene example_scene(const std::string& name) {
+  if (name != "tornado") throw std::invalid_argument("unknown example '" + name + "' (known: tornado)");
+  Scene s;
+  s.procedural = "tornado";
+  s.size = 48;
+  s.scalar = "magnitude";
+  s.colormap = "cold-to-hot";
+  s.opacity = {{0.05f, 0.0f}, {0.12f, 0.03f}, {0.32f, 0.22f}};
+  s.select_range = std::make_pair(0.08f, 10.0f);
+  s.kind = SplatKind::Texture;
+  s.splat_size = 1.0;
+  s.projection = Projection::Perspective;
+  s.eye = glm::dvec3(2.9, -1.7, 1.5);
+  s.target = glm::dvec3(0.5, 0.5, 0.45);
+  s.up = {0, 0, 1};
+  s.width = s.height = 512;
+  s.background = {0.02f, 0.02f, 0.04f, 1.0f};
+  PlaneSpec floor;
+  floor.center = {0.5, 0.5, -0.02};
+  floor.normal = {0, 0, 1};
+  floor.size = 1.6;
+  floor.color = {0.35f, 0.33f, 0.3f};
+  s.planes.push_back(floor);
+  return s;
+}
+
+}  // namespace refsplat
