@@ -18,6 +18,9 @@ add_executable(refsplat_tests
   procedural_test.cpp
   traversal_test.cpp
   camera_colormap_test.cpp
+  kernels_test.cpp
+  splat_test.cpp
+  scene_file_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)

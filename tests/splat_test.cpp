@@ -1,0 +1,207 @@
+// Scalar splatting end to end: flatness of a splatted constant layer, the
+// emission integral through a thick slab, thread-count independence for
+// every splat kind and optical model, isosurfaces, golden hashes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <glm/geometric.hpp>
+
+#include "io/image_hash.h"
+#include "splat/footprint_texture.h"
+#include "splat/frame.h"
+#include "test_util.h"
+
+using namespace refsplat;
+
+namespace {
+
+struct Ripple {
+  float lo, hi;
+};
+
+// One 40 x 40 layer of unit density seen straight on, 8 pixels per grid
+// unit, emission only: every interior pixel is the lattice sum of footprints.
+Ripple constant_layer(KernelKind kind, int tex_size, TexelType type, SplatKind splat = SplatKind::Texture) {
+  Volume v(Grid::regular({40, 40, 1}));
+  const Field& f = v.add_scalar("one", std::vector<float>(1600, 1.0f));
+  const Kernel k(kind);
+  Camera cam({19.5, 19.5, 10}, {19.5, 19.5, 0}, {0, 1, 0}, Projection::Orthographic, 320, 320);
+  cam.set_ortho_height(40).set_clip_planes(1, 20);
+  DrawList dl(320, 320);
+  dl.clear({{0, 0, 0, 0}, 1, true, true});
+  ScalarSplatConfig cfg;
+  cfg.kind = splat;
+  cfg.model = OpticalModel::Emission;
+  cfg.kernel = &k;
+  cfg.texture_extent = k.support();
+  FootprintTextureSpec spec;
+  spec.resolution = tex_size;
+  spec.extent = k.support();
+  spec.type = type;
+  if (splat == SplatKind::Texture) cfg.texture = dl.upload_texture(footprint_texture(k, spec));
+  std::vector<uint32_t> order(1600);
+  for (uint32_t i = 0; i < 1600; ++i) order[i] = i;
+  const TransferFunction tf(ColorMap::named("grey"), 0, 1);
+  emit_scalar_splats(dl, v.grid(), f, order, cam, tf, cfg);
+  const Framebuffer fb = test::render(dl);
+  Ripple r{1e9f, -1e9f};
+  for (int y = 80; y < 240; ++y)
+    for (int x = 80; x < 240; ++x) {
+      const float val = fb.color(x, y)[0];
+      r.lo = std::min(r.lo, val);
+      r.hi = std::max(r.hi, val);
+    }
+  return r;
+}
+
+TEST(Splat, ConstantLayerIsFlatWithinTheLatticeRipple) {
+  const Ripple fine = constant_layer(KernelKind::CrawfisMax, 256, TexelType::F32);
+  std::printf("[ constant layer, Crawfis-Max float 256^2 texture: [%.5f, %.5f] ]\n", fine.lo, fine.hi);
+  EXPECT_GT(fine.lo, 0.9980f);
+  EXPECT_LT(fine.hi, 1.0030f);
+  for (int res : {16, 32, 64}) {
+    const Ripple f = constant_layer(KernelKind::CrawfisMax, res, TexelType::F32);
+    const Ripple b = constant_layer(KernelKind::CrawfisMax, res, TexelType::U8);
+    std::printf("[ Crawfis-Max %dx%d texture: float [%.5f, %.5f], 8-bit [%.5f, %.5f] ]\n", res, res, f.lo, f.hi, b.lo, b.hi);
+    EXPECT_GT(b.hi - b.lo, fine.hi - fine.lo);  // 8-bit texels ripple more
+  }
+  const Ripple g = constant_layer(KernelKind::Gaussian, 256, TexelType::F32);
+  std::printf("[ truncated Gaussian, same support, float 256^2: [%.5f, %.5f] ]\n", g.lo, g.hi);
+  EXPECT_GT(g.hi - g.lo, 3 * (fine.hi - fine.lo));
+}
+
+TEST(Splat, ThickSlabUnderEmissionIntegratesThePathLength) {
+  const int n = 24;
+  Volume v(Grid::regular({n, n, n}));
+  const Field& f = v.add_scalar("one", std::vector<float>(size_t(n) * n * n, 1.0f));
+  const Kernel k(KernelKind::CrawfisMax);
+  const glm::dvec3 centre(11.5, 11.5, 11.5), dir = glm::normalize(glm::dvec3(0.3, 0.2, 1.0));
+  Camera cam(centre + 40.0 * dir, centre, {0, 1, 0}, Projection::Orthographic, 64, 64);
+  cam.set_ortho_height(64).set_clip_planes(1, 80);
+  DrawList dl(64, 64);
+  dl.clear({{0, 0, 0, 0}, 1, true, true});
+  ScalarSplatConfig cfg;
+  cfg.kind = SplatKind::Texture;
+  cfg.model = OpticalModel::Emission;
+  cfg.kernel = &k;
+  cfg.texture_extent = k.support();
+  FootprintTextureSpec spec;
+  spec.resolution = 256;
+  spec.type = TexelType::F32;
+  cfg.texture = dl.upload_texture(footprint_texture(k, spec));
+  Octree o(v.grid());
+  const auto order = back_to_front(o, cam, Selection{});
+  emit_scalar_splats(dl, v.grid(), f, order, cam, TransferFunction(ColorMap::named("grey"), 0, 1), cfg);
+  const Framebuffer fb = test::render(dl);
+  // The central ray enters and leaves through the z faces of the cells'
+  // box [-0.5, 23.5]^3: path length 24 / cos(theta).
+  const double expected = 24.0 / dir.z;
+  double worst = 0;
+  for (int y = 30; y < 34; ++y)
+    for (int x = 30; x < 34; ++x) worst = std::max(worst, std::fabs(fb.color(x, y)[0] / expected - 1));
+  std::printf("[ slab: centre %.4f, path length %.4f, worst relative error %.2e ]\n", fb.color(32, 32)[0], expected, worst);
+  EXPECT_LT(worst, 0.005);
+}
+
+Scene small_scene(SplatKind kind, OpticalModel model, Projection proj) {
+  Scene s;
+  s.size = 20;
+  s.kind = kind;
+  s.model = model;
+  s.projection = proj;
+  s.width = s.height = 96;
+  s.opacity = {{0.0f, 0.0f}, {0.3f, 0.5f}};
+  s.eye = glm::dvec3(2.5, 1.8, 2.2);
+  s.up = {0, 0, 1};
+  s.threads = 1;
+  if (model == OpticalModel::Absorption) s.background = {1, 1, 1, 1};
+  return s;
+}
+
+TEST(Splat, EveryKindAndModelIsThreadCountIndependent) {
+  for (SplatKind kind : {SplatKind::Constant, SplatKind::Polygon, SplatKind::GaussianMesh, SplatKind::Texture})
+    for (OpticalModel model : {OpticalModel::Over, OpticalModel::Emission, OpticalModel::Absorption})
+      for (Projection proj : {Projection::Orthographic, Projection::Perspective}) {
+        Scene s = small_scene(kind, model, proj);
+        const Framebuffer a = SceneRenderer(s).render(0, RasterOptions{});
+        s.threads = 2;
+        RasterOptions two;
+        two.threads = 2;
+        two.tile_size = 16;
+        const Framebuffer b = SceneRenderer(s).render(0, two);
+        EXPECT_TRUE(test::same_pixels(a, b)) << to_string(kind) << " " << to_string(model);
+        // Something was drawn.
+        float lo = 1e9f, hi = -1e9f;
+        for (int y = 0; y < 96; ++y)
+          for (int x = 0; x < 96; ++x) lo = std::min(lo, a.color(x, y)[1]), hi = std::max(hi, a.color(x, y)[1]);
+        EXPECT_GT(hi - lo, 0.05f) << to_string(kind) << " " << to_string(model);
+      }
+}
+
+TEST(Splat, OpaqueGeometryHidesSplatsBehindIt) {
+  // A plane through the middle of the volume, facing the eye: the half of
+  // the tornado behind it is hidden, so the image changes when it is removed
+  // only in front... compare with and without splats behind.
+  Scene s = small_scene(SplatKind::Texture, OpticalModel::Emission, Projection::Orthographic);
+  s.eye = glm::dvec3(0.5, 0.5, 3);
+  s.up = {0, 1, 0};
+  PlaneSpec p;
+  p.center = {0.5, 0.5, 1.2};  // in front of the whole volume: hides everything
+  p.normal = {0, 0, 1};
+  p.size = 4;
+  p.color = {0.2f, 0.4f, 0.6f};
+  s.planes.push_back(p);
+  const Framebuffer fb = SceneRenderer(s).render(0, RasterOptions{});
+  const Rgba c = fb.color(48, 48);
+  EXPECT_NEAR(c[2], 0.6f, 1e-6f);  // the lit plane, facing the light: full colour
+  EXPECT_NEAR(c[0], 0.2f, 1e-6f);
+}
+
+TEST(Isosurface, SphereAreaAndWatertightness) {
+  const int n = 41;
+  Volume v(Grid::regular({n, n, n}, {-1, -1, -1}, glm::dvec3(2.0 / (n - 1))));
+  std::vector<float> r(size_t(n) * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) r[v.grid().index(i, j, k)] = float(glm::length(v.grid().position(i, j, k)));
+  const Field& f = v.add_scalar("r", r);
+  const TriangleMesh m = isosurface(v.grid(), f, 0.7f);
+  double area = 0;
+  for (size_t t = 0; t < m.positions.size(); t += 3)
+    area += 0.5 * glm::length(glm::cross(glm::dvec3(m.positions[t + 1] - m.positions[t]),
+                                         glm::dvec3(m.positions[t + 2] - m.positions[t])));
+  EXPECT_NEAR(area / (4 * M_PI * 0.49), 1.0, 0.02);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    EXPECT_NEAR(glm::length(m.positions[i]), 0.7, 0.02);
+    EXPECT_GT(glm::dot(m.normals[i], -glm::normalize(m.positions[i])), 0.95f);  // towards lower values: inwards
+  }
+}
+
+TEST(Splat, GoldenHashes) {
+  struct Case {
+    SplatKind kind;
+    Projection proj;
+    const char* hash;
+  };
+  const Case cases[] = {
+      {SplatKind::Texture, Projection::Orthographic, "806d3194e04f3539"},
+      {SplatKind::Texture, Projection::Perspective, "d323e187979a6ae5"},
+      {SplatKind::Constant, Projection::Orthographic, "7cdc7a350b11382f"},
+      {SplatKind::Constant, Projection::Perspective, "8e38fc8009fca942"},
+      {SplatKind::Polygon, Projection::Orthographic, "11a18a7e096973c8"},
+      {SplatKind::Polygon, Projection::Perspective, "b4adb0cf6df4696f"},
+      {SplatKind::GaussianMesh, Projection::Orthographic, "253c8b7ed97ee07f"},
+      {SplatKind::GaussianMesh, Projection::Perspective, "10b30e710de706df"},
+  };
+  for (const Case& c : cases) {
+    Scene s = small_scene(c.kind, OpticalModel::Over, c.proj);
+    s.size = 32;
+    s.width = s.height = 128;
+    const Framebuffer fb = SceneRenderer(s).render(0, RasterOptions{});
+    EXPECT_EQ(hex64(hash_framebuffer(fb)), c.hash) << to_string(c.kind) << (c.proj == Projection::Orthographic ? " ortho" : " persp");
+  }
+}
+
+}  // namespace
