@@ -61,6 +61,7 @@ add_library(refsplat
   src/splat/footprint_texture.cpp
   src/splat/scene.cpp
   src/splat/scalar_splats.cpp
+  src/splat/line_bundles.cpp
   src/splat/opaque.cpp
   src/splat/frame.cpp
   src/io/scene_file.cpp

@@ -8,7 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libglm-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtbb-dev libhwy-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  libtbb-dev libhwy-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
+  fonts-dejavu-core
 )
 
 missing=()

@@ -20,8 +20,8 @@ TEST(ImageIo, PngAndExrRoundTrip) {
   const fs::path dir = fs::temp_directory_path() / "refsplat_image_io";
   fs::create_directories(dir);
   const std::string png = (dir / "a.png").string(), exr = (dir / "a.exr").string();
-  write_image(fb, png);
-  write_image(fb, exr);
+  write_image(fb, png, true);
+  write_image(fb, exr, true);
   const ImageF p = read_image(png), e = read_image(exr);
   ASSERT_EQ(p.width, 64);
   ASSERT_EQ(p.height, 48);
@@ -33,6 +33,13 @@ TEST(ImageIo, PngAndExrRoundTrip) {
         EXPECT_EQ(std::lround(p.rgba[i] * 255), rgba8[i]);
         EXPECT_EQ(e.rgba[i], fb.color(x, 47 - y)[k]);  // top-down file, bottom-up buffer
       }
+  // Without alpha the file is RGB and reads back with alpha 1.
+  const std::string rgb = (dir / "rgb.png").string();
+  write_image(fb, rgb);
+  const ImageF r = read_image(rgb);
+  EXPECT_EQ(r.rgba[3], 1.0f);
+  EXPECT_EQ(std::lround(r.rgba[0] * 255), rgba8[0]);
+  fs::remove(rgb);
   // No temporary files are left behind.
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir)) files += entry.is_regular_file();

@@ -50,6 +50,7 @@ struct RasterFlags {
   int tile = 64;
   size_t batch = 1 << 16;
   bool reference = false;
+  bool alpha = false;
   std::string format;
 
   void add_to(CLI::App* cmd, bool with_format = true) {
@@ -57,6 +58,7 @@ struct RasterFlags {
     cmd->add_option("--tile", tile, "tile size in pixels")->check(CLI::Range(4, 1024));
     cmd->add_option("--batch", batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28));
     cmd->add_flag("--reference", reference, "force the generic reference raster path");
+    cmd->add_flag("--alpha", alpha, "keep the framebuffer's alpha channel in the image (default: RGB)");
     if (with_format)
       cmd->add_option("--framebuffer", format, "colour buffer: float (32-bit) or unorm8 (8-bit, as a GPU read-back)")
           ->check(CLI::IsMember({"float", "unorm8"}));
@@ -87,7 +89,7 @@ void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat f
   opt.progress = [&](uint64_t d, uint64_t t) { bar(d, t); };
   const RasterStats st = rasterize(dl, fb, opt);
   const double secs = seconds_since(t0);
-  write_image(fb, out);
+  write_image(fb, out, flags.alpha);
   fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", out, dl.width(), dl.height(),
              st.primitives, st.culled, st.fragments, secs, hex64(hash_framebuffer(fb)));
 }

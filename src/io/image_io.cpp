@@ -18,20 +18,25 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-void write_pixels(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* top_down) {
+// Writes interleaved RGBA pixels, as RGBA or (alpha false) RGB.
+void write_pixels(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* top_down,
+                  bool alpha) {
   const std::string ext = lower_extension(path);
   if (ext != ".png" && ext != ".exr" && ext != ".tif" && ext != ".tiff")
     throw std::runtime_error("cannot write " + path + ": unsupported image extension (use .png, .exr or .tif)");
   write_atomically(path, [&](const std::string& tmp) {
     auto out = OIIO::ImageOutput::create(tmp);
     if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
-    OIIO::ImageSpec spec(width, height, 4, type);
+    OIIO::ImageSpec spec(width, height, alpha ? 4 : 3, type);
     spec.attribute("Software", "refsplat");
     // The framebuffer holds GL colours with straight (unassociated) alpha;
     // without this OpenImageIO would un-premultiply them on the way to PNG.
     spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(tmp, spec)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-    if (!out->write_image(type, top_down)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    // Strides of the RGBA source let the writer skip alpha for RGB files.
+    const OIIO::stride_t px = OIIO::stride_t(4 * type.size());
+    if (!out->write_image(type, top_down, px, px * width))
+      throw std::runtime_error("cannot write " + path + ": " + out->geterror());
     if (!out->close()) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
   });
 }
@@ -57,13 +62,13 @@ std::vector<uint8_t> to_rgba8_top_down(const Framebuffer& fb) {
   return out;
 }
 
-void write_image(const Framebuffer& fb, const std::string& path) {
+void write_image(const Framebuffer& fb, const std::string& path, bool alpha) {
   const int w = fb.width(), h = fb.height();
   const std::string ext = lower_extension(path);
   const bool want_float = ext == ".exr" || ((ext == ".tif" || ext == ".tiff") && fb.format() == ColorFormat::Float32);
   if (!want_float) {
     const std::vector<uint8_t> px = to_rgba8_top_down(fb);
-    write_pixels(path, w, h, OIIO::TypeDesc::UINT8, px.data());
+    write_pixels(path, w, h, OIIO::TypeDesc::UINT8, px.data(), alpha);
     return;
   }
   std::vector<float> px(size_t(w) * h * 4);
@@ -72,12 +77,12 @@ void write_image(const Framebuffer& fb, const std::string& path) {
       const Rgba c = fb.color(x, y);
       std::copy(c.begin(), c.end(), px.begin() + (size_t(h - 1 - y) * w + x) * 4);
     }
-  write_pixels(path, w, h, OIIO::TypeDesc::FLOAT, px.data());
+  write_pixels(path, w, h, OIIO::TypeDesc::FLOAT, px.data(), alpha);
 }
 
-void write_rgba8_image(const std::vector<uint8_t>& rgba, int width, int height, const std::string& path) {
+void write_rgba8_image(const std::vector<uint8_t>& rgba, int width, int height, const std::string& path, bool alpha) {
   if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("write_rgba8_image: size mismatch");
-  write_pixels(path, width, height, OIIO::TypeDesc::UINT8, rgba.data());
+  write_pixels(path, width, height, OIIO::TypeDesc::UINT8, rgba.data(), alpha);
 }
 
 ImageF read_image(const std::string& path) {

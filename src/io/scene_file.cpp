@@ -124,6 +124,13 @@ class Obj {
     return out;
   }
 
+  bool flag(const char* k, bool def) const {
+    if (!has(k)) return def;
+    const json& v = at(k);
+    if (!v.is_boolean()) fail(path(k), "expected true or false, got " + type_name(v));
+    return v.get<bool>();
+  }
+
   glm::dvec3 vec3(const char* k, glm::dvec3 def) const {
     if (!has(k)) return def;
     const auto v = numbers(at(k), path(k), 3);
@@ -144,9 +151,44 @@ class Obj {
 Scene parse(const json& root) {
   Scene s;
   const Obj top(root, "scene");
-  top.only({"refsplat_scene", "data", "scalar", "transfer_function", "selection", "splat", "optical_model", "order",
-            "camera", "image", "opaque", "seed", "threads"});
+  top.only({"refsplat_scene", "technique", "data", "scalar", "vector", "transfer_function", "selection", "splat",
+            "line_bundles", "optical_model", "order", "camera", "image", "opaque", "seed", "threads"});
   top.integer("refsplat_scene", 1, 1, 1);
+  s.technique = top.choice("technique", {"scalar", "line-bundles"}, "scalar") == "scalar" ? Technique::Scalar
+                                                                                         : Technique::LineBundles;
+  s.vector = top.text("vector", s.vector);
+  if (top.has("line_bundles")) {
+    const Obj b = top.object("line_bundles");
+    b.only({"lines", "smooth", "width", "size", "vec_scale", "vec_reference", "min_vec_length", "max_vec_length",
+            "vec_jitter", "hsv_jitter", "base_color", "opacity", "trans_scale", "head_and_tail", "head_alpha",
+            "head_desaturation", "lighting", "ambient", "diffuse", "table_size", "color_by_scalar"});
+    LineBundleParams& p = s.line_bundles;
+    p.lines = int(b.integer("lines", 1, 10000, p.lines));
+    p.smooth = b.flag("smooth", p.smooth);
+    p.line_width = float(b.number("width", 0, 64, p.line_width, true));
+    p.splat_size = b.number("size", 0, 100, p.splat_size, true);
+    p.vec_scale = b.number("vec_scale", 0, 1e6, p.vec_scale);
+    p.vec_reference = b.number("vec_reference", 0, 1e30, p.vec_reference);
+    p.min_vec_length = b.number("min_vec_length", 0, 1e30, p.min_vec_length);
+    p.max_vec_length = b.number("max_vec_length", 0, 1e30, p.max_vec_length);
+    if (p.max_vec_length < p.min_vec_length) Obj::fail(b.path("max_vec_length"), "must be at least min_vec_length");
+    p.vec_jitter = b.vec3("vec_jitter", p.vec_jitter);
+    if (b.has("hsv_jitter")) {
+      const auto v = b.numbers(b.at("hsv_jitter"), b.path("hsv_jitter"), 3, 0, 1);
+      p.hsv_jitter = {float(v[0]), float(v[1]), float(v[2])};
+    }
+    p.base_color = b.color3("base_color", p.base_color);
+    p.opacity = float(b.number("opacity", 0, 1, p.opacity));
+    p.trans_scale = b.number("trans_scale", 0, 1e6, p.trans_scale);
+    p.head_and_tail = b.flag("head_and_tail", p.head_and_tail);
+    p.head_alpha = float(b.number("head_alpha", 0, 1, p.head_alpha));
+    p.head_desaturation = float(b.number("head_desaturation", 0, 1, p.head_desaturation));
+    p.lighting = b.flag("lighting", p.lighting);
+    p.ambient = float(b.number("ambient", 0, 10, p.ambient));
+    p.diffuse = float(b.number("diffuse", 0, 10, p.diffuse));
+    p.table_size = int(b.integer("table_size", 0, 4096, p.table_size));
+    s.color_by_scalar = b.flag("color_by_scalar", s.color_by_scalar);
+  }
   if (top.has("data")) {
     const Obj d = top.object("data");
     d.only({"procedural", "size", "time"});

@@ -31,6 +31,11 @@ SceneRenderer::SceneRenderer(Scene scene) : scene_(std::move(scene)) {
   }
   tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.colormap), range.first, range.second, scene_.opacity);
   selection_.require(*scalar_);
+  if (scene_.technique == Technique::LineBundles) {
+    vectors_ = &volume_->field(scene_.vector);
+    if (vectors_->kind != FieldKind::Vector) throw std::invalid_argument("'" + scene_.vector + "' is not a vector field");
+    selection_.require(*vectors_);
+  }
   if (scene_.select_range) selection_.value_range(*scalar_, scene_.select_range->first, scene_.select_range->second);
   selection_.stride(scene_.stride);
   if (scene_.isosurface) {
@@ -77,6 +82,24 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
   for (const PlaneSpec& p : scene_.planes) emit_plane(dl, cam, p);
   if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, scene_.isosurface->color);
   const std::vector<uint32_t> order = back_to_front(*octree_, cam, selection_, scene_.order, scene_.threads);
+  if (scene_.technique == Technique::LineBundles) {
+    LineBundleParams prm = scene_.line_bundles;
+    prm.seed = scene_.seed;
+    BundleColoring coloring;
+    if (scene_.color_by_scalar) {
+      coloring.scalar = scalar_;
+      coloring.tf = tf_.get();
+    }
+    const size_t bundles = emit_line_bundles(dl, volume_->grid(), *vectors_, order, cam, prm, coloring, scene_.threads);
+    if (info) {
+      info->points = volume_->grid().point_count();
+      info->selected = order.size();
+      info->splats = bundles;
+      info->opaque_triangles = mesh_.positions.size() / 3 + 2 * scene_.planes.size();
+      info->primitives = dl.primitive_count();
+    }
+    return dl;
+  }
   ScalarSplatConfig cfg;
   cfg.kind = scene_.kind;
   cfg.model = scene_.model;

@@ -42,6 +42,7 @@ class SceneRenderer {
   Scene scene_;
   std::unique_ptr<Volume> volume_;
   const Field* scalar_ = nullptr;
+  const Field* vectors_ = nullptr;
   std::unique_ptr<Octree> octree_;
   std::unique_ptr<Kernel> kernel_;
   std::unique_ptr<TransferFunction> tf_;

@@ -45,10 +45,25 @@ const char* to_string(OpticalModel m) {
   return "?";
 }
 
-std::vector<std::string> example_names() { return {"tornado"}; }
+std::vector<std::string> example_names() { return {"tornado", "tornado-line-bundles"}; }
 
 Scene example_scene(const std::string& name) {
-  if (name != "tornado") throw std::invalid_argument("unknown example '" + name + "' (known: tornado)");
+  if (name == "tornado-line-bundles") {
+    Scene s = example_scene("tornado");
+    s.technique = Technique::LineBundles;
+    s.size = 32;
+    s.select_range = std::make_pair(0.15f, 10.0f);
+    s.range = std::make_pair(0.1f, 0.32f);
+    s.color_by_scalar = true;
+    s.colormap = "cold-to-hot";
+    s.line_bundles.lines = 25;
+    s.line_bundles.opacity = 0.2f;
+    s.line_bundles.splat_size = 1.5;
+    s.line_bundles.vec_scale = 2.0;
+    s.background = {0, 0, 0, 1};
+    return s;
+  }
+  if (name != "tornado") throw std::invalid_argument("unknown example '" + name + "' (known: tornado, tornado-line-bundles)");
   Scene s;
   s.procedural = "tornado";
   s.size = 48;

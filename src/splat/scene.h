@@ -14,6 +14,7 @@
 #include "raster/framebuffer.h"
 #include "raster/texture.h"
 #include "splat/kernels.h"
+#include "splat/line_bundles.h"
 #include "volume/camera.h"
 #include "volume/traversal.h"
 
@@ -52,7 +53,10 @@ struct IsosurfaceSpec {
   glm::vec3 color{0.9f, 0.85f, 0.7f};
 };
 
+enum class Technique { Scalar, LineBundles };
+
 struct Scene {
+  Technique technique = Technique::Scalar;
   // Data: a procedural field.
   std::string procedural = "tornado";  // tornado, gravity, sines
   int size = 32;                       // points per axis
@@ -64,6 +68,11 @@ struct Scene {
   std::optional<std::pair<float, float>> range;   // colour range; the data range when absent
   std::vector<std::pair<float, float>> opacity;   // (value, alpha) points; constant 1 when empty
   float opacity_scale = 1.0f;                     // multiplies the transfer function's alpha
+
+  // Vector techniques.
+  std::string vector = "velocity";
+  LineBundleParams line_bundles;
+  bool color_by_scalar = false;  // line bundles: base colour from the scalar's transfer function
 
   // Selection.
   std::optional<std::pair<float, float>> select_range;
@@ -98,7 +107,8 @@ struct Scene {
   int threads = 0;
 };
 
-// The built-in example scenes: "tornado" (texture splats, over).
+// The built-in example scenes: "tornado" (texture splats, over) and
+// "tornado-line-bundles" (colour-coded line bundles).
 Scene example_scene(const std::string& name);
 std::vector<std::string> example_names();
 

@@ -1,0 +1,197 @@
+#include "splat/line_bundles.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+#include "splat/splat_rng.h"
+#include "volume/octree.h"
+
+namespace refsplat {
+
+namespace {
+
+// An orthonormal frame whose third axis is the unit vector w, chosen by a
+// fixed rule so that it depends on w alone.
+void frame_for(const glm::dvec3& w, glm::dvec3& a, glm::dvec3& b) {
+  const glm::dvec3 helper = std::fabs(w.x) < 0.8 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  a = glm::normalize(glm::cross(helper, w));
+  b = glm::cross(w, a);
+}
+
+glm::vec4 with_alpha(glm::vec3 rgb, float a) { return {rgb, a}; }
+
+// The local bundle of one colour: positions in the unit cube (z along the
+// vector) and per-line colours (tail, middle, head), from one RNG.
+struct LocalLine {
+  glm::dvec3 p;  // position of the middle in [-0.5, 0.5]^3
+  glm::vec4 tail, middle, head;
+};
+
+std::vector<LocalLine> local_bundle(SplatRng& rng, const LineBundleParams& prm, glm::vec3 base, float alpha) {
+  std::vector<LocalLine> out(size_t(prm.lines));
+  const glm::vec3 hsv = rgb_to_hsv(base);
+  for (LocalLine& l : out) {
+    l.p = {rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+    const glm::vec3 j{rng.symmetric() * prm.hsv_jitter.x, rng.symmetric() * prm.hsv_jitter.y,
+                      rng.symmetric() * prm.hsv_jitter.z};
+    const glm::vec3 c = jitter_hsv(hsv, j);
+    const glm::vec3 rgb = hsv_to_rgb(c);
+    if (prm.head_and_tail) {
+      l.tail = with_alpha(rgb, 0.0f);
+      l.middle = with_alpha(rgb, alpha);
+      l.head = with_alpha(hsv_to_rgb({c.x, c.y * (1.0f - prm.head_desaturation), c.z}), alpha * prm.head_alpha);
+    } else {
+      l.tail = l.middle = l.head = with_alpha(rgb, alpha);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double largest_magnitude(const Field& v) {
+  if (v.kind != FieldKind::Vector) throw std::invalid_argument("line bundles need a vector field, '" + v.name + "' is not");
+  double m = 0;
+  for (size_t p = 0; p < v.data.size() / 3; ++p) {
+    const glm::vec3 u = v.vector(p);
+    const double l = std::sqrt(double(u.x) * u.x + double(u.y) * u.y + double(u.z) * u.z);
+    if (l == l) m = std::max(m, l);
+  }
+  return m;
+}
+
+std::vector<BundleLine> make_bundle(const Grid& grid, const Field& vectors, size_t p, const LineBundleParams& prm,
+                                    const BundleColoring& coloring, double vref, const Camera& light) {
+  std::vector<BundleLine> out;
+  if (vectors.is_missing(p)) return out;
+  const glm::dvec3 v(vectors.vector(p));
+  const double mag = glm::length(v);
+  if (!(mag > 0) || mag < prm.min_vec_length || mag > prm.max_vec_length) return out;  // zero vectors have no direction
+  const auto& d = grid.dims();
+  const int i = int(p % size_t(d[0])), j = int(p / size_t(d[0]) % size_t(d[1])), k = int(p / (size_t(d[0]) * size_t(d[1])));
+  const uint64_t id = Octree::point_id(i, j, k);
+  const double unit = grid.min_spacing();
+
+  // Base colour and opacity.
+  glm::vec3 base = prm.base_color;
+  if (coloring.scalar != nullptr && coloring.tf != nullptr) {
+    if (coloring.scalar->is_missing(p)) return out;
+    base = glm::vec3((*coloring.tf)(coloring.scalar->data[p]));
+  }
+  float alpha = prm.opacity;
+  if (prm.trans_scale > 0) alpha *= float(std::min(1.0, prm.trans_scale * mag / vref));
+
+  // The local bundle: per splat, or from the table of quantised colours.
+  std::vector<LocalLine> local;
+  if (prm.table_size > 0) {
+    // Quantise the base colour to one of table_size entries along the
+    // colour map (colour-coded) or use entry 0 (homogeneous).
+    int entry = 0;
+    if (coloring.scalar != nullptr && coloring.tf != nullptr) {
+      const float t = (coloring.scalar->data[p] - coloring.tf->lo()) / std::max(1e-30f, coloring.tf->hi() - coloring.tf->lo());
+      entry = std::clamp(int(t * float(prm.table_size)), 0, prm.table_size - 1);
+      const float centre = coloring.tf->lo() + (float(entry) + 0.5f) / float(prm.table_size) * (coloring.tf->hi() - coloring.tf->lo());
+      base = glm::vec3((*coloring.tf)(centre));
+    }
+    SplatRng trng(prm.seed, uint64_t(entry), RngPurpose::BundleTable);
+    local = local_bundle(trng, prm, base, alpha);
+  } else {
+    SplatRng rng(prm.seed, id, RngPurpose::BundleLines);
+    local = local_bundle(rng, prm, base, alpha);
+  }
+
+  // Orientation, length, jittered centre.
+  const glm::dvec3 w = v / mag;
+  glm::dvec3 a, b;
+  frame_for(w, a, b);
+  const double cube = prm.splat_size * unit;
+  const double length = prm.splat_size * prm.vec_scale * mag / vref * unit;
+  SplatRng jr(prm.seed, id, RngPurpose::BundleJitter);
+  const glm::dvec3 jitter{jr.symmetric() * prm.vec_jitter.x, jr.symmetric() * prm.vec_jitter.y,
+                          jr.symmetric() * prm.vec_jitter.z};
+  const glm::dvec3 centre = grid.position(i, j, k) + jitter * unit;
+  float shade = 1.0f;
+  if (prm.lighting) {
+    // Diffuse light on a line: the best normal's cosine, sqrt(1 - (T.L)^2).
+    glm::dvec3 l = light.projection() == Projection::Orthographic ? -light.direction() : light.eye() - centre;
+    l = glm::normalize(l);
+    const double tl = glm::dot(w, l);
+    shade = prm.ambient + prm.diffuse * float(std::sqrt(std::max(0.0, 1.0 - tl * tl)));
+  }
+  out.reserve(local.size());
+  for (const LocalLine& l : local) {
+    const glm::dvec3 m = centre + cube * (l.p.x * a + l.p.y * b + l.p.z * w);
+    BundleLine bl;
+    bl.tail = m - 0.5 * length * w;
+    bl.middle = m;
+    bl.head = m + 0.5 * length * w;
+    auto lit = [&](glm::vec4 c) { return glm::vec4(glm::min(glm::vec3(c) * shade, glm::vec3(1.0f)), c.a); };
+    bl.tail_color = lit(l.tail);
+    bl.middle_color = lit(l.middle);
+    bl.head_color = lit(l.head);
+    out.push_back(bl);
+  }
+  return out;
+}
+
+size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, const std::vector<uint32_t>& order,
+                         const Camera& cam, const LineBundleParams& prm, const BundleColoring& coloring, int threads) {
+  if (prm.lines < 1 || prm.lines > 10000) throw std::invalid_argument("line bundles need 1..10000 lines");
+  if (!(prm.splat_size > 0) || !(prm.vec_scale >= 0)) throw std::invalid_argument("bundle size and vector scale must be positive");
+  const double vref = prm.vec_reference > 0 ? prm.vec_reference : std::max(largest_magnitude(vectors), 1e-30);
+  PipelineState st;
+  st.blend_enable = true;
+  st.blend_src = BlendFactor::SrcAlpha;
+  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  st.depth_test = true;
+  st.depth_func = CompareFunc::Less;
+  st.depth_write = false;  // test but do not set (thesis 5.2)
+  st.line_smooth = prm.smooth;
+  st.line_width = prm.line_width;
+  dl.set_state(st);
+  constexpr size_t kChunk = 2048;
+  const size_t chunks = (order.size() + kChunk - 1) / kChunk;
+  std::vector<std::vector<LineVertex>> parts(chunks);
+  std::vector<size_t> counts(chunks, 0);
+  const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  tbb::task_arena arena(nthreads);
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+      const size_t end = std::min(order.size(), (c + 1) * kChunk);
+      for (size_t n = c * kChunk; n < end; ++n) {
+        const std::vector<BundleLine> lines = make_bundle(grid, vectors, order[n], prm, coloring, vref, cam);
+        if (lines.empty()) continue;
+        ++counts[c];
+        auto vert = [&](const glm::dvec3& p, const glm::vec4& col) {
+          const WindowPoint w = cam.to_window(p);
+          return LineVertex{float(w.x), float(w.y), float(w.z), col.r, col.g, col.b, col.a};
+        };
+        for (const BundleLine& l : lines) {
+          // Lines behind a perspective eye are dropped whole.
+          if (!cam.to_window(l.tail).in_front || !cam.to_window(l.head).in_front) continue;
+          const LineVertex t = vert(l.tail, l.tail_color), m = vert(l.middle, l.middle_color), h = vert(l.head, l.head_color);
+          if (prm.head_and_tail) {
+            parts[c].insert(parts[c].end(), {t, m, m, h});
+          } else {
+            parts[c].insert(parts[c].end(), {t, h});
+          }
+        }
+      }
+    });
+  });
+  size_t bundles = 0;
+  for (size_t c = 0; c < chunks; ++c) {
+    bundles += counts[c];
+    dl.lines(parts[c]);
+  }
+  return bundles;
+}
+
+}  // namespace refsplat
