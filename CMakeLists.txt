@@ -69,6 +69,7 @@ add_library(refsplat
   src/io/drawlist_file.cpp
   src/io/image_io.cpp
   src/io/image_hash.cpp
+  src/io/contact_sheet.cpp
 )
 target_include_directories(refsplat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO fmt::fmt nlohmann_json::nlohmann_json)
@@ -78,7 +79,7 @@ add_library(refsplat_demo STATIC tools/demo_scene.cpp)
 target_link_libraries(refsplat_demo PUBLIC refsplat)
 target_include_directories(refsplat_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 
-add_executable(refsplat_cli tools/refsplat.cpp)
+add_executable(refsplat_cli tools/refsplat.cpp tools/gallery.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)
 target_link_libraries(refsplat_cli PRIVATE refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
 

@@ -38,4 +38,32 @@ void BM_TornadoTextureSplats(benchmark::State& state) {
 
 BENCHMARK(BM_TornadoTextureSplats)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+namespace {
+
+// Line bundles: tornado 64^3, 25 lines per bundle, 512 x 512.
+void BM_TornadoLineBundles(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  Scene s = example_scene("tornado-line-bundles");
+  s.size = 64;
+  s.threads = threads;
+  s.planes.clear();
+  const SceneRenderer sr(s);
+  RasterOptions opt;
+  opt.threads = threads;
+  FrameInfo info;
+  RasterStats rs;
+  for (auto _ : state) {
+    const DrawList dl = sr.draw_list(0, &info);
+    Framebuffer fb(dl.width(), dl.height());
+    rs = rasterize(dl, fb, opt);
+    benchmark::DoNotOptimize(fb.plane_f32(0));
+  }
+  state.counters["bundles"] = double(info.splats);
+  state.counters["lines/s"] = benchmark::Counter(double(rs.primitives), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_TornadoLineBundles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK_MAIN();

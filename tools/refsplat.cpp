@@ -9,6 +9,7 @@
 #include <string>
 
 #include "demo_scene.h"
+#include "gallery.h"
 #include "io/drawlist_file.h"
 #include "io/image_hash.h"
 #include "io/image_io.h"
@@ -135,6 +136,15 @@ int main(int argc, char** argv) {
   info->add_option("--example", info_example, "a built-in scene instead of a file: tornado")
       ->check(CLI::IsMember(example_names()));
 
+  // gallery
+  auto* gallery = app.add_subcommand("gallery", "contact sheets of a technique's parameter sweeps (thesis figures)");
+  std::string gallery_technique, gallery_dir;
+  int gallery_size = 256, gallery_threads = 0;
+  gallery->add_option("technique", gallery_technique, "line-bundles")->required()->check(CLI::IsMember(gallery_names()));
+  gallery->add_option("-o,--output", gallery_dir, "output directory")->required();
+  gallery->add_option("--panel-size", gallery_size, "panel width and height in pixels")->check(CLI::Range(32, 2048));
+  gallery->add_option("--threads", gallery_threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+
   // demo and replay: the raster core on its own
   auto* demo = app.add_subcommand("demo", "render the built-in raster demo DrawList (no data needed)");
   std::string demo_out, demo_record;
@@ -207,6 +217,9 @@ int main(int argc, char** argv) {
                  fi.opaque_triangles);
       fmt::print("image: {}x{}, {} primitives; memory: scene {:.1f} MB, DrawList {:.1f} MB\n", scene.width, scene.height,
                  dl.primitive_count(), sr.memory_bytes() / 1e6, encode_drawlist(dl).size() / 1e6);
+    } else if (*gallery) {
+      for (const std::string& f : write_gallery(gallery_technique, gallery_dir, gallery_size, gallery_threads))
+        fmt::print("{}\n", f);
     } else if (*demo) {
       const DrawList dl = make_demo_drawlist(demo_size, demo_size);
       if (!demo_record.empty()) write_drawlist_file(dl, demo_record);

@@ -160,6 +160,11 @@ void DrawList::quad(const Vertex& a, const Vertex& b, const Vertex& c, const Ver
   quads(v);
 }
 
+void DrawList::reserve_more(size_t vertices, size_t line_vertices) {
+  vertices_.reserve(vertices_.size() + vertices);
+  line_vertices_.reserve(line_vertices_.size() + line_vertices);
+}
+
 void DrawList::lines(std::span<const LineVertex> v) {
   if (v.size() % 2) throw std::invalid_argument("lines: vertex count must be even");
   const uint32_t first = checked_size(line_vertices_.size());

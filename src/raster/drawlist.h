@@ -83,6 +83,9 @@ class DrawList {
   void lines(std::span<const LineVertex> v);
   void points(std::span<const LineVertex> v);
   void quad(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d);
+  // Room for this many more vertices, so that large appends do not
+  // reallocate (and copy) the tables repeatedly.
+  void reserve_more(size_t vertices, size_t line_vertices);
   void line(const LineVertex& a, const LineVertex& b);
 
   const std::vector<Command>& commands() const { return commands_; }

@@ -165,18 +165,19 @@ size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, c
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
       const size_t end = std::min(order.size(), (c + 1) * kChunk);
+      parts[c].reserve((end - c * kChunk) * size_t(prm.lines) * (prm.head_and_tail ? 4 : 2));
       for (size_t n = c * kChunk; n < end; ++n) {
         const std::vector<BundleLine> lines = make_bundle(grid, vectors, order[n], prm, coloring, vref, cam);
         if (lines.empty()) continue;
         ++counts[c];
-        auto vert = [&](const glm::dvec3& p, const glm::vec4& col) {
-          const WindowPoint w = cam.to_window(p);
+        auto vert = [](const WindowPoint& w, const glm::vec4& col) {
           return LineVertex{float(w.x), float(w.y), float(w.z), col.r, col.g, col.b, col.a};
         };
         for (const BundleLine& l : lines) {
-          // Lines behind a perspective eye are dropped whole.
-          if (!cam.to_window(l.tail).in_front || !cam.to_window(l.head).in_front) continue;
-          const LineVertex t = vert(l.tail, l.tail_color), m = vert(l.middle, l.middle_color), h = vert(l.head, l.head_color);
+          const WindowPoint wt = cam.to_window(l.tail), wm = cam.to_window(l.middle), wh = cam.to_window(l.head);
+          // Lines reaching behind a perspective eye are dropped whole.
+          if (!wt.in_front || !wh.in_front) continue;
+          const LineVertex t = vert(wt, l.tail_color), m = vert(wm, l.middle_color), h = vert(wh, l.head_color);
           if (prm.head_and_tail) {
             parts[c].insert(parts[c].end(), {t, m, m, h});
           } else {
@@ -186,10 +187,13 @@ size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, c
       }
     });
   });
-  size_t bundles = 0;
+  size_t bundles = 0, total = 0;
+  for (const auto& part : parts) total += part.size();
+  dl.reserve_more(0, total);
   for (size_t c = 0; c < chunks; ++c) {
     bundles += counts[c];
     dl.lines(parts[c]);
+    std::vector<LineVertex>().swap(parts[c]);
   }
   return bundles;
 }

@@ -201,7 +201,9 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
       }
     });
   });
-  size_t splats = 0;
+  size_t splats = 0, total = 0;
+  for (const auto& part : parts) total += part.size();
+  dl.reserve_more(total, 0);
   for (auto& part : parts) {
     splats += part.size() / per_splat;
     if (triangles)

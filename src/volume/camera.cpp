@@ -17,7 +17,10 @@ Camera::Camera(glm::dvec3 eye, glm::dvec3 target, glm::dvec3 up, Projection proj
     throw std::invalid_argument("image size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " is outside 1..16384");
   update();
+  update_projection();
 }
+
+void Camera::update_projection() { focal_ = 1.0 / pm::tand(fovy_deg_ * pm::kPi / 360.0); }
 
 void Camera::update() {
   for (int a = 0; a < 3; ++a)
@@ -44,6 +47,7 @@ Camera& Camera::set_ortho_height(double h) {
 Camera& Camera::set_fovy_degrees(double deg) {
   if (!(deg > 0 && deg < 180)) throw std::invalid_argument("field of view must be in (0, 180) degrees");
   fovy_deg_ = deg;
+  update_projection();
   return *this;
 }
 
@@ -108,7 +112,7 @@ glm::dmat4 Camera::projection_matrix() const {
     p[3][2] = -(far_ + near_) / (far_ - near_);
     p[3][3] = 1;
   } else {
-    const double f = 1.0 / pm::tand(fovy_deg_ * pm::kPi / 360.0);
+    const double f = focal_;
     p[0][0] = f / aspect;
     p[1][1] = f;
     p[2][2] = -(far_ + near_) / (far_ - near_);
@@ -131,7 +135,7 @@ WindowPoint Camera::to_window(const glm::dvec3& world) const {
     nz = (-2 * vz - (far_ + near_)) / (far_ - near_);
     w = 1;
   } else {
-    const double f = 1.0 / pm::tand(fovy_deg_ * pm::kPi / 360.0);
+    const double f = focal_;
     w = -vz;
     const double cz = (-(far_ + near_) * vz - 2 * far_ * near_) / (far_ - near_);
     nx = (f / aspect) * vx / w;
@@ -154,8 +158,7 @@ glm::dvec3 Camera::to_view_vector(const glm::dvec3& v) const {
 double Camera::pixels_per_world_unit(const glm::dvec3& world) const {
   if (projection_ == Projection::Orthographic) return height_ / ortho_height_;
   const double depth = glm::dot(world - eye_, forward_);
-  const double f = 1.0 / pm::tand(fovy_deg_ * pm::kPi / 360.0);
-  return depth > 0 ? f * 0.5 * height_ / depth : 0.0;
+  return depth > 0 ? focal_ * 0.5 * height_ / depth : 0.0;
 }
 
 double Camera::sort_depth(const glm::dvec3& world) const {

@@ -66,12 +66,14 @@ class Camera {
 
  private:
   void update();
+  void update_projection();  // caches the focal factor (one tan per change, not per point)
 
   glm::dvec3 eye_, target_, up_;
   Projection projection_;
   int width_, height_;
   double ortho_height_ = 2.0, fovy_deg_ = 30.0, near_ = 0.01, far_ = 100.0;
   glm::dvec3 forward_, right_, true_up_;
+  double focal_ = 1.0;  // 1 / tan(fovy / 2)
 };
 
 }  // namespace refsplat
