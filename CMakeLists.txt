@@ -62,6 +62,8 @@ add_library(refsplat
   src/splat/scene.cpp
   src/splat/scalar_splats.cpp
   src/splat/line_bundles.cpp
+  src/splat/vector_icons.cpp
+  src/splat/textured_splats.cpp
   src/splat/opaque.cpp
   src/splat/frame.cpp
   src/io/scene_file.cpp
@@ -70,6 +72,7 @@ add_library(refsplat
   src/io/image_io.cpp
   src/io/image_hash.cpp
   src/io/contact_sheet.cpp
+  src/io/animation.cpp
 )
 target_include_directories(refsplat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO fmt::fmt nlohmann_json::nlohmann_json)

@@ -22,6 +22,7 @@ add_executable(refsplat_tests
   splat_test.cpp
   scene_file_test.cpp
   line_bundles_test.cpp
+  textured_splats_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)

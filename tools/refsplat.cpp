@@ -3,6 +3,10 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -10,6 +14,7 @@
 
 #include "demo_scene.h"
 #include "gallery.h"
+#include "io/animation.h"
 #include "io/drawlist_file.h"
 #include "io/image_hash.h"
 #include "io/image_io.h"
@@ -136,6 +141,21 @@ int main(int argc, char** argv) {
   info->add_option("--example", info_example, "a built-in scene instead of a file: tornado")
       ->check(CLI::IsMember(example_names()));
 
+  // animate
+  auto* animate = app.add_subcommand("animate", "render a frame sequence (an orbit, or the icons' time dynamics)");
+  std::string anim_scene, anim_example, anim_out, anim_gif;
+  int anim_frames = 16, anim_jobs = 1;
+  double anim_fps = 10;
+  RasterFlags anim_flags;
+  animate->add_option("scene", anim_scene, "the scene file")->check(CLI::ExistingFile);
+  animate->add_option("--example", anim_example, "a built-in scene instead of a file")->check(CLI::IsMember(example_names()));
+  animate->add_option("--frames", anim_frames, "number of frames")->check(CLI::Range(1, 100000));
+  animate->add_option("-o,--output", anim_out, "frame file pattern, e.g. out_%04d.png")->required();
+  animate->add_option("--gif", anim_gif, "also write the frames as one looping animated GIF");
+  animate->add_option("--fps", anim_fps, "GIF frame rate")->check(CLI::Range(0.1, 100.0));
+  animate->add_option("--jobs", anim_jobs, "frames rendered at once (the frames are the same either way)")->check(CLI::Range(1, 256));
+  anim_flags.add_to(animate);
+
   // gallery
   auto* gallery = app.add_subcommand("gallery", "contact sheets of a technique's parameter sweeps (thesis figures)");
   std::string gallery_technique, gallery_dir;
@@ -217,6 +237,35 @@ int main(int argc, char** argv) {
                  fi.opaque_triangles);
       fmt::print("image: {}x{}, {} primitives; memory: scene {:.1f} MB, DrawList {:.1f} MB\n", scene.width, scene.height,
                  dl.primitive_count(), sr.memory_bytes() / 1e6, encode_drawlist(dl).size() / 1e6);
+    } else if (*animate) {
+      need_one(anim_scene, anim_example);
+      Scene scene = load_scene(anim_scene, anim_example);
+      if (anim_flags.threads) scene.threads = anim_flags.threads;
+      scene.framebuffer = anim_flags.color_format(scene.framebuffer);
+      frame_path(anim_out, 0);  // check the pattern before any work
+      const SceneRenderer sr(scene);
+      std::vector<Framebuffer> frames;
+      frames.reserve(size_t(anim_frames));
+      for (int f = 0; f < anim_frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);
+      Progress bar("frames");
+      std::atomic<int> done{0};
+      const auto t0 = std::chrono::steady_clock::now();
+      tbb::task_arena arena(anim_jobs);
+      arena.execute([&] {
+        tbb::parallel_for(0, anim_frames, [&](int f) {
+          frames[size_t(f)] = sr.render(f, anim_flags.options());
+          write_image(frames[size_t(f)], frame_path(anim_out, f), anim_flags.alpha);
+          ++done;
+        });
+      });
+      bar(1, 1);
+      for (int f = 0; f < anim_frames; ++f)
+        fmt::print("{}: hash {}\n", frame_path(anim_out, f), hex64(hash_framebuffer(frames[size_t(f)])));
+      if (!anim_gif.empty()) {
+        write_gif(frames, anim_fps, anim_gif);
+        fmt::print("{}: {} frames\n", anim_gif, anim_frames);
+      }
+      fmt::print("{} frames in {:.2f} s\n", anim_frames, seconds_since(t0));
     } else if (*gallery) {
       for (const std::string& f : write_gallery(gallery_technique, gallery_dir, gallery_size, gallery_threads))
         fmt::print("{}\n", f);

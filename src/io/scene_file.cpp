@@ -152,10 +152,44 @@ Scene parse(const json& root) {
   Scene s;
   const Obj top(root, "scene");
   top.only({"refsplat_scene", "technique", "data", "scalar", "vector", "transfer_function", "selection", "splat",
-            "line_bundles", "optical_model", "order", "camera", "image", "opaque", "seed", "threads"});
+            "line_bundles", "textured", "optical_model", "order", "camera", "image", "opaque", "seed", "threads"});
   top.integer("refsplat_scene", 1, 1, 1);
-  s.technique = top.choice("technique", {"scalar", "line-bundles"}, "scalar") == "scalar" ? Technique::Scalar
-                                                                                         : Technique::LineBundles;
+  {
+    const std::string t = top.choice("technique", {"scalar", "line-bundles", "textured-splats"}, "scalar");
+    s.technique = t == "scalar" ? Technique::Scalar : t == "line-bundles" ? Technique::LineBundles : Technique::TexturedSplats;
+  }
+  if (top.has("textured")) {
+    const Obj t = top.object("textured");
+    t.only({"kind", "size", "phase_speed", "per_splat_speed", "speed_scale", "loop_length", "icon_color", "stretch",
+            "stretch_scale", "icon_color_by", "icon_colormap", "icons"});
+    TexturedSplatParams& p = s.textured;
+    const std::string k = t.choice("kind", {"vectors", "veccloud", "vands"}, "vands");
+    p.technique = k == "vectors" ? TexturedTechnique::Vectors : k == "veccloud" ? TexturedTechnique::VecCloud : TexturedTechnique::VandS;
+    p.splat_size = t.number("size", 0, 10, p.splat_size, true);
+    p.phase_speed = t.number("phase_speed", 0, 1, p.phase_speed);
+    p.per_splat_speed = t.flag("per_splat_speed", p.per_splat_speed);
+    p.speed_scale = t.number("speed_scale", 0, 1e6, p.speed_scale);
+    p.loop_length = int(t.integer("loop_length", 16, 4096, p.loop_length));
+    if (p.loop_length % 16 != 0) Obj::fail(t.path("loop_length"), fmt::format("must be a multiple of 16, got {}", p.loop_length));
+    p.icon_color = t.color3("icon_color", p.icon_color);
+    p.stretch = t.flag("stretch", p.stretch);
+    p.stretch_scale = t.number("stretch_scale", 0, 100, p.stretch_scale);
+    s.icon_color_by = t.text("icon_color_by", "");
+    s.icon_colormap = t.choice("icon_colormap", ColorMap::names(), s.icon_colormap);
+    if (t.has("icons")) {
+      const Obj ic = t.object("icons");
+      ic.only({"resolution", "foreshortening", "phases", "count", "extent", "texture_type"});
+      IconTableSpec& is = s.icons;
+      is.resolution = int(ic.integer("resolution", 4, 1024, is.resolution));
+      is.foreshortening = int(ic.integer("foreshortening", 1, 256, is.foreshortening));
+      is.phases = int(ic.integer("phases", 1, 256, is.phases));
+      if (is.resolution % is.phases != 0)
+        Obj::fail(ic.path("phases"), fmt::format("the resolution ({}) must be a multiple of the phase count ({})", is.resolution, is.phases));
+      is.icons = int(ic.integer("count", 0, 1000, is.icons));
+      is.extent = ic.number("extent", 0.1, 10, is.extent, true);
+      is.type = ic.choice("texture_type", {"u8", "float"}, "u8") == "u8" ? TexelType::U8 : TexelType::F32;
+    }
+  }
   s.vector = top.text("vector", s.vector);
   if (top.has("line_bundles")) {
     const Obj b = top.object("line_bundles");

@@ -9,10 +9,20 @@ namespace refsplat {
 
 Volume make_scene_volume(const Scene& s) {
   if (s.size < 2 || s.size > 1024) throw std::invalid_argument("data.size must be in 2..1024");
-  if (s.procedural == "tornado") return tornado_volume(s.size, s.time);
-  if (s.procedural == "gravity") return gravity_volume(s.size);
-  if (s.procedural == "sines") return sines_volume(s.size);
-  throw std::invalid_argument("unknown procedural field '" + s.procedural + "' (known: tornado, gravity, sines)");
+  Volume v = [&] {
+    if (s.procedural == "tornado") return tornado_volume(s.size, s.time);
+    if (s.procedural == "gravity") return gravity_volume(s.size);
+    if (s.procedural == "sines") return sines_volume(s.size);
+    throw std::invalid_argument("unknown procedural field '" + s.procedural + "' (known: tornado, gravity, sines)");
+  }();
+  // The z coordinate as a field ("height", the altitude of thesis 6-6).
+  std::vector<float> h(v.grid().point_count());
+  const auto& d = v.grid().dims();
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) h[v.grid().index(i, j, k)] = float(v.grid().coord(2, k));
+  v.add_scalar("height", std::move(h));
+  return v;
 }
 
 SceneRenderer::SceneRenderer(Scene scene) : scene_(std::move(scene)) {
@@ -31,6 +41,23 @@ SceneRenderer::SceneRenderer(Scene scene) : scene_(std::move(scene)) {
   }
   tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.colormap), range.first, range.second, scene_.opacity);
   selection_.require(*scalar_);
+  if (scene_.technique == Technique::TexturedSplats) {
+    vectors_ = &volume_->field(scene_.vector);
+    if (vectors_->kind != FieldKind::Vector) throw std::invalid_argument("'" + scene_.vector + "' is not a vector field");
+    selection_.require(*vectors_);
+    IconTableSpec spec = scene_.icons;
+    spec.seed = scene_.seed;
+    icons_ = std::make_unique<IconTable>(*kernel_, spec,
+                                         scene_.textured.technique == TexturedTechnique::Vectors
+                                             ? IconTextureKind::IconsOnly
+                                             : IconTextureKind::IconsAndFootprint);
+    if (!scene_.icon_color_by.empty()) {
+      icon_scalar_ = &volume_->field(scene_.icon_color_by);
+      const auto r = value_range(*icon_scalar_);
+      if (!r) throw std::invalid_argument("'" + scene_.icon_color_by + "' has no values");
+      icon_tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.icon_colormap), r->first, r->second);
+    }
+  }
   if (scene_.technique == Technique::LineBundles) {
     vectors_ = &volume_->field(scene_.vector);
     if (vectors_->kind != FieldKind::Vector) throw std::invalid_argument("'" + scene_.vector + "' is not a vector field");
@@ -82,6 +109,29 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
   for (const PlaneSpec& p : scene_.planes) emit_plane(dl, cam, p);
   if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, scene_.isosurface->color);
   const std::vector<uint32_t> order = back_to_front(*octree_, cam, selection_, scene_.order, scene_.threads);
+  if (scene_.technique == Technique::TexturedSplats) {
+    std::vector<uint32_t> ids;
+    for (int r = 0; r < icons_->spec().foreshortening; ++r)
+      for (int p = 0; p < icons_->spec().phases; ++p) ids.push_back(dl.upload_texture(icons_->texture(r, p)));
+    TexturedSplatParams prm = scene_.textured;
+    prm.seed = scene_.seed;
+    prm.opacity_scale = scene_.opacity_scale;
+    TexturedColoring coloring;
+    coloring.scalar = scalar_;
+    coloring.tf = tf_.get();
+    coloring.icon_scalar = icon_scalar_;
+    coloring.icon_tf = icon_tf_.get();
+    const size_t splats =
+        emit_textured_splats(dl, volume_->grid(), *vectors_, order, cam, prm, coloring, *icons_, ids, frame, scene_.threads);
+    if (info) {
+      info->points = volume_->grid().point_count();
+      info->selected = order.size();
+      info->splats = splats;
+      info->opaque_triangles = mesh_.positions.size() / 3 + 2 * scene_.planes.size();
+      info->primitives = dl.primitive_count();
+    }
+    return dl;
+  }
   if (scene_.technique == Technique::LineBundles) {
     LineBundleParams prm = scene_.line_bundles;
     prm.seed = scene_.seed;

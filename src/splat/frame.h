@@ -48,6 +48,9 @@ class SceneRenderer {
   std::unique_ptr<TransferFunction> tf_;
   Selection selection_;
   TriangleMesh mesh_;
+  std::unique_ptr<IconTable> icons_;
+  const Field* icon_scalar_ = nullptr;
+  std::unique_ptr<TransferFunction> icon_tf_;
   Texture footprint_;
 };
 

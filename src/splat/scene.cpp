@@ -45,9 +45,21 @@ const char* to_string(OpticalModel m) {
   return "?";
 }
 
-std::vector<std::string> example_names() { return {"tornado", "tornado-line-bundles"}; }
+std::vector<std::string> example_names() { return {"tornado", "tornado-line-bundles", "tornado-vands"}; }
 
 Scene example_scene(const std::string& name) {
+  if (name == "tornado-vands") {
+    // Velocity magnitude volume-rendered, icons coloured by height (thesis 6-6).
+    Scene s = example_scene("tornado");
+    s.technique = Technique::TexturedSplats;
+    s.size = 32;
+    s.textured.technique = TexturedTechnique::VandS;
+    s.icon_color_by = "height";
+    s.icon_colormap = "hot-to-cold";
+    s.colormap = "grey";
+    s.opacity = {{0.05f, 0.0f}, {0.15f, 0.08f}, {0.32f, 0.3f}};
+    return s;
+  }
   if (name == "tornado-line-bundles") {
     Scene s = example_scene("tornado");
     s.technique = Technique::LineBundles;
@@ -63,7 +75,8 @@ Scene example_scene(const std::string& name) {
     s.background = {0, 0, 0, 1};
     return s;
   }
-  if (name != "tornado") throw std::invalid_argument("unknown example '" + name + "' (known: tornado, tornado-line-bundles)");
+  if (name != "tornado")
+    throw std::invalid_argument("unknown example '" + name + "' (known: tornado, tornado-line-bundles, tornado-vands)");
   Scene s;
   s.procedural = "tornado";
   s.size = 48;

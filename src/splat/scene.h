@@ -15,6 +15,7 @@
 #include "raster/texture.h"
 #include "splat/kernels.h"
 #include "splat/line_bundles.h"
+#include "splat/textured_splats.h"
 #include "volume/camera.h"
 #include "volume/traversal.h"
 
@@ -53,7 +54,7 @@ struct IsosurfaceSpec {
   glm::vec3 color{0.9f, 0.85f, 0.7f};
 };
 
-enum class Technique { Scalar, LineBundles };
+enum class Technique { Scalar, LineBundles, TexturedSplats };
 
 struct Scene {
   Technique technique = Technique::Scalar;
@@ -73,6 +74,10 @@ struct Scene {
   std::string vector = "velocity";
   LineBundleParams line_bundles;
   bool color_by_scalar = false;  // line bundles: base colour from the scalar's transfer function
+  TexturedSplatParams textured;
+  IconTableSpec icons;
+  std::string icon_color_by;       // VandS: the icons' colour variable ("" = textured.icon_color)
+  std::string icon_colormap = "hot-to-cold";
 
   // Selection.
   std::optional<std::pair<float, float>> select_range;

@@ -25,6 +25,7 @@ inline float sqrt(float x) { return std::sqrt(x); }
 inline double sind(double x) { return std::sin(x); }
 inline double cosd(double x) { return std::cos(x); }
 inline double tand(double x) { return std::tan(x); }
+inline double atan2d(double y, double x) { return std::atan2(y, x); }
 
 constexpr double kPi = 3.14159265358979323846;
 
