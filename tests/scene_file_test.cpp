@@ -97,7 +97,7 @@ TEST(SceneFile, UnknownFieldsFailWhenTheSceneIsPrepared) {
     SceneRenderer r(s);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no field 'vorticity' (the volume has: velocity, magnitude)"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("no field 'vorticity' (the volume has: velocity, magnitude, height)"), std::string::npos);
   }
 }
 
