@@ -66,4 +66,33 @@ void BM_TornadoLineBundles(benchmark::State& state) {
 
 BENCHMARK(BM_TornadoLineBundles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+
+namespace {
+
+// Textured splats: tornado 64^3, VandS, 512 x 512.
+void BM_TornadoVandS(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  Scene s = example_scene("tornado-vands");
+  s.size = 64;
+  s.threads = threads;
+  s.planes.clear();
+  const SceneRenderer sr(s);
+  RasterOptions opt;
+  opt.threads = threads;
+  FrameInfo info;
+  RasterStats rs;
+  for (auto _ : state) {
+    const DrawList dl = sr.draw_list(0, &info);
+    Framebuffer fb(dl.width(), dl.height());
+    rs = rasterize(dl, fb, opt);
+    benchmark::DoNotOptimize(fb.plane_f32(0));
+  }
+  state.counters["splats/s"] = benchmark::Counter(double(info.splats), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["fragments/s"] = benchmark::Counter(double(rs.fragments), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_TornadoVandS)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK_MAIN();

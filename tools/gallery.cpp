@@ -6,6 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "io/animation.h"
 #include "io/contact_sheet.h"
 #include "splat/frame.h"
 
@@ -27,16 +28,86 @@ Scene bundle_base(int size, int threads) {
   return s;
 }
 
-Panel panel(const std::string& label, const Scene& s) {
-  return Panel{label, SceneRenderer(s).render(0, RasterOptions{})};
+Panel panel(const std::string& label, const Scene& s, int frame = 0) {
+  return Panel{label, SceneRenderer(s).render(frame, RasterOptions{})};
+}
+
+// A texture channel as a grey image, enlarged with nearest-neighbour.
+Framebuffer channel_image(const std::vector<float>& v, int n, int size) {
+  Framebuffer fb(size, size);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const float c = v[size_t(y * n / size) * size_t(n) + size_t(x * n / size)];
+      const size_t p = size_t(y) * size_t(size) + size_t(x);
+      for (int k = 0; k < 3; ++k) fb.plane_f32(k)[p] = c;
+      fb.plane_f32(3)[p] = 1;
+    }
+  return fb;
+}
+
+void textured_gallery(const std::string& dir, int size, int threads,
+                      const std::function<void(const std::string&, const std::string&, const std::vector<Panel>&, int)>& sheet,
+                      std::vector<std::string>& files) {
+  Scene base = example_scene("tornado-vands");
+  base.width = base.height = size;
+  base.threads = threads;
+  const Kernel k(KernelKind::CrawfisMax);
+  IconTableSpec spec = base.icons;
+  spec.seed = base.seed;
+  const IconTable table(k, spec, IconTextureKind::IconsAndFootprint);
+  const int n = spec.resolution;
+  sheet("splat-texture", "Textured splat: one texture, opacity and intensity (figure 6-1)",
+        {Panel{"opacity", channel_image(table.opacity(spec.foreshortening - 1, 0), n, size)},
+         Panel{"intensity", channel_image(table.intensity(spec.foreshortening - 1, 0), n, size)}},
+        2);
+  for (const bool opacity : {false, true}) {
+    std::vector<Panel> p;
+    for (int r = 0; r < spec.foreshortening; ++r)
+      for (int ph = 0; ph < spec.phases; ++ph)
+        p.push_back(Panel{"", channel_image(opacity ? table.opacity(r, ph) : table.intensity(r, ph), n, 64)});
+    sheet(opacity ? "table-opacity" : "table-intensity",
+          std::string("Texture table, ") + (opacity ? "opacity" : "intensity") +
+              ": foreshortening down, animation phase across (figures 6-2 to 6-5)",
+          p, spec.phases);
+  }
+  {
+    std::vector<Panel> p;
+    Scene vectors = base;
+    vectors.textured.technique = TexturedTechnique::Vectors;
+    vectors.icon_color_by.clear();
+    vectors.colormap = "cold-to-hot";
+    vectors.textured.stretch = true;
+    p.push_back(panel("Vectors (6-8): icons only, coloured by |v|, stretched", vectors));
+    Scene cloud = base;
+    cloud.textured.technique = TexturedTechnique::VecCloud;
+    cloud.icon_color_by.clear();
+    cloud.textured.icon_color = {1.0f, 0.85f, 0.3f};
+    p.push_back(panel("VecCloud (6-9): |v| with yellow icons", cloud));
+    p.push_back(panel("VandS (6-6): |v| grey, icons by height", base));
+    sheet("techniques", "Textured splats: the three techniques", p, 3);
+  }
+  {
+    std::vector<Panel> p;
+    std::vector<Framebuffer> frames;
+    const SceneRenderer r(base);
+    for (int f = 0; f < 16; ++f) {
+      frames.push_back(r.render(f, RasterOptions{}));
+      p.push_back(Panel{fmt::format("frame {}", f), frames.back()});
+    }
+    sheet("loop", "Textured splats: a 16-frame loop of the tornado (VandS, phase speed 1/16)", p, 8);
+    const std::string gif = (std::filesystem::path(dir) / "loop.gif").string();
+    write_gif(frames, 10, gif);
+    files.push_back(gif);
+  }
 }
 
 }  // namespace
 
-std::vector<std::string> gallery_names() { return {"line-bundles"}; }
+std::vector<std::string> gallery_names() { return {"line-bundles", "textured-splats"}; }
 
 std::vector<std::string> write_gallery(const std::string& technique, const std::string& dir, int size, int threads) {
-  if (technique != "line-bundles") throw std::runtime_error("unknown gallery '" + technique + "' (known: line-bundles)");
+  if (technique != "line-bundles" && technique != "textured-splats")
+    throw std::runtime_error("unknown gallery '" + technique + "' (known: line-bundles, textured-splats)");
   std::filesystem::create_directories(dir);
   std::vector<std::string> files;
   auto sheet = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
@@ -44,6 +115,10 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
     write_contact_sheet(panels, cols, title, path);
     files.push_back(path);
   };
+  if (technique == "textured-splats") {
+    textured_gallery(dir, size, threads, sheet, files);
+    return files;
+  }
   const Scene base = bundle_base(size, threads);
   {
     std::vector<Panel> p;

@@ -3,6 +3,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
@@ -21,7 +22,9 @@ void write_contact_sheet(const std::vector<Panel>& panels, int columns, const st
   const float grey[3] = {0.12f, 0.12f, 0.12f};
   OIIO::ImageBufAlgo::fill(sheet, grey);
   const float white[3] = {1, 1, 1};
-  OIIO::ImageBufAlgo::render_text(sheet, gap, header - 8, title, 18, "DejaVuSans", white);
+  // A title that fits the sheet's width (about 0.55 em per character).
+  const int title_size = std::max(9, std::min(18, int(double(W - 2 * gap) / (0.55 * double(title.size() + 1)))));
+  OIIO::ImageBufAlgo::render_text(sheet, gap, header - 8, title, title_size, "DejaVuSans", white);
   for (size_t n = 0; n < panels.size(); ++n) {
     const Framebuffer& fb = panels[n].image;
     if (fb.width() != w || fb.height() != h) throw std::runtime_error("contact sheet panels differ in size");
@@ -31,8 +34,10 @@ void write_contact_sheet(const std::vector<Panel>& panels, int columns, const st
     OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::channels(panel, 3, {});
     OIIO::ImageBufAlgo::paste(sheet, x, y, 0, 0, rgb);
     // The label in a dark band at the panel's top.
-    OIIO::ImageBufAlgo::fill(sheet, grey, OIIO::ROI(x, x + w, y, y + 20));
-    OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + 15, panels[n].label, 13, "DejaVuSans", white);
+    if (!panels[n].label.empty()) {
+      OIIO::ImageBufAlgo::fill(sheet, grey, OIIO::ROI(x, x + w, y, y + 20));
+      OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + 15, panels[n].label, 13, "DejaVuSans", white);
+    }
   }
   write_atomically(path, [&](const std::string& tmp) {
     if (!sheet.write(tmp)) throw std::runtime_error("cannot write " + path + ": " + sheet.geterror());
