@@ -158,6 +158,34 @@ TEST(LineBundles, DegenerateVectorsAreSkippedWithoutNaN) {
     for (float x : {lv.x, lv.y, lv.z, lv.r, lv.g, lv.b, lv.a}) EXPECT_FALSE(std::isnan(x));
 }
 
+TEST(LineBundles, ATableOfPrebuiltBundlesIsSharedByEqualColours) {
+  Fixture f;
+  const Field& m = f.vol.field("magnitude");
+  const TransferFunction tf(ColorMap::named("cold-to-hot"), 0, 0.32f);
+  BundleColoring coloring{&m, &tf};
+  LineBundleParams p;
+  p.table_size = 4;
+  p.vec_jitter = {0, 0, 0};
+  // Two points whose magnitudes fall into the same quarter of the range.
+  const auto& d = f.vol.grid().dims();
+  size_t a = SIZE_MAX, b = SIZE_MAX;
+  for (size_t q = 0; q < m.data.size() && b == SIZE_MAX; ++q) {
+    if (int(m.data[q] / 0.32f * 4) != 1) continue;
+    (a == SIZE_MAX ? a : b) = q;
+  }
+  ASSERT_NE(b, SIZE_MAX);
+  const auto la = make_bundle(f.vol.grid(), f.v, a, p, coloring, f.vref, f.cam);
+  const auto lb = make_bundle(f.vol.grid(), f.v, b, p, coloring, f.vref, f.cam);
+  ASSERT_EQ(la.size(), lb.size());
+  for (size_t i = 0; i < la.size(); ++i) EXPECT_EQ(la[i].middle_color, lb[i].middle_color);  // one prebuilt bundle
+  // Without the table every splat has its own.
+  p.table_size = 0;
+  const auto ua = make_bundle(f.vol.grid(), f.v, a, p, coloring, f.vref, f.cam);
+  const auto ub = make_bundle(f.vol.grid(), f.v, b, p, coloring, f.vref, f.cam);
+  EXPECT_NE(ua[0].middle_color, ub[0].middle_color);
+  (void)d;
+}
+
 Scene bundle_scene(bool smooth, bool color) {
   Scene s = example_scene("tornado-line-bundles");
   s.size = 20;
