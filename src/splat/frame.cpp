@@ -123,13 +123,7 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
     coloring.icon_tf = icon_tf_.get();
     const size_t splats =
         emit_textured_splats(dl, volume_->grid(), *vectors_, order, cam, prm, coloring, *icons_, ids, frame, scene_.threads);
-    if (info) {
-      info->points = volume_->grid().point_count();
-      info->selected = order.size();
-      info->splats = splats;
-      info->opaque_triangles = mesh_.positions.size() / 3 + 2 * scene_.planes.size();
-      info->primitives = dl.primitive_count();
-    }
+    fill_info(info, order.size(), splats, dl);
     return dl;
   }
   if (scene_.technique == Technique::LineBundles) {
@@ -141,13 +135,7 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
       coloring.tf = tf_.get();
     }
     const size_t bundles = emit_line_bundles(dl, volume_->grid(), *vectors_, order, cam, prm, coloring, scene_.threads);
-    if (info) {
-      info->points = volume_->grid().point_count();
-      info->selected = order.size();
-      info->splats = bundles;
-      info->opaque_triangles = mesh_.positions.size() / 3 + 2 * scene_.planes.size();
-      info->primitives = dl.primitive_count();
-    }
+    fill_info(info, order.size(), bundles, dl);
     return dl;
   }
   ScalarSplatConfig cfg;
@@ -160,14 +148,17 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
   if (scene_.kind == SplatKind::Texture) cfg.texture = dl.upload_texture(footprint_);
   const size_t splats =
       emit_scalar_splats(dl, volume_->grid(), *scalar_, order, cam, *tf_, cfg, scene_.threads);
-  if (info) {
-    info->points = volume_->grid().point_count();
-    info->selected = order.size();
-    info->splats = splats;
-    info->opaque_triangles = mesh_.positions.size() / 3 + 2 * scene_.planes.size();
-    info->primitives = dl.primitive_count();
-  }
+  fill_info(info, order.size(), splats, dl);
   return dl;
+}
+
+void SceneRenderer::fill_info(FrameInfo* info, size_t selected, size_t splats, const DrawList& dl) const {
+  if (!info) return;
+  info->points = volume_->grid().point_count();
+  info->selected = selected;
+  info->splats = splats;
+  info->opaque_triangles = mesh_.positions.size() / 3 + 2 * scene_.planes.size();
+  info->primitives = dl.primitive_count();
 }
 
 Framebuffer SceneRenderer::render(int frame, const RasterOptions& options, FrameInfo* info) const {

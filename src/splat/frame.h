@@ -39,6 +39,8 @@ class SceneRenderer {
   size_t memory_bytes() const;
 
  private:
+  void fill_info(FrameInfo* info, size_t selected, size_t splats, const DrawList& dl) const;
+
   Scene scene_;
   std::unique_ptr<Volume> volume_;
   const Field* scalar_ = nullptr;

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "splat/scalar_splats.h"
 #include "splat/splat_rng.h"
 #include "volume/octree.h"
 
@@ -146,13 +147,7 @@ size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, c
   if (prm.lines < 1 || prm.lines > 10000) throw std::invalid_argument("line bundles need 1..10000 lines");
   if (!(prm.splat_size > 0) || !(prm.vec_scale >= 0)) throw std::invalid_argument("bundle size and vector scale must be positive");
   const double vref = prm.vec_reference > 0 ? prm.vec_reference : std::max(largest_magnitude(vectors), 1e-30);
-  PipelineState st;
-  st.blend_enable = true;
-  st.blend_src = BlendFactor::SrcAlpha;
-  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
-  st.depth_test = true;
-  st.depth_func = CompareFunc::Less;
-  st.depth_write = false;  // test but do not set (thesis 5.2)
+  PipelineState st = translucent_state();
   st.line_smooth = prm.smooth;
   st.line_width = prm.line_width;
   dl.set_state(st);

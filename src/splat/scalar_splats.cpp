@@ -40,12 +40,19 @@ void splat_basis(const Camera& cam, const glm::dvec3& centre, glm::dvec3& u, glm
   v = glm::cross(u, n);
 }
 
-PipelineState scalar_splat_state(const ScalarSplatConfig& cfg) {
+PipelineState translucent_state() {
   PipelineState st;
   st.depth_test = true;
   st.depth_func = CompareFunc::Less;
   st.depth_write = false;  // "test but do not set" (thesis 5.2)
   st.blend_enable = true;
+  st.blend_src = BlendFactor::SrcAlpha;
+  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  return st;
+}
+
+PipelineState scalar_splat_state(const ScalarSplatConfig& cfg) {
+  PipelineState st = translucent_state();
   switch (cfg.model) {
     case OpticalModel::Over:
       st.blend_src = BlendFactor::SrcAlpha;

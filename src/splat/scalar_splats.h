@@ -25,6 +25,10 @@ struct ScalarSplatConfig {
   float opacity_scale = 1.0f;
 };
 
+// What every splat and bundle is drawn with: depth test LESS without depth
+// writes ("test but do not set", thesis 5.2) and over blending.
+PipelineState translucent_state();
+
 // The pipeline state the splats are drawn with (depth test without depth
 // writes, thesis 5.2; blending per optical model; texturing for Texture).
 PipelineState scalar_splat_state(const ScalarSplatConfig& cfg);

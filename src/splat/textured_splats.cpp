@@ -48,13 +48,7 @@ size_t emit_textured_splats(DrawList& dl, const Grid& grid, const Field& vectors
   if (!(prm.splat_size > 0)) throw std::invalid_argument("splat size must be positive");
   const double vref = std::max(largest_magnitude(vectors), 1e-30);
   const double unit = grid.min_spacing();
-  PipelineState base;
-  base.depth_test = true;
-  base.depth_func = CompareFunc::Less;
-  base.depth_write = false;
-  base.blend_enable = true;
-  base.blend_src = BlendFactor::SrcAlpha;
-  base.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  PipelineState base = translucent_state();
   base.texture_enable = true;
   base.env_mode = prm.technique == TexturedTechnique::Vectors ? TexEnvMode::Modulate : TexEnvMode::Blend;
   base.min_filter = base.mag_filter = TexFilter::Linear;
