@@ -73,6 +73,7 @@ add_library(refsplat
   src/io/image_hash.cpp
   src/io/contact_sheet.cpp
   src/io/animation.cpp
+  src/io/image_compare.cpp
 )
 target_include_directories(refsplat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO fmt::fmt nlohmann_json::nlohmann_json)
@@ -85,6 +86,18 @@ target_include_directories(refsplat_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tool
 add_executable(refsplat_cli tools/refsplat.cpp tools/gallery.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)
 target_link_libraries(refsplat_cli PRIVATE refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
+
+# The GL replayer (GPU validation): on where EGL and desktop GL exist.
+find_package(OpenGL COMPONENTS OpenGL EGL)
+option(REFSPLAT_GL "Build refsplat-gl, the OpenGL replayer of DrawLists" ${OpenGL_EGL_FOUND})
+if(REFSPLAT_GL)
+  add_library(refsplat_glreplay STATIC tools/gl/gl_replay.cpp)
+  target_include_directories(refsplat_glreplay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/gl)
+  target_link_libraries(refsplat_glreplay PUBLIC refsplat OpenGL::GL OpenGL::EGL)
+  add_executable(refsplat_gl tools/gl/refsplat_gl.cpp)
+  set_target_properties(refsplat_gl PROPERTIES OUTPUT_NAME refsplat-gl)
+  target_link_libraries(refsplat_gl PRIVATE refsplat_glreplay CLI11::CLI11 fmt::fmt)
+endif()
 
 if(REFSPLAT_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libhwy-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   fonts-dejavu-core
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
 )
 
 missing=()

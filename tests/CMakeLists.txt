@@ -27,3 +27,11 @@ add_executable(refsplat_tests
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)
 gtest_discover_tests(refsplat_tests DISCOVERY_TIMEOUT 60)
+
+# refsplat against a real OpenGL (skipped where no context can be made).
+if(REFSPLAT_GL)
+  add_executable(refsplat_gl_tests gl_conformance_test.cpp test_util.cpp)
+  target_link_libraries(refsplat_gl_tests PRIVATE refsplat_glreplay GTest::gtest GTest::gtest_main)
+  target_include_directories(refsplat_gl_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  gtest_discover_tests(refsplat_gl_tests DISCOVERY_TIMEOUT 60)
+endif()

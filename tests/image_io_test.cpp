@@ -58,3 +58,36 @@ TEST(ImageIo, FailedWritesLeaveNothing) {
 }
 
 }  // namespace
+
+#include "io/image_compare.h"
+
+namespace {
+
+TEST(ImageCompare, IdenticalPassAndAOnePixelChangeIsFoundWhereItIs) {
+  const Framebuffer fb = test::render(make_demo_drawlist(64, 48));
+  const fs::path dir = fs::temp_directory_path() / "refsplat_compare";
+  fs::create_directories(dir);
+  const std::string a = (dir / "a.png").string();
+  write_image(fb, a);
+  const ImageF ia = read_image(a);
+  ImageF ib = ia;
+  const CompareResult same = compare_images(ia, ib, 1e-6);
+  EXPECT_EQ(same.pixels_over, 0u);
+  EXPECT_EQ(same.max_error, 0.0);
+  // One pixel at (x 17, y 9) from the top, green channel.
+  ib.rgba[(size_t(9) * 64 + 17) * 4 + 1] += 0.25f;
+  const CompareResult one = compare_images(ia, ib, 1e-6);
+  EXPECT_EQ(one.pixels_over, 1u);
+  EXPECT_EQ(one.max_x, 17);
+  EXPECT_EQ(one.max_y, 9);
+  EXPECT_EQ(one.max_channel, 1);
+  EXPECT_NEAR(one.max_error, 0.25, 1e-6);
+  ImageF small = ia;
+  small.width = 10;
+  EXPECT_TRUE(compare_images(ia, small, 0).size_mismatch);
+  write_heat_map(ia, ib, 0.25, (dir / "heat.png").string());
+  EXPECT_TRUE(fs::exists(dir / "heat.png"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
 // The refsplat command line.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <tbb/parallel_for.h>
@@ -16,6 +17,7 @@
 #include "gallery.h"
 #include "io/animation.h"
 #include "io/drawlist_file.h"
+#include "io/image_compare.h"
 #include "io/image_hash.h"
 #include "io/image_io.h"
 #include "io/scene_file.h"
@@ -100,6 +102,44 @@ void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat f
              st.primitives, st.culled, st.fragments, secs, hex64(hash_framebuffer(fb)));
 }
 
+// Primitives of dl whose window-space bounds hold pixel (x, y) (bottom-up),
+// as "Kind #n (command c)", the first `most` of them.
+std::vector<std::string> primitives_covering(const DrawList& dl, int x, int y, size_t most) {
+  std::vector<std::string> out;
+  uint32_t state = 0;
+  uint64_t n = 0;
+  for (size_t ci = 0; ci < dl.commands().size() && out.size() < most; ++ci) {
+    const Command& c = dl.commands()[ci];
+    if (c.op == Op::SetState) state = c.index;
+    const PipelineState& st = dl.states()[state];
+    auto check = [&](float x0, float y0, float x1, float y1, const char* kind, uint64_t index) {
+      if (x + 1 > x0 && x < x1 && y + 1 > y0 && y < y1 && out.size() < most)
+        out.push_back(fmt::format("{} #{} (command {}, state {})", kind, index, ci, state));
+    };
+    if (c.op == Op::Triangles || c.op == Op::Quads) {
+      const uint32_t per = c.op == Op::Triangles ? 3 : 4;
+      for (uint32_t i = 0; i < c.count; i += per, ++n) {
+        float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+        for (uint32_t k = 0; k < per; ++k) {
+          const Vertex& v = dl.vertices()[c.index + i + k];
+          x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+        }
+        check(x0, y0, x1, y1, per == 3 ? "triangle" : "quad", n);
+      }
+    } else if (c.op == Op::Lines || c.op == Op::Points) {
+      const uint32_t per = c.op == Op::Lines ? 2 : 1;
+      const float r = 0.5f * (c.op == Op::Lines ? st.line_width : st.point_size) + 1.0f;
+      for (uint32_t i = 0; i < c.count; i += per, ++n) {
+        const LineVertex& a = dl.line_vertices()[c.index + i];
+        const LineVertex& b = dl.line_vertices()[c.index + i + per - 1];
+        check(std::min(a.x, b.x) - r, std::min(a.y, b.y) - r, std::max(a.x, b.x) + r, std::max(a.y, b.y) + r,
+              per == 2 ? "line" : "point", n);
+      }
+    }
+  }
+  return out;
+}
+
 Scene load_scene(const std::string& file, const std::string& example) {
   if (!example.empty()) return example_scene(example);
   return read_scene_file(file);
@@ -155,6 +195,19 @@ int main(int argc, char** argv) {
   animate->add_option("--fps", anim_fps, "GIF frame rate")->check(CLI::Range(0.1, 100.0));
   animate->add_option("--jobs", anim_jobs, "frames rendered at once (the frames are the same either way)")->check(CLI::Range(1, 256));
   anim_flags.add_to(animate);
+
+  // diff
+  auto* diff = app.add_subcommand("diff", "compare two images (exit 0 pass, 1 warn, 2 fail, 3 sizes differ, 4 unreadable)");
+  std::string diff_a, diff_b, diff_heat, diff_dl;
+  double diff_fail = 1e-6, diff_warn = 1e-6, diff_failpct = 0, diff_warnpct = 0;
+  diff->add_option("a", diff_a, "first image")->required();
+  diff->add_option("b", diff_b, "second image")->required();
+  diff->add_option("--fail", diff_fail, "a pixel fails when a channel differs by more than this (0..1)");
+  diff->add_option("--warn", diff_warn, "a pixel warns when a channel differs by more than this");
+  diff->add_option("--failpercent", diff_failpct, "fail only when more than this percentage of pixels fail");
+  diff->add_option("--warnpercent", diff_warnpct, "warn only when more than this percentage of pixels warn");
+  diff->add_option("--heatmap", diff_heat, "write a heat map of the differences (PNG)");
+  diff->add_option("--drawlist", diff_dl, "the DrawList both images came from: name the primitives at the worst pixel");
 
   // gallery
   auto* gallery = app.add_subcommand("gallery", "contact sheets of a technique's parameter sweeps (thesis figures)");
@@ -266,6 +319,44 @@ int main(int argc, char** argv) {
         fmt::print("{}: {} frames\n", anim_gif, anim_frames);
       }
       fmt::print("{} frames in {:.2f} s\n", anim_frames, seconds_since(t0));
+    } else if (*diff) {
+      ImageF a, b;
+      try {
+        a = read_image(diff_a);
+        b = read_image(diff_b);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "refsplat: error: %s\n", e.what());
+        return 4;
+      }
+      const CompareResult fr = compare_images(a, b, diff_fail);
+      if (fr.size_mismatch) {
+        fmt::print("FAIL: sizes differ ({}x{} vs {}x{})\n", a.width, a.height, b.width, b.height);
+        return 3;
+      }
+      const CompareResult wr = compare_images(a, b, diff_warn);
+      fmt::print("mean error {:.6g}, RMS {:.6g}, PSNR {:.2f} dB, max error {:.6g} at pixel ({}, {}) channel {}\n",
+                 fr.mean_error, fr.rms_error, fr.psnr, fr.max_error, fr.max_x, fr.max_y, "RGBA"[fr.max_channel]);
+      const double fail_pct = 100.0 * double(fr.pixels_over) / double(fr.pixels);
+      const double warn_pct = 100.0 * double(wr.pixels_over) / double(wr.pixels);
+      fmt::print("{} pixels ({:.4f}%) over the fail threshold {:g}, {} ({:.4f}%) over the warn threshold {:g}\n",
+                 fr.pixels_over, fail_pct, diff_fail, wr.pixels_over, warn_pct, diff_warn);
+      if (!diff_heat.empty()) write_heat_map(a, b, std::max(fr.max_error, 1e-6), diff_heat);
+      if (!diff_dl.empty() && fr.max_error > 0) {
+        const DrawList dl = read_drawlist_file(diff_dl);
+        const int gy = dl.height() - 1 - fr.max_y;  // the DrawList's rows are bottom-up
+        const auto prims = primitives_covering(dl, fr.max_x, gy, 10);
+        fmt::print("primitives at the worst pixel ({}, {} in window coordinates): {}\n", fr.max_x, gy,
+                   prims.empty() ? std::string("none") : fmt::format("{}", fmt::join(prims, "; ")));
+      }
+      if (fr.pixels_over > 0 && fail_pct > diff_failpct) {
+        fmt::print("FAIL\n");
+        return 2;
+      }
+      if (wr.pixels_over > 0 && warn_pct > diff_warnpct) {
+        fmt::print("WARNING\n");
+        return 1;
+      }
+      fmt::print("PASS\n");
     } else if (*gallery) {
       for (const std::string& f : write_gallery(gallery_technique, gallery_dir, gallery_size, gallery_threads))
         fmt::print("{}\n", f);
