@@ -31,6 +31,8 @@ find_package(glm REQUIRED)
 # file is correct, so use that.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
@@ -74,9 +76,14 @@ add_library(refsplat
   src/io/contact_sheet.cpp
   src/io/animation.cpp
   src/io/image_compare.cpp
+  src/io/volume_file.cpp
+  src/io/vtk_legacy.cpp
+  src/io/nrrd.cpp
+  src/io/raw_json.cpp
+  src/io/netcdf.cpp
 )
 target_include_directories(refsplat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO PkgConfig::NETCDF ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json)
 
 # The built-in demo scene is shared by the command line and the tests.
 add_library(refsplat_demo STATIC tools/demo_scene.cpp)

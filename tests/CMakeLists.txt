@@ -23,8 +23,9 @@ add_executable(refsplat_tests
   scene_file_test.cpp
   line_bundles_test.cpp
   textured_splats_test.cpp
+  volume_file_test.cpp
 )
-target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo GTest::gtest GTest::gtest_main)
+target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)
 gtest_discover_tests(refsplat_tests DISCOVERY_TIMEOUT 60)
 

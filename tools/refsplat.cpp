@@ -9,6 +9,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -21,6 +23,7 @@
 #include "io/image_hash.h"
 #include "io/image_io.h"
 #include "io/scene_file.h"
+#include "io/volume_file.h"
 #include "raster/renderer.h"
 #include "splat/frame.h"
 
@@ -177,7 +180,8 @@ int main(int argc, char** argv) {
   // info
   auto* info = app.add_subcommand("info", "say what a scene will draw: counts, bounds, memory");
   std::string info_scene, info_example;
-  info->add_option("scene", info_scene, "the scene file")->check(CLI::ExistingFile);
+  info->add_option("scene", info_scene, "a scene file, or a volume file (.nc, .vtk, .nrrd, .nhdr, .json)")
+      ->check(CLI::ExistingFile);
   info->add_option("--example", info_example, "a built-in scene instead of a file: tornado")
       ->check(CLI::IsMember(example_names()));
 
@@ -190,7 +194,11 @@ int main(int argc, char** argv) {
   animate->add_option("scene", anim_scene, "the scene file")->check(CLI::ExistingFile);
   animate->add_option("--example", anim_example, "a built-in scene instead of a file")->check(CLI::IsMember(example_names()));
   animate->add_option("--frames", anim_frames, "number of frames")->check(CLI::Range(1, 100000));
-  animate->add_option("-o,--output", anim_out, "frame file pattern, e.g. out_%04d.png")->required();
+  bool anim_time_series = false;
+  anim_out = "image_%04d.png";
+  animate->add_option("-o,--output", anim_out, "frame file pattern (default image_%04d.png)");
+  animate->add_flag("--time-series", anim_time_series,
+                    "one frame per time step of the scene's data file, with the colour range fixed across steps");
   animate->add_option("--gif", anim_gif, "also write the frames as one looping animated GIF");
   animate->add_option("--fps", anim_fps, "GIF frame rate")->check(CLI::Range(0.1, 100.0));
   animate->add_option("--jobs", anim_jobs, "frames rendered at once (the frames are the same either way)")->check(CLI::Range(1, 256));
@@ -266,6 +274,26 @@ int main(int argc, char** argv) {
       write_drawlist_file(dl, record_out);
       fmt::print("{}: {} primitives ({} splats), {} states, {} textures\n", record_out, dl.primitive_count(), fi.splats,
                  dl.states().size(), dl.textures().size());
+    } else if (*info && info_example.empty() && !info_scene.empty() &&
+               std::filesystem::path(info_scene).extension() != ".json" &&
+               std::filesystem::path(info_scene).extension() != ".JSON") {
+      // A volume file: variables, dimensions, ranges, missing values.
+      const TimeSeries ts = read_volume_file(info_scene);
+      const Grid& g = *ts.grid;
+      fmt::print("{}: {}x{}x{} points ({}), {} time step{}\n", info_scene, g.dim(0), g.dim(1), g.dim(2),
+                 g.is_regular() ? "regular" : "rectilinear", ts.steps.size(), ts.steps.size() == 1 ? "" : "s");
+      for (int a = 0; a < 3; ++a)
+        fmt::print("  {}: {:g} .. {:g}{}\n", "xyz"[a], g.coord(a, 0), g.coord(a, g.dim(a) - 1),
+                   g.increasing(a) ? "" : " (decreasing)");
+      for (const Field& f : ts.steps[0].fields()) {
+        if (f.kind == FieldKind::Scalar) {
+          const auto r = value_range(f);
+          fmt::print("  {} (scalar): range {}, {} missing\n", f.name,
+                     r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing);
+        } else {
+          fmt::print("  {} (vector): {} missing\n", f.name, f.missing);
+        }
+      }
     } else if (*info) {
       need_one(info_scene, info_example);
       const Scene scene = load_scene(info_scene, info_example);
@@ -295,7 +323,33 @@ int main(int argc, char** argv) {
       Scene scene = load_scene(anim_scene, anim_example);
       if (anim_flags.threads) scene.threads = anim_flags.threads;
       scene.framebuffer = anim_flags.color_format(scene.framebuffer);
-      frame_path(anim_out, 0);  // check the pattern before any work
+      frame_path(anim_out, 0);  // check the pattern and the directory before any work
+      if (const auto dir = std::filesystem::path(frame_path(anim_out, 0)).parent_path(); !dir.empty() && !std::filesystem::is_directory(dir))
+        throw std::runtime_error("directory " + dir.string() + " does not exist");
+      if (anim_time_series) {
+        // One frame per time step, the colour range fixed over all of them.
+        if (scene.file.empty()) throw std::runtime_error("--time-series needs a scene with a data file");
+        VolumeReadOptions o;
+        o.variables = scene.file_variables;
+        o.vector_components = scene.file_vector;
+        const TimeSeries ts = read_volume_file(scene.file, o);
+        if (!scene.range) {
+          float lo = INFINITY, hi = -INFINITY;
+          for (const Volume& v : ts.steps)
+            if (const auto r = value_range(v.field(scene.scalar))) lo = std::min(lo, r->first), hi = std::max(hi, r->second);
+          if (lo > hi) throw std::runtime_error("'" + scene.scalar + "' has no values in any time step");
+          scene.range = std::make_pair(lo, hi);
+        }
+        anim_frames = int(ts.steps.size());
+        for (int f = 0; f < anim_frames; ++f) {
+          Scene step = scene;
+          step.time_step = f;
+          const Framebuffer fb = SceneRenderer(step).render(0, anim_flags.options());
+          write_image(fb, frame_path(anim_out, f), anim_flags.alpha);
+          fmt::print("{}: time {:g}, hash {}\n", frame_path(anim_out, f), ts.times[size_t(f)], hex64(hash_framebuffer(fb)));
+        }
+        return 0;
+      }
       const SceneRenderer sr(scene);
       std::vector<Framebuffer> frames;
       frames.reserve(size_t(anim_frames));

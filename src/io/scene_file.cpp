@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -225,12 +226,33 @@ Scene parse(const json& root) {
   }
   if (top.has("data")) {
     const Obj d = top.object("data");
-    d.only({"procedural", "size", "time"});
+    d.only({"procedural", "size", "time", "file", "variables", "vector", "time_step"});
+    s.file = d.text("file", "");
+    auto names = [&](const char* key) {
+      std::vector<std::string> out;
+      if (!d.has(key)) return out;
+      const json& v = d.at(key);
+      if (!v.is_array()) Obj::fail(d.path(key), "expected an array of variable names, got " + type_name(v));
+      for (size_t i = 0; i < v.size(); ++i) {
+        if (!v[i].is_string()) Obj::fail(fmt::format("{}[{}]", d.path(key), i), "expected a variable name");
+        out.push_back(v[i].get<std::string>());
+      }
+      return out;
+    };
+    s.file_variables = names("variables");
+    s.file_vector = names("vector");
+    if (!s.file_vector.empty() && (s.file_vector.size() < 2 || s.file_vector.size() > 3))
+      Obj::fail(d.path("vector"), "needs 2 or 3 component variables");
+    if (!s.file_vector.empty()) s.vector = "wind";
+    s.time_step = int(d.integer("time_step", 0, 1000000, 0));
     s.procedural = d.choice("procedural", {"tornado", "gravity", "sines"}, s.procedural);
     s.size = int(d.integer("size", 2, 1024, s.size));
     s.time = d.number("time", -1e9, 1e9, s.time);
   }
-  s.scalar = top.text("scalar", s.procedural == "tornado" ? "magnitude" : s.procedural == "gravity" ? "potential" : "sines");
+  s.scalar = top.text("scalar", !s.file_variables.empty()      ? s.file_variables[0]
+                                : s.procedural == "tornado" ? "magnitude"
+                                : s.procedural == "gravity" ? "potential"
+                                                            : "sines");
   if (top.has("transfer_function")) {
     const Obj t = top.object("transfer_function");
     t.only({"colormap", "range", "opacity", "opacity_scale"});
@@ -357,7 +379,11 @@ Scene parse_scene(const std::string& text) {
 Scene read_scene_file(const std::string& path) {
   const std::vector<uint8_t> bytes = read_file_bytes(path);
   try {
-    return parse_scene(std::string(bytes.begin(), bytes.end()));
+    Scene s = parse_scene(std::string(bytes.begin(), bytes.end()));
+    // A data file is found relative to the scene file.
+    if (!s.file.empty() && std::filesystem::path(s.file).is_relative())
+      s.file = (std::filesystem::path(path).parent_path() / s.file).string();
+    return s;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

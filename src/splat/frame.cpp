@@ -3,13 +3,25 @@
 #include <stdexcept>
 
 #include "splat/footprint_texture.h"
+#include "io/volume_file.h"
 #include "volume/procedural.h"
 
 namespace refsplat {
 
 Volume make_scene_volume(const Scene& s) {
-  if (s.size < 2 || s.size > 1024) throw std::invalid_argument("data.size must be in 2..1024");
+  if (s.file.empty() && (s.size < 2 || s.size > 1024)) throw std::invalid_argument("data.size must be in 2..1024");
   Volume v = [&] {
+    if (!s.file.empty()) {
+      VolumeReadOptions o;
+      o.variables = s.file_variables;
+      o.vector_components = s.file_vector;
+      o.time_begin = s.time_step;
+      o.time_end = s.time_step + 1;
+      TimeSeries ts = read_volume_file(s.file, o);
+      Volume out(ts.grid);
+      for (const Field& f : ts.steps.at(0).fields()) out.add(f);
+      return out;
+    }
     if (s.procedural == "tornado") return tornado_volume(s.size, s.time);
     if (s.procedural == "gravity") return gravity_volume(s.size);
     if (s.procedural == "sines") return sines_volume(s.size);

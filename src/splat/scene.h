@@ -58,7 +58,11 @@ enum class Technique { Scalar, LineBundles, TexturedSplats };
 
 struct Scene {
   Technique technique = Technique::Scalar;
-  // Data: a procedural field.
+  // Data: a file (NetCDF, VTK, NRRD, raw + JSON), or a procedural field.
+  std::string file;                         // when set, read instead of `procedural`
+  std::vector<std::string> file_variables;  // empty: all
+  std::vector<std::string> file_vector;     // component variables of the vector field "wind"
+  int time_step = 0;
   std::string procedural = "tornado";  // tornado, gravity, sines
   int size = 32;                       // points per axis
   double time = 0;

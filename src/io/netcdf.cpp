@@ -1,0 +1,364 @@
+// NetCDF through libnetcdf, with the CF conventions: coordinate variables
+// (regular or rectilinear, decreasing axes such as pressure levels),
+// _FillValue / missing_value / valid ranges as missing data, scale_factor and
+// add_offset, the time dimension as time steps, and a wind vector from CF
+// standard names or chosen variables. Dimensions (time, z, y, x) or
+// (time, y, x): the last dimension varies fastest, as refsplat's i.
+#include <netcdf.h>
+#include <netcdf_mem.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "io/reader_util_p.h"
+#include "io/volume_file.h"
+
+namespace refsplat {
+
+using io_detail::fail;
+
+namespace {
+
+void check(const std::string& name, int status, const std::string& what) {
+  if (status != NC_NOERR) fail(name, what + ": " + nc_strerror(status));
+}
+
+struct VarInfo {
+  int id;
+  std::string name;
+  nc_type type;
+  std::vector<int> dims;
+};
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string text_attribute(int ncid, int var, const char* att) {
+  nc_type t;
+  size_t len;
+  if (nc_inq_att(ncid, var, att, &t, &len) != NC_NOERR) return "";
+  if (t == NC_CHAR) {
+    std::string s(len, '\0');
+    if (nc_get_att_text(ncid, var, att, s.data()) != NC_NOERR) return "";
+    while (!s.empty() && s.back() == '\0') s.pop_back();
+    return s;
+  }
+  if (t == NC_STRING && len == 1) {
+    char* v = nullptr;
+    if (nc_get_att_string(ncid, var, att, &v) != NC_NOERR || v == nullptr) return "";
+    std::string s(v);
+    nc_free_string(1, &v);
+    return s;
+  }
+  return "";
+}
+
+std::vector<double> number_attribute(int ncid, int var, const char* att) {
+  nc_type t;
+  size_t len;
+  if (nc_inq_att(ncid, var, att, &t, &len) != NC_NOERR || t == NC_CHAR || t == NC_STRING || len == 0 || len > 64) return {};
+  std::vector<double> v(len);
+  if (nc_get_att_double(ncid, var, att, v.data()) != NC_NOERR) return {};
+  return v;
+}
+
+bool numeric(nc_type t) { return t != NC_CHAR && t != NC_STRING && t >= NC_BYTE && t <= NC_UINT64; }
+
+TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt) {
+  int ndims = 0, nvars = 0, ngatts = 0, unlim = -1;
+  check(name, nc_inq(ncid, &ndims, &nvars, &ngatts, &unlim), "cannot read the file's structure");
+  std::vector<std::string> dim_names(size_t(std::max(ndims, 0)));
+  std::vector<size_t> dim_len(size_t(std::max(ndims, 0)));
+  for (int d = 0; d < ndims; ++d) {
+    char buf[NC_MAX_NAME + 1];
+    check(name, nc_inq_dim(ncid, d, buf, &dim_len[size_t(d)]), "cannot read a dimension");
+    dim_names[size_t(d)] = buf;
+  }
+  std::vector<VarInfo> vars;
+  std::map<std::string, int> by_name;
+  for (int v = 0; v < nvars; ++v) {
+    char buf[NC_MAX_NAME + 1];
+    VarInfo vi;
+    int nd = 0;
+    check(name, nc_inq_varname(ncid, v, buf), "cannot read a variable");
+    check(name, nc_inq_vartype(ncid, v, &vi.type), "cannot read a variable");
+    check(name, nc_inq_varndims(ncid, v, &nd), "cannot read a variable");
+    if (nd < 0 || nd > NC_MAX_VAR_DIMS) fail(name, "a variable has an impossible number of dimensions");
+    vi.dims.resize(size_t(nd));
+    if (nd > 0) check(name, nc_inq_vardimid(ncid, v, vi.dims.data()), "cannot read a variable");
+    vi.id = v;
+    vi.name = buf;
+    by_name[vi.name] = int(vars.size());
+    vars.push_back(vi);
+  }
+  auto is_time_dim = [&](int d) {
+    const std::string n = lower(dim_names[size_t(d)]);
+    return d == unlim || n == "time" || n == "t";
+  };
+  // The data variables: numeric, 2 or 3 spatial dimensions after an optional
+  // leading time dimension, all with the shape of the first one.
+  std::vector<int> chosen;
+  std::vector<int> spatial;  // dimension ids (z, y, x) or (y, x)
+  int time_dim = -1;
+  auto shape_of = [&](const VarInfo& v, std::vector<int>& sp, int& td) {
+    sp = v.dims;
+    td = -1;
+    if (!sp.empty() && is_time_dim(sp[0])) {
+      td = sp[0];
+      sp.erase(sp.begin());
+    }
+    return numeric(v.type) && (sp.size() == 2 || sp.size() == 3);
+  };
+  std::vector<std::string> wanted = opt.variables;
+  for (const std::string& c : opt.vector_components)
+    if (std::find(wanted.begin(), wanted.end(), c) == wanted.end() && !opt.variables.empty()) wanted.push_back(c);
+  if (!wanted.empty()) {
+    for (const std::string& w : wanted) {
+      const auto it = by_name.find(w);
+      if (it == by_name.end()) fail(name, "no variable '" + w + "'");
+      std::vector<int> sp;
+      int td;
+      if (!shape_of(vars[size_t(it->second)], sp, td)) fail(name, "'" + w + "' is not a 2D or 3D (+ time) numeric variable");
+      if (chosen.empty()) spatial = sp, time_dim = td;
+      if (sp != spatial || td != time_dim) fail(name, "'" + w + "' has a different shape than '" + vars[size_t(chosen[0])].name + "'");
+      chosen.push_back(it->second);
+    }
+  } else {
+    for (size_t v = 0; v < vars.size(); ++v) {
+      std::vector<int> sp;
+      int td;
+      if (by_name.count(vars[v].name) && vars[v].dims.size() == 1) continue;  // coordinate variables
+      if (!shape_of(vars[v], sp, td)) continue;
+      if (chosen.empty()) spatial = sp, time_dim = td;
+      if (sp == spatial && td == time_dim) chosen.push_back(int(v));
+    }
+  }
+  if (chosen.empty()) fail(name, "no 2D or 3D numeric variables");
+
+  // Coordinates per axis (x = last dimension).
+  const int nsp = int(spatial.size());
+  std::array<std::vector<double>, 3> coords;
+  for (int a = 0; a < 3; ++a) {
+    if (a >= nsp) {
+      coords[size_t(a)] = {0.0};
+      continue;
+    }
+    const int d = spatial[size_t(nsp - 1 - a)];
+    const size_t n = dim_len[size_t(d)];
+    io_detail::check_dims(name, int64_t(n), 1, 1, 1);
+    std::vector<double>& c = coords[size_t(a)];
+    c.resize(n);
+    const auto it = by_name.find(dim_names[size_t(d)]);
+    if (it != by_name.end() && vars[size_t(it->second)].dims.size() == 1 && vars[size_t(it->second)].dims[0] == d &&
+        numeric(vars[size_t(it->second)].type)) {
+      check(name, nc_get_var_double(ncid, vars[size_t(it->second)].id, c.data()), "cannot read coordinate " + dim_names[size_t(d)]);
+    } else {
+      for (size_t i = 0; i < n; ++i) c[i] = double(i);
+    }
+  }
+  io_detail::check_dims(name, int64_t(coords[0].size()), int64_t(coords[1].size()), int64_t(coords[2].size()),
+                        int64_t(chosen.size()));
+  // Regular where the spacing is uniform.
+  bool regular = true;
+  for (int a = 0; a < 3 && regular; ++a) {
+    const auto& c = coords[size_t(a)];
+    if (c.size() < 3) continue;
+    const double h = c[1] - c[0];
+    for (size_t i = 2; i < c.size(); ++i)
+      if (std::fabs((c[i] - c[i - 1]) - h) > 1e-6 * std::fabs(h)) regular = false;
+  }
+  std::shared_ptr<const Grid> grid;
+  try {
+    if (regular) {
+      glm::dvec3 o, s;
+      std::array<int, 3> dims;
+      for (int a = 0; a < 3; ++a) {
+        const auto& c = coords[size_t(a)];
+        dims[size_t(a)] = int(c.size());
+        o[a] = c[0];
+        s[a] = c.size() > 1 ? c[1] - c[0] : 1.0;
+      }
+      grid = std::make_shared<const Grid>(Grid::regular(dims, o, s));
+    } else {
+      grid = std::make_shared<const Grid>(Grid::rectilinear(coords[0], coords[1], coords[2]));
+    }
+  } catch (const std::invalid_argument& e) {
+    fail(name, e.what());
+  }
+  const size_t steps_total = time_dim >= 0 ? dim_len[size_t(time_dim)] : 1;
+  const size_t t0 = size_t(std::max(0, opt.time_begin));
+  const size_t t1 = opt.time_end < 0 ? steps_total : std::min(steps_total, size_t(opt.time_end));
+  if (t0 >= t1) fail(name, "the time range is empty (the file has " + std::to_string(steps_total) + " steps)");
+  std::vector<double> times(steps_total);
+  if (time_dim >= 0) {
+    const auto it = by_name.find(dim_names[size_t(time_dim)]);
+    if (it != by_name.end() && vars[size_t(it->second)].dims.size() == 1 && numeric(vars[size_t(it->second)].type))
+      check(name, nc_get_var_double(ncid, vars[size_t(it->second)].id, times.data()), "cannot read the time coordinate");
+    else
+      for (size_t i = 0; i < steps_total; ++i) times[i] = double(i);
+  }
+
+  TimeSeries ts;
+  ts.grid = grid;
+  const size_t n = grid->point_count();
+  for (size_t t = t0; t < t1; ++t) {
+    Volume vol(grid);
+    std::map<std::string, std::vector<float>> values;
+    for (int vi : chosen) {
+      const VarInfo& v = vars[size_t(vi)];
+      std::vector<size_t> start(v.dims.size(), 0), count(v.dims.size());
+      for (size_t k = 0; k < v.dims.size(); ++k) count[k] = dim_len[size_t(v.dims[k])];
+      if (time_dim >= 0) start[0] = t, count[0] = 1;
+      std::vector<double> raw(n);
+      check(name, nc_get_vara_double(ncid, v.id, start.data(), count.data(), raw.data()), "cannot read " + v.name);
+      // CF: fill values and valid ranges on the packed values, then unpack.
+      std::vector<double> fills = number_attribute(ncid, v.id, "_FillValue");
+      for (double m : number_attribute(ncid, v.id, "missing_value")) fills.push_back(m);
+      double lo = -INFINITY, hi = INFINITY;
+      const auto vr = number_attribute(ncid, v.id, "valid_range");
+      if (vr.size() == 2) lo = vr[0], hi = vr[1];
+      if (const auto a = number_attribute(ncid, v.id, "valid_min"); !a.empty()) lo = a[0];
+      if (const auto a = number_attribute(ncid, v.id, "valid_max"); !a.empty()) hi = a[0];
+      const auto sf = number_attribute(ncid, v.id, "scale_factor"), ao = number_attribute(ncid, v.id, "add_offset");
+      const double scale = sf.empty() ? 1.0 : sf[0], offset = ao.empty() ? 0.0 : ao[0];
+      std::vector<float> out(n);
+      for (size_t i = 0; i < n; ++i) {
+        const double r = raw[i];
+        bool missing = !(r >= lo && r <= hi);
+        for (double fv : fills) missing = missing || r == fv;
+        out[i] = missing ? NAN : float(r * scale + offset);
+      }
+      values[v.name] = std::move(out);
+    }
+    // The wind: chosen components, or CF standard names.
+    std::vector<std::string> comp = opt.vector_components;
+    if (comp.empty()) {
+      std::string e, nn, u;
+      for (int vi : chosen) {
+        const std::string sn = text_attribute(ncid, vars[size_t(vi)].id, "standard_name");
+        if (sn == "eastward_wind") e = vars[size_t(vi)].name;
+        if (sn == "northward_wind") nn = vars[size_t(vi)].name;
+        if (sn == "upward_air_velocity") u = vars[size_t(vi)].name;
+      }
+      if (!e.empty() && !nn.empty()) comp = {e, nn, u};
+    }
+    if (!comp.empty()) {
+      if (comp.size() < 2 || comp.size() > 3) fail(name, "a vector needs 2 or 3 component variables");
+      std::vector<float> xyz(3 * n, 0.0f);
+      for (size_t c = 0; c < comp.size(); ++c) {
+        if (comp[c].empty()) continue;
+        const auto it = values.find(comp[c]);
+        if (it == values.end()) fail(name, "vector component '" + comp[c] + "' was not read");
+        for (size_t i = 0; i < n; ++i) xyz[3 * i + c] = it->second[i];
+      }
+      try {
+        vol.add_vector(opt.vector_name, std::move(xyz));
+      } catch (const std::invalid_argument& e) {
+        fail(name, e.what());
+      }
+    }
+    for (int vi : chosen) {
+      const std::string& vn = vars[size_t(vi)].name;
+      try {
+        if (!vol.has(vn)) vol.add_scalar(vn, std::move(values[vn]));
+      } catch (const std::invalid_argument& e) {
+        fail(name, e.what());
+      }
+    }
+    ts.times.push_back(times[t]);
+    ts.steps.push_back(std::move(vol));
+  }
+  return ts;
+}
+
+}  // namespace
+
+TimeSeries read_netcdf_memory(const uint8_t* data, size_t size, const std::string& name, const VolumeReadOptions& options) {
+  int ncid;
+  std::vector<uint8_t> copy(data, data + size);  // nc_open_mem may keep a pointer
+  const int st = nc_open_mem(name.c_str(), NC_NOWRITE, copy.size(), copy.data(), &ncid);
+  if (st != NC_NOERR) fail(name, std::string("not a readable NetCDF file: ") + nc_strerror(st));
+  try {
+    TimeSeries ts = read(ncid, name, options);
+    nc_close(ncid);
+    return ts;
+  } catch (...) {
+    nc_close(ncid);
+    throw;
+  }
+}
+
+TimeSeries read_netcdf_file(const std::string& path, const VolumeReadOptions& options) {
+  int ncid;
+  const int st = nc_open(path.c_str(), NC_NOWRITE, &ncid);
+  if (st != NC_NOERR) fail(path, std::string("not a readable NetCDF file: ") + nc_strerror(st));
+  try {
+    TimeSeries ts = read(ncid, path, options);
+    nc_close(ncid);
+    return ts;
+  } catch (...) {
+    nc_close(ncid);
+    throw;
+  }
+}
+
+void write_netcdf(const TimeSeries& ts, const std::string& path) {
+  const Grid& g = *ts.grid;
+  int ncid;
+  auto ck = [&](int s) {
+    if (s != NC_NOERR) fail(path, std::string("cannot write NetCDF: ") + nc_strerror(s));
+  };
+  ck(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &ncid));
+  int dt, dz, dy, dx;
+  ck(nc_def_dim(ncid, "time", NC_UNLIMITED, &dt));
+  ck(nc_def_dim(ncid, "z", size_t(g.dim(2)), &dz));
+  ck(nc_def_dim(ncid, "y", size_t(g.dim(1)), &dy));
+  ck(nc_def_dim(ncid, "x", size_t(g.dim(0)), &dx));
+  int vt, vz, vy, vx;
+  ck(nc_def_var(ncid, "time", NC_DOUBLE, 1, &dt, &vt));
+  ck(nc_def_var(ncid, "z", NC_DOUBLE, 1, &dz, &vz));
+  ck(nc_def_var(ncid, "y", NC_DOUBLE, 1, &dy, &vy));
+  ck(nc_def_var(ncid, "x", NC_DOUBLE, 1, &dx, &vx));
+  const int dims[4] = {dt, dz, dy, dx};
+  std::vector<std::pair<std::string, int>> vars;
+  const float fill = -999.0f;
+  const char* std_names[3] = {"eastward_wind", "northward_wind", "upward_air_velocity"};
+  for (const Field& f : ts.steps.at(0).fields()) {
+    for (int c = 0; c < f.components(); ++c) {
+      const std::string vn = f.kind == FieldKind::Scalar ? f.name : f.name + "_" + "uvw"[c];
+      int id;
+      ck(nc_def_var(ncid, vn.c_str(), NC_FLOAT, 4, dims, &id));
+      ck(nc_put_att_float(ncid, id, "_FillValue", NC_FLOAT, 1, &fill));
+      if (f.kind == FieldKind::Vector) ck(nc_put_att_text(ncid, id, "standard_name", std::strlen(std_names[c]), std_names[c]));
+      vars.push_back({vn, id});
+    }
+  }
+  ck(nc_enddef(ncid));
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> c(size_t(g.dim(a)));
+    for (int n = 0; n < g.dim(a); ++n) c[size_t(n)] = g.coord(a, n);
+    ck(nc_put_var_double(ncid, a == 0 ? vx : a == 1 ? vy : vz, c.data()));
+  }
+  for (size_t t = 0; t < ts.steps.size(); ++t) {
+    const size_t ts_start = t, one = 1;
+    ck(nc_put_vara_double(ncid, vt, &ts_start, &one, &ts.times[t]));
+    size_t k = 0;
+    for (const Field& f : ts.steps[t].fields()) {
+      for (int c = 0; c < f.components(); ++c, ++k) {
+        std::vector<float> v(g.point_count());
+        for (size_t p = 0; p < v.size(); ++p) {
+          const float x = f.data[p * size_t(f.components()) + size_t(c)];
+          v[p] = std::isnan(x) ? fill : x;
+        }
+        const size_t start[4] = {t, 0, 0, 0}, count[4] = {1, size_t(g.dim(2)), size_t(g.dim(1)), size_t(g.dim(0))};
+        ck(nc_put_vara_float(ncid, vars[k].second, start, count, v.data()));
+      }
+    }
+  }
+  ck(nc_close(ncid));
+}
+
+}  // namespace refsplat

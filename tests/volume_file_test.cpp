@@ -1,0 +1,258 @@
+// Volume files: round trips through each format's writer, real NetCDF data
+// from Debian's NCAR Graphics data package, and bad files.
+#include <gtest/gtest.h>
+#include <netcdf.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "io/volume_file.h"
+#include "splat/frame.h"
+#include "volume/procedural.h"
+
+using namespace refsplat;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const char* name) {
+  const fs::path d = fs::temp_directory_path() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+Volume sample_volume(bool rectilinear) {
+  Grid g = rectilinear ? Grid::rectilinear({0, 0.5, 2, 2.25}, {10, 5, 0}, {1, 2, 4, 8, 9})
+                       : Grid::regular({4, 3, 5}, {1, -2, 0.5}, {0.5, 2, 0.25});
+  Volume v(g);
+  std::vector<float> s(g.point_count()), w(3 * g.point_count());
+  for (size_t p = 0; p < s.size(); ++p) {
+    s[p] = float(p) * 0.37f - 3.0f;
+    for (int c = 0; c < 3; ++c) w[3 * p + size_t(c)] = float(p % 7) - float(c) * 1.5f;
+  }
+  s[5] = NAN;
+  v.add_scalar("density", s);
+  v.add_vector("velocity", w);
+  return v;
+}
+
+void expect_same(const Field& a, const Field& b) {
+  ASSERT_EQ(a.data.size(), b.data.size()) << a.name;
+  for (size_t i = 0; i < a.data.size(); ++i) {
+    if (std::isnan(a.data[i]))
+      EXPECT_TRUE(std::isnan(b.data[i])) << a.name << " " << i;
+    else
+      EXPECT_EQ(a.data[i], b.data[i]) << a.name << " " << i;
+  }
+}
+
+void expect_same_grid(const Grid& a, const Grid& b) {
+  ASSERT_EQ(a.dims(), b.dims());
+  for (int ax = 0; ax < 3; ++ax)
+    for (int n = 0; n < a.dim(ax); ++n) EXPECT_NEAR(a.coord(ax, n), b.coord(ax, n), 1e-6 * (1 + std::fabs(a.coord(ax, n))));
+}
+
+TEST(VolumeFiles, VtkRoundTripAsciiAndBinaryRegularAndRectilinear) {
+  const fs::path d = temp_dir("refsplat_vtk");
+  for (bool rect : {false, true})
+    for (bool binary : {false, true}) {
+      const Volume v = sample_volume(rect);
+      const std::string path = (d / "v.vtk").string();
+      write_vtk(v, path, binary);
+      const TimeSeries ts = read_volume_file(path);
+      ASSERT_EQ(ts.steps.size(), 1u);
+      expect_same_grid(v.grid(), *ts.grid);
+      EXPECT_EQ(ts.grid->is_regular(), !rect);
+      expect_same(v.field("density"), ts.steps[0].field("density"));
+      expect_same(v.field("velocity"), ts.steps[0].field("velocity"));
+    }
+  fs::remove_all(d);
+}
+
+TEST(VolumeFiles, VtkStructuredGridIsDemotedToItsLattice) {
+  const fs::path d = temp_dir("refsplat_vtk_sg");
+  std::ofstream(d / "sg.vtk") << "# vtk DataFile Version 2.0\ncurvy\nASCII\nDATASET STRUCTURED_GRID\nDIMENSIONS 2 2 1\n"
+                                 "POINTS 4 float\n0 0 0  1.2 0.1 0  0.1 0.9 0  1.3 1.1 0\nPOINT_DATA 4\n"
+                                 "SCALARS t double\nLOOKUP_TABLE default\n1 2 3 4\n";
+  const TimeSeries ts = read_volume_file((d / "sg.vtk").string());
+  EXPECT_EQ(ts.grid->position(1, 1, 0), glm::dvec3(1, 1, 0));  // the ijk lattice
+  EXPECT_EQ(ts.steps[0].field("t").data[3], 4.0f);
+  fs::remove_all(d);
+}
+
+TEST(VolumeFiles, NrrdRoundTripRawAndGzip) {
+  const fs::path d = temp_dir("refsplat_nrrd");
+  const Volume v = sample_volume(false);
+  for (bool gz : {false, true})
+    for (const char* field : {"density", "velocity"}) {
+      const std::string path = (d / "v.nrrd").string();
+      write_nrrd(v, field, path, gz);
+      const TimeSeries ts = read_volume_file(path);
+      expect_same_grid(v.grid(), *ts.grid);
+      expect_same(v.field(field), ts.steps[0].field("data"));
+    }
+  fs::remove_all(d);
+}
+
+TEST(VolumeFiles, RawJsonRoundTripBothEndiannesses) {
+  const fs::path d = temp_dir("refsplat_raw");
+  const Volume v = sample_volume(false);
+  for (bool big : {false, true}) {
+    const std::string path = (d / "v.json").string();
+    write_raw_json(v, "velocity", path, big);
+    const TimeSeries ts = read_volume_file(path);
+    expect_same_grid(v.grid(), *ts.grid);
+    expect_same(v.field("velocity"), ts.steps[0].field("velocity"));
+  }
+  fs::remove_all(d);
+}
+
+TEST(VolumeFiles, NetcdfRoundTripWithTimeStepsAndStandardNames) {
+  const fs::path d = temp_dir("refsplat_nc");
+  const Volume a = sample_volume(true);
+  Volume b(a.shared_grid());
+  for (const Field& f : a.fields()) {
+    Field g = f;
+    for (float& x : g.data) x = x * 2 + 1;
+    b.add(g);
+  }
+  TimeSeries ts;
+  ts.grid = a.shared_grid();
+  ts.times = {0.5, 1.5};
+  ts.steps.push_back(Volume(a.shared_grid()));
+  for (const Field& f : a.fields()) ts.steps[0].add(f);
+  ts.steps.push_back(std::move(b));
+  const std::string path = (d / "v.nc").string();
+  write_netcdf(ts, path);
+  const TimeSeries back = read_volume_file(path);
+  ASSERT_EQ(back.steps.size(), 2u);
+  EXPECT_EQ(back.times[1], 1.5);
+  expect_same_grid(*ts.grid, *back.grid);
+  for (size_t t = 0; t < 2; ++t) {
+    expect_same(ts.steps[t].field("density"), back.steps[t].field("density"));
+    // The vector comes back through the CF standard names as "wind".
+    expect_same(ts.steps[t].field("velocity"), back.steps[t].field("wind"));
+  }
+  // A time range.
+  VolumeReadOptions o;
+  o.time_begin = 1;
+  EXPECT_EQ(read_volume_file(path, o).steps.size(), 1u);
+  fs::remove_all(d);
+}
+
+TEST(VolumeFiles, NetcdfCfPackingAndMissingValues) {
+  const fs::path d = temp_dir("refsplat_cf");
+  const std::string path = (d / "cf.nc").string();
+  int nc, dx, dy, dz, v;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+  nc_def_dim(nc, "z", 1, &dz);
+  nc_def_dim(nc, "y", 1, &dy);
+  nc_def_dim(nc, "x", 5, &dx);
+  const int dims[3] = {dz, dy, dx};
+  nc_def_var(nc, "p", NC_SHORT, 3, dims, &v);
+  const short fill = -1;
+  const double scale = 0.5, offset = 100, range[2] = {0, 1000};
+  nc_put_att_short(nc, v, "_FillValue", NC_SHORT, 1, &fill);
+  nc_put_att_double(nc, v, "scale_factor", NC_DOUBLE, 1, &scale);
+  nc_put_att_double(nc, v, "add_offset", NC_DOUBLE, 1, &offset);
+  nc_put_att_double(nc, v, "valid_range", NC_DOUBLE, 2, range);
+  nc_enddef(nc);
+  const short raw[5] = {10, -1, 2000, 0, 7};
+  nc_put_var_short(nc, v, raw);
+  nc_close(nc);
+  const TimeSeries ts = read_volume_file(path);
+  const Field& f = ts.steps[0].field("p");
+  EXPECT_EQ(f.data[0], 105.0f);     // 10 * 0.5 + 100
+  EXPECT_TRUE(std::isnan(f.data[1]));  // the fill value
+  EXPECT_TRUE(std::isnan(f.data[2]));  // outside the valid range
+  EXPECT_EQ(f.data[3], 100.0f);
+  EXPECT_EQ(f.missing, 2u);
+  fs::remove_all(d);
+}
+
+TEST(VolumeFiles, RealWindDataFromNcarGraphics) {
+  const char* path = "/usr/share/ncarg/data/cdf/nc4uvt.nc";
+  if (!fs::exists(path)) GTEST_SKIP() << "libncarg-data is not installed";
+  VolumeReadOptions o;
+  o.variables = {"T", "U", "V"};
+  o.vector_components = {"U", "V"};
+  const TimeSeries ts = read_volume_file(path, o);
+  ASSERT_EQ(ts.steps.size(), 1u);
+  const Grid& g = *ts.grid;
+  EXPECT_EQ(g.dims(), (std::array<int, 3>{128, 64, 14}));
+  EXPECT_FALSE(g.increasing(2));  // pressure levels: 1000 hPa down to 10
+  EXPECT_EQ(g.coord(2, 0), 1000.0);
+  const auto t = value_range(ts.steps[0].field("T"));
+  ASSERT_TRUE(t);
+  EXPECT_GT(t->first, 150.0f);  // kelvin
+  EXPECT_LT(t->second, 330.0f);
+  // And it renders: line bundles of the wind, coloured by temperature.
+  Scene s;
+  s.file = path;
+  s.file_variables = {"T", "U", "V"};
+  s.file_vector = {"U", "V"};
+  s.vector = "wind";
+  s.scalar = "T";
+  s.technique = Technique::LineBundles;
+  s.color_by_scalar = true;
+  s.width = s.height = 64;
+  s.line_bundles.lines = 3;
+  FrameInfo info;
+  const SceneRenderer r(s);
+  r.render(0, RasterOptions{}, &info);
+  EXPECT_GT(info.splats, 100000u);
+}
+
+TEST(VolumeFiles, BadFilesHaveClearErrors) {
+  const fs::path d = temp_dir("refsplat_bad");
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream(d / name, std::ios::binary) << text;
+    return (d / name).string();
+  };
+  auto error_of = [](const std::string& path) {
+    try {
+      read_volume_file(path);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string header = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {write("a.vtk", "hello\n"), "not a VTK legacy file"},
+      {write("b.vtk", header + "DIMENSIONS 2 2 2\nPOINT_DATA 9\n"), "POINT_DATA 9 does not match DIMENSIONS"},
+      {write("c.vtk", header + "DIMENSIONS 2 2 2\nPOINT_DATA 8\nSCALARS s float\nLOOKUP_TABLE default\n1 2 3\n"),
+       "truncated"},
+      {write("c2.vtk", header + "DIMENSIONS 2 1 1\nPOINT_DATA 2\nSCALARS s float\nLOOKUP_TABLE default\n1 x 3\n"),
+       "expected a number"},
+      {write("d.vtk", header + "DIMENSIONS 100000 100000 100000\n"), "larger than 65536"},
+      {write("e.vtk", header + "DIMENSIONS 60000 60000 60000\n"), "too large"},
+      {write("f.vtk", header + "DIMENSIONS 2 2 2\nCELL_DATA 1\n"), "CELL_DATA is not supported"},
+      {write("g.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n1234"), "truncated"},
+      {write("h.nrrd", "NRRD0004\ntype: float\ndimension: 2\nsizes: 4 4\nencoding: raw\n\n"), "only 3D scalars"},
+      {write("i.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nencoding: gzip\n\nnot gzip at all"),
+       "gzip data is corrupt"},
+      {write("j.nrrd", "PNG..."), "not a NRRD file"},
+      {write("k.json", R"({"data": "k.raw", "dims": [4, 4, 4], "type": "float32"})"), "cannot open"},
+      {write("l.json", R"({"data": "l.raw", "dims": [2, 2, 2], "type": "float32"})"), "the data file has 3 bytes"},
+      {write("m.json", R"({"data": "m.raw", "dims": [2, 2, 2], "type": "complex"})"), "type 'complex'"},
+      {write("n.json", R"({"data": "m.raw", "dims": [2, 2], "type": "float32"})"), "'dims' must be [nx, ny, nz]"},
+      {write("o.json", R"({"data": "m.raw", "dims": [2, 2, 2], "colour": 1})"), "unknown key 'colour'"},
+      {write("p.nc", "hello, not netcdf"), "not a readable NetCDF file"},
+      {write("p2.nc", std::string("CDF\x01", 4) + std::string(28, 0)), "no 2D or 3D numeric variables"},
+      {write("q.xyz", ""), "unknown volume format"},
+  };
+  write("l.raw", "abc");
+  for (const auto& [path, want] : cases) {
+    const std::string got = error_of(path);
+    EXPECT_NE(got.find(want), std::string::npos) << path << "\n  wanted: " << want << "\n  got:    " << got;
+  }
+  // NaN data in a file is missing data.
+  std::ofstream(d / "nan.vtk") << header << "DIMENSIONS 2 1 1\nPOINT_DATA 2\nSCALARS s float\nLOOKUP_TABLE default\n1 nan\n";
+  EXPECT_EQ(read_volume_file((d / "nan.vtk").string()).steps[0].field("s").missing, 1u);
+  fs::remove_all(d);
+}
+
+}  // namespace
