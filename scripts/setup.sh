@@ -11,7 +11,7 @@ packages=(
   libtbb-dev libhwy-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libnetcdf-dev zlib1g-dev libncarg-data clang libclang-rt-14-dev
+  libnetcdf-dev netcdf-bin zlib1g-dev libncarg-data clang libclang-rt-14-dev
 )
 
 missing=()

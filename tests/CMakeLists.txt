@@ -36,3 +36,11 @@ if(REFSPLAT_GL)
   target_include_directories(refsplat_gl_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
   gtest_discover_tests(refsplat_gl_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The readers' fuzzers, built with clang in their own tree and run for a few
+# seconds each (scripts/fuzz.sh); part of the test suite where clang exists.
+find_program(CLANGXX clang++)
+if(CLANGXX)
+  add_test(NAME fuzz_readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 5 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1800)
+endif()

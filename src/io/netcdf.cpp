@@ -201,6 +201,8 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
       for (size_t i = 0; i < steps_total; ++i) times[i] = double(i);
   }
 
+  io_detail::check_dims(name, int64_t(coords[0].size()), int64_t(coords[1].size()), int64_t(coords[2].size()),
+                        int64_t(chosen.size() * (t1 - t0) + 1));
   TimeSeries ts;
   ts.grid = grid;
   const size_t n = grid->point_count();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -85,12 +86,24 @@ inline double decode(const uint8_t* p, Sample s, bool big_endian) {
   return 0;
 }
 
+// The most values a reader allocates for one volume: 2^31 by default, or
+// REFSPLAT_MAX_VOLUME_VALUES (the fuzzers set it low).
+inline double max_volume_values() {
+  static const double limit = [] {
+    const char* v = std::getenv("REFSPLAT_MAX_VOLUME_VALUES");
+    const double x = v ? std::strtod(v, nullptr) : 0.0;
+    return x > 0 ? x : 2147483648.0;
+  }();
+  return limit;
+}
+
 // Grid dims checked before anything is allocated.
 inline void check_dims(const std::string& name, int64_t nx, int64_t ny, int64_t nz, int64_t components) {
   if (nx < 1 || ny < 1 || nz < 1) fail(name, "dimensions must be positive");
   if (nx > 65536 || ny > 65536 || nz > 65536) fail(name, "a dimension is larger than 65536");
-  if (double(nx) * double(ny) * double(nz) * double(components) > 2.0e9)
-    fail(name, "the grid is too large (more than 2e9 values)");
+  if (double(nx) * double(ny) * double(nz) * double(components) > max_volume_values())
+    fail(name, "the grid is too large (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) +
+                   " x " + std::to_string(components) + " values; REFSPLAT_MAX_VOLUME_VALUES raises the limit)");
 }
 
 }  // namespace refsplat::io_detail
