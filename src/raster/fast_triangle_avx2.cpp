@@ -1,7 +1,7 @@
 // AVX2 span kernels for the splatting states: eight pixels of a row at a
 // time, LUMINANCE_ALPHA textures (the footprint and icon textures) under
 // BLEND or MODULATE, or untextured; over, premultiplied over, additive or no
-// blending; depth off, or LESS with or without depth writes; float
+// blending; depth off, or LESS with or without depth writes; float or 8-bit
 // framebuffer.
 //
 // Every lane performs the scalar reference's operations in the same order
@@ -98,7 +98,7 @@ AVX2 void transpose8(__m256 r[8]) {
 
 constexpr int kMaxTile = 1024;
 
-template <Tex TX, Blend BL, Depth DP>
+template <Tex TX, Blend BL, Depth DP, bool U8>
 __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, const PipelineState& st,
                                                      const Texture* tex, const TapTable* taps, Framebuffer& fb,
                                                      const PixelRect& clip) {
@@ -140,7 +140,14 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
   const __m256 one = _mm256_set1_ps(1.0f);
   const size_t w = size_t(fb.width());
   float* depth = fb.depth_data();
-  float* plane[4] = {fb.plane_f32(0), fb.plane_f32(1), fb.plane_f32(2), fb.plane_f32(3)};
+  float* plane[4] = {nullptr, nullptr, nullptr, nullptr};
+  uint8_t* plane8[4] = {nullptr, nullptr, nullptr, nullptr};
+  for (int k = 0; k < 4; ++k) {
+    if constexpr (U8)
+      plane8[k] = fb.plane_u8(k);
+    else
+      plane[k] = fb.plane_f32(k);
+  }
   const float* tap_data = kTextured ? taps->data.data() : nullptr;
 
   uint64_t n = 0;
@@ -236,6 +243,49 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
           }
           c[3] = _mm256_mul_ps(c[3], A);
         }
+        if constexpr (U8) {
+          // The 8-bit framebuffer: dst = c / 255 and the store's
+          // floor(clamp01(v) * 255 + 1/2), lane by lane as float_to_unorm8()
+          // and kUnorm8ToFloat do it; the bytes move one lane at a time.
+          alignas(32) int flags[8], bytes[8];
+          _mm256_store_si256(reinterpret_cast<__m256i*>(flags), _mm256_castps_si256(pass));
+          const __m256 a = c[3], na = _mm256_sub_ps(one, c[3]);
+          for (int k = 0; k < 4; ++k) {
+            uint8_t* p8 = plane8[k] + pixel;
+            __m256 out = c[k];
+            __m256i old8 = _mm256_setzero_si256();
+            if (valid == 8) {
+              // A whole group inside the span: eight bytes at once.
+              old8 = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p8)));
+            } else {
+              alignas(32) int dst[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+              for (int l = 0; l < valid; ++l) dst[l] = p8[l];
+              old8 = _mm256_load_si256(reinterpret_cast<const __m256i*>(dst));
+            }
+            if constexpr (BL != Blend::None) {
+              const __m256 d = _mm256_div_ps(_mm256_cvtepi32_ps(old8), _mm256_set1_ps(255.0f));
+              if constexpr (BL == Blend::Over) out = _mm256_add_ps(_mm256_mul_ps(c[k], a), _mm256_mul_ps(d, na));
+              if constexpr (BL == Blend::PremultipliedOver)
+                out = _mm256_add_ps(_mm256_mul_ps(c[k], one), _mm256_mul_ps(d, na));
+              if constexpr (BL == Blend::Add) out = _mm256_add_ps(_mm256_mul_ps(c[k], one), _mm256_mul_ps(d, one));
+            }
+            const __m256 q = _mm256_add_ps(_mm256_mul_ps(clamp01_v(out), _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f));
+            const __m256i result = _mm256_cvttps_epi32(q);
+            if (valid == 8) {
+              // Failing lanes keep their old bytes; all eight pixels belong to
+              // this span, so writing them back is safe.
+              const __m256i merged = _mm256_blendv_epi8(old8, result, _mm256_castps_si256(pass));
+              const __m128i lo = _mm256_castsi256_si128(merged), hi = _mm256_extracti128_si256(merged, 1);
+              const __m128i w16 = _mm_packus_epi32(lo, hi);
+              _mm_storel_epi64(reinterpret_cast<__m128i*>(p8), _mm_packus_epi16(w16, w16));
+            } else {
+              _mm256_store_si256(reinterpret_cast<__m256i*>(bytes), result);
+              for (int l = 0; l < valid; ++l)
+                if (flags[l]) p8[l] = uint8_t(bytes[l]);
+            }
+          }
+          continue;
+        }
         // Whole groups where every lane passes use plain loads and stores.
         const __m256i store_mask = _mm256_castps_si256(pass);
         const bool full = _mm256_movemask_ps(pass) == 0xff;
@@ -269,30 +319,35 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
 
 #undef AVX2
 
-template <Tex TX, Blend BL>
+template <Tex TX, Blend BL, bool U8>
 TriangleRasterFn pick_depth(DepthKind dk) {
   switch (dk) {
     case Depth::Off:
-      return &raster_avx2<TX, BL, Depth::Off>;
+      return &raster_avx2<TX, BL, Depth::Off, U8>;
     case Depth::LessNoWrite:
-      return &raster_avx2<TX, BL, Depth::LessNoWrite>;
+      return &raster_avx2<TX, BL, Depth::LessNoWrite, U8>;
     default:
-      return &raster_avx2<TX, BL, Depth::LessWrite>;
+      return &raster_avx2<TX, BL, Depth::LessWrite, U8>;
+  }
+}
+
+template <Tex TX, bool U8>
+TriangleRasterFn pick_format(BlendKind bk, DepthKind dk) {
+  switch (bk) {
+    case Blend::None:
+      return pick_depth<TX, Blend::None, U8>(dk);
+    case Blend::Over:
+      return pick_depth<TX, Blend::Over, U8>(dk);
+    case Blend::PremultipliedOver:
+      return pick_depth<TX, Blend::PremultipliedOver, U8>(dk);
+    default:
+      return pick_depth<TX, Blend::Add, U8>(dk);
   }
 }
 
 template <Tex TX>
-TriangleRasterFn pick(BlendKind bk, DepthKind dk) {
-  switch (bk) {
-    case Blend::None:
-      return pick_depth<TX, Blend::None>(dk);
-    case Blend::Over:
-      return pick_depth<TX, Blend::Over>(dk);
-    case Blend::PremultipliedOver:
-      return pick_depth<TX, Blend::PremultipliedOver>(dk);
-    default:
-      return pick_depth<TX, Blend::Add>(dk);
-  }
+TriangleRasterFn pick(BlendKind bk, DepthKind dk, bool u8) {
+  return u8 ? pick_format<TX, true>(bk, dk) : pick_format<TX, false>(bk, dk);
 }
 
 }  // namespace
@@ -302,14 +357,15 @@ TriangleRasterFn select_avx2_triangle_path(const PipelineState& st, const Textur
   static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
   BlendKind bk;
   DepthKind dk;
-  if (!cpu_has_avx2 || fb_format != ColorFormat::Float32 || !classify_fragment_state(st, bk, dk)) return nullptr;
+  if (!cpu_has_avx2 || !classify_fragment_state(st, bk, dk)) return nullptr;
+  const bool u8 = fb_format == ColorFormat::Unorm8;
   if (st.texture_enable && tex != nullptr) {
     if (tex->format() != TexFormat::LuminanceAlpha || !taps) return nullptr;
-    if (st.env_mode == TexEnvMode::Blend) return pick<Tex::LA_Blend>(bk, dk);
-    if (st.env_mode == TexEnvMode::Modulate) return pick<Tex::LA_Modulate>(bk, dk);
+    if (st.env_mode == TexEnvMode::Blend) return pick<Tex::LA_Blend>(bk, dk, u8);
+    if (st.env_mode == TexEnvMode::Modulate) return pick<Tex::LA_Modulate>(bk, dk, u8);
     return nullptr;
   }
-  return pick<Tex::None>(bk, dk);
+  return pick<Tex::None>(bk, dk, u8);
 }
 
 }  // namespace refsplat::detail
