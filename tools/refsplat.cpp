@@ -143,6 +143,19 @@ std::vector<std::string> primitives_covering(const DrawList& dl, int x, int y, s
   return out;
 }
 
+// One line per field: kind, value range, missing points.
+void print_fields(const Volume& v) {
+  for (const Field& f : v.fields()) {
+    if (f.kind == FieldKind::Scalar) {
+      const auto r = value_range(f);
+      fmt::print("  {} (scalar): range {}, {} missing\n", f.name,
+                 r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing);
+    } else {
+      fmt::print("  {} (vector): {} missing\n", f.name, f.missing);
+    }
+  }
+}
+
 Scene load_scene(const std::string& file, const std::string& example) {
   if (!example.empty()) return example_scene(example);
   return read_scene_file(file);
@@ -285,15 +298,7 @@ int main(int argc, char** argv) {
       for (int a = 0; a < 3; ++a)
         fmt::print("  {}: {:g} .. {:g}{}\n", "xyz"[a], g.coord(a, 0), g.coord(a, g.dim(a) - 1),
                    g.increasing(a) ? "" : " (decreasing)");
-      for (const Field& f : ts.steps[0].fields()) {
-        if (f.kind == FieldKind::Scalar) {
-          const auto r = value_range(f);
-          fmt::print("  {} (scalar): range {}, {} missing\n", f.name,
-                     r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing);
-        } else {
-          fmt::print("  {} (vector): {} missing\n", f.name, f.missing);
-        }
-      }
+      print_fields(ts.steps[0]);
     } else if (*info) {
       need_one(info_scene, info_example);
       const Scene scene = load_scene(info_scene, info_example);
@@ -304,15 +309,7 @@ int main(int argc, char** argv) {
       fmt::print("data: {} {}x{}x{} ({} points), bounds ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g})\n", scene.procedural,
                  g.dim(0), g.dim(1), g.dim(2), g.point_count(), g.lower().x, g.lower().y, g.lower().z, g.upper().x,
                  g.upper().y, g.upper().z);
-      for (const Field& f : sr.volume().fields()) {
-        if (f.kind == FieldKind::Scalar) {
-          const auto r = value_range(f);
-          fmt::print("  {} (scalar): range {}, {} missing\n", f.name,
-                     r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing);
-        } else {
-          fmt::print("  {} (vector): {} missing\n", f.name, f.missing);
-        }
-      }
+      print_fields(sr.volume());
       fmt::print("draws: {} splats ({}, {} kernel, {}) of {} selected points, {} opaque triangles\n", fi.splats,
                  to_string(scene.kind), to_string(scene.kernel), to_string(scene.model), fi.selected,
                  fi.opaque_triangles);

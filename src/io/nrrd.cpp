@@ -199,11 +199,7 @@ TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, 
   } catch (const std::invalid_argument& e) {
     fail(name, e.what());
   }
-  TimeSeries ts;
-  ts.grid = vol->shared_grid();
-  ts.times = {0.0};
-  ts.steps.push_back(std::move(*vol));
-  return ts;
+  return io_detail::single_step(std::move(*vol));
 }
 
 void write_nrrd(const Volume& v, const std::string& field, const std::string& path, bool gzip) {

@@ -82,11 +82,7 @@ TimeSeries read_raw_json(const std::string& text, const std::string& name, const
   } catch (const std::invalid_argument& e) {
     fail(name, e.what());
   }
-  TimeSeries ts;
-  ts.grid = vol->shared_grid();
-  ts.times = {0.0};
-  ts.steps.push_back(std::move(*vol));
-  return ts;
+  return io_detail::single_step(std::move(*vol));
 }
 
 void write_raw_json(const Volume& v, const std::string& field, const std::string& path, bool big_endian) {

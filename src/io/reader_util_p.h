@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "volume/field.h"
+
 namespace refsplat::io_detail {
 
 [[noreturn]] inline void fail(const std::string& name, const std::string& why) {
@@ -104,6 +106,15 @@ inline void check_dims(const std::string& name, int64_t nx, int64_t ny, int64_t 
   if (double(nx) * double(ny) * double(nz) * double(components) > max_volume_values())
     fail(name, "the grid is too large (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) +
                    " x " + std::to_string(components) + " values; REFSPLAT_MAX_VOLUME_VALUES raises the limit)");
+}
+
+// A file with one time step.
+inline TimeSeries single_step(Volume&& v) {
+  TimeSeries ts;
+  ts.grid = v.shared_grid();
+  ts.times = {0.0};
+  ts.steps.push_back(std::move(v));
+  return ts;
 }
 
 }  // namespace refsplat::io_detail

@@ -193,11 +193,7 @@ TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name) {
     }
   }
   if (!vol) fail(name, "no POINT_DATA");
-  TimeSeries ts;
-  ts.grid = vol->shared_grid();
-  ts.times = {0.0};
-  ts.steps.push_back(std::move(*vol));
-  return ts;
+  return io_detail::single_step(std::move(*vol));
 }
 
 void write_vtk(const Volume& v, const std::string& path, bool binary) {
