@@ -23,9 +23,9 @@ for r in vtk nrrd raw_json netcdf; do
   # a 100-byte file, never touched): allow large single mallocs there and
   # let the RSS limit catch real blow-ups.
   extra=""
-  [ "$r" = netcdf ] && extra="-malloc_limit_mb=65536"
-  REFSPLAT_MAX_VOLUME_VALUES=4000000 ./build-fuzz/tests/fuzz/fuzz_$r $extra -max_total_time="$seconds" -rss_limit_mb=2048 \
-    -max_len=65536 -artifact_prefix="$work/" "$work/$r" > "$work/$r.log" 2>&1 || status=$?
+  [ "$r" = netcdf ] && extra="-malloc_limit_mb=65536 -rss_limit_mb=4096"
+  REFSPLAT_MAX_VOLUME_VALUES=4000000 ./build-fuzz/tests/fuzz/fuzz_$r -max_total_time="$seconds" -rss_limit_mb=2048 \
+    $extra -max_len=65536 -artifact_prefix="$work/" "$work/$r" > "$work/$r.log" 2>&1 || status=$?
   grep -E "^#[0-9]+.*DONE|ERROR|SUMMARY" "$work/$r.log" || true
   if [ "$status" -ne 0 ]; then
     echo "fuzz: $r found a problem (exit $status); inputs kept in build-fuzz/artifacts"

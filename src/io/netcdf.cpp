@@ -8,6 +8,7 @@
 #include <netcdf_mem.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <map>
 
@@ -276,10 +277,83 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   return ts;
 }
 
+// A walk over a classic-format header (CDF-1, -2, -5) that checks every
+// count against the bytes left before libnetcdf sees the file: libnetcdf
+// allocates from these counts unchecked (fuzzing found a 6 GB malloc from a
+// 100-byte file). HDF5-based NetCDF-4 files are left to libnetcdf.
+bool plausible_classic_header(const uint8_t* d, size_t n, std::string& why) {
+  if (n < 4 || d[0] != 'C' || d[1] != 'D' || d[2] != 'F') return true;  // not classic: not ours to check
+  const bool cdf5 = d[3] == 5;
+  size_t at = 4;
+  auto u32 = [&](uint64_t& v) {
+    if (n - at < 4) return false;
+    v = (uint64_t(d[at]) << 24) | (uint64_t(d[at + 1]) << 16) | (uint64_t(d[at + 2]) << 8) | d[at + 3];
+    at += 4;
+    return true;
+  };
+  auto u64 = [&](uint64_t& v) {
+    if (n - at < 8) return false;
+    v = 0;
+    for (int i = 0; i < 8; ++i) v = (v << 8) | d[at + size_t(i)];
+    at += 8;
+    return true;
+  };
+  auto count = [&](uint64_t& v) { return cdf5 ? u64(v) : u32(v); };
+  auto skip = [&](uint64_t bytes) {
+    const uint64_t padded = (bytes + 3) & ~uint64_t(3);
+    if (padded > n - at) return false;
+    at += size_t(padded);
+    return true;
+  };
+  auto name = [&]() {
+    uint64_t len;
+    return count(len) && len <= 1024 && skip(len);
+  };
+  auto list = [&](uint64_t min_entry, uint64_t& entries) {
+    uint64_t tag;
+    if (!u32(tag) || !count(entries)) return false;
+    if (tag == 0 && entries == 0) return true;  // ABSENT
+    return entries <= (n - at) / min_entry;
+  };
+  auto attributes = [&]() {
+    uint64_t k;
+    if (!list(12, k)) return false;
+    for (uint64_t a = 0; a < k; ++a) {
+      uint64_t type, nelems;
+      if (!name() || !u32(type) || !count(nelems)) return false;
+      const uint64_t size = type == 1 || type == 2 || type == 7 ? 1 : type == 3 || type == 8 ? 2 : type == 10 || type == 11 || type == 6 ? 8 : 4;
+      if (nelems > (n - at) / size || !skip(nelems * size)) return false;
+    }
+    return true;
+  };
+  uint64_t numrecs, ndims, nvars;
+  if (!count(numrecs)) return why = "truncated header", false;
+  if (!list(8, ndims)) return why = "the dimension count does not fit the file", false;
+  for (uint64_t i = 0; i < ndims; ++i) {
+    uint64_t len;
+    if (!name() || !count(len)) return why = "truncated dimension list", false;
+  }
+  if (!attributes()) return why = "the global attributes do not fit the file", false;
+  if (!list(16, nvars)) return why = "the variable count does not fit the file", false;
+  for (uint64_t v = 0; v < nvars; ++v) {
+    uint64_t nd;
+    if (!name() || !count(nd) || nd > 1024 || nd > (n - at) / 4) return why = "a variable does not fit the file", false;
+    for (uint64_t k = 0; k < nd; ++k) {
+      uint64_t id;
+      if (!count(id) || id >= ndims) return why = "a variable names a dimension that does not exist", false;
+    }
+    uint64_t type, vsize, begin;
+    if (!attributes() || !u32(type) || !count(vsize) || !(d[3] == 1 ? u32(begin) : u64(begin)))
+      return why = "a variable does not fit the file", false;
+  }
+  return true;
+}
+
 }  // namespace
 
 TimeSeries read_netcdf_memory(const uint8_t* data, size_t size, const std::string& name, const VolumeReadOptions& options) {
   int ncid;
+  if (std::string why; !plausible_classic_header(data, size, why)) fail(name, "not a readable NetCDF file: " + why);
   std::vector<uint8_t> copy(data, data + size);  // nc_open_mem may keep a pointer
   const int st = nc_open_mem(name.c_str(), NC_NOWRITE, copy.size(), copy.data(), &ncid);
   if (st != NC_NOERR) fail(name, std::string("not a readable NetCDF file: ") + nc_strerror(st));
@@ -294,6 +368,20 @@ TimeSeries read_netcdf_memory(const uint8_t* data, size_t size, const std::strin
 }
 
 TimeSeries read_netcdf_file(const std::string& path, const VolumeReadOptions& options) {
+  {
+    // The same header check as for memory (on the first 1 MB: the header).
+    std::vector<uint8_t> head(1 << 20);
+    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+      head.resize(std::fread(head.data(), 1, head.size(), f));
+      std::fseek(f, 0, SEEK_END);
+      const long total = std::ftell(f);
+      std::fclose(f);
+      // A header longer than what was read is only checked when the file is small.
+      if (total >= 0 && size_t(total) <= head.size())
+        if (std::string why; !plausible_classic_header(head.data(), head.size(), why))
+          fail(path, "not a readable NetCDF file: " + why);
+    }
+  }
   int ncid;
   const int st = nc_open(path.c_str(), NC_NOWRITE, &ncid);
   if (st != NC_NOERR) fail(path, std::string("not a readable NetCDF file: ") + nc_strerror(st));
