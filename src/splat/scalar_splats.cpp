@@ -128,7 +128,7 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
         if (!cam.to_window(c).in_front) continue;
         const glm::vec4 rgba = tf(scalar.data[p]);
         const float alpha = std::clamp(rgba.a * cfg.opacity_scale, 0.0f, 1.0f);
-        float col[4];
+        float col[4] = {0, 0, 0, 0};
         switch (cfg.model) {
           case OpticalModel::Over:
             col[0] = rgba.r, col[1] = rgba.g, col[2] = rgba.b, col[3] = alpha;
@@ -150,20 +150,15 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
                                       cfg.model == OpticalModel::Over ? col[2] : col[2] * f, col[3] * f};
         };
         switch (cfg.kind) {
-          case SplatKind::Texture: {
-            const double h = cfg.texture_extent * size * unit;
+          case SplatKind::Texture:
+          case SplatKind::Constant: {
+            // A square facing the viewer; the texture coordinates only matter
+            // for the textured kind.
+            const double h = cfg.kind == SplatKind::Texture ? cfg.texture_extent * size * unit : 0.5 * size * unit;
             out.push_back(window_vertex(cam, c - h * u - h * v, col, 0, 0));
             out.push_back(window_vertex(cam, c + h * u - h * v, col, 1, 0));
             out.push_back(window_vertex(cam, c + h * u + h * v, col, 1, 1));
             out.push_back(window_vertex(cam, c - h * u + h * v, col, 0, 1));
-            break;
-          }
-          case SplatKind::Constant: {
-            const double h = 0.5 * size * unit;
-            out.push_back(window_vertex(cam, c - h * u - h * v, col, 0, 0));
-            out.push_back(window_vertex(cam, c + h * u - h * v, col, 0, 0));
-            out.push_back(window_vertex(cam, c + h * u + h * v, col, 0, 0));
-            out.push_back(window_vertex(cam, c - h * u + h * v, col, 0, 0));
             break;
           }
           case SplatKind::Polygon: {
