@@ -38,9 +38,10 @@ if(REFSPLAT_GL)
 endif()
 
 # The readers' fuzzers, built with clang in their own tree and run for a few
-# seconds each (scripts/fuzz.sh); part of the test suite where clang exists.
+# seconds each from a fixed seed (scripts/fuzz.sh --ci); part of the test
+# suite where clang exists.
 find_program(CLANGXX clang++)
 if(CLANGXX)
-  add_test(NAME fuzz_readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 5 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME fuzz_readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --ci WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1800)
 endif()

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "io/volume_file.h"
 #include "splat/frame.h"
@@ -172,6 +173,48 @@ TEST(VolumeFiles, NetcdfCfPackingAndMissingValues) {
   fs::remove_all(d);
 }
 
+// Found by fuzzing: a classic file's record count is not bounded by its size
+// when the records hold little or nothing; the reader must refuse a huge one
+// before allocating per step (it once allocated 13 GB for the time axis).
+TEST(VolumeFiles, NetcdfHugeRecordCountIsRefusedBeforeAllocating) {
+  const fs::path d = temp_dir("refsplat_nc_records");
+  const std::string path = (d / "rec.nc").string();
+  int nc, dt, dx, dy, v, vt;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+  nc_def_dim(nc, "time", NC_UNLIMITED, &dt);
+  nc_def_dim(nc, "y", 1, &dy);
+  nc_def_dim(nc, "x", 2, &dx);
+  const int dims[3] = {dt, dy, dx};
+  nc_def_var(nc, "p", NC_FLOAT, 3, dims, &v);
+  nc_def_var(nc, "time", NC_DOUBLE, 1, &dt, &vt);
+  nc_enddef(nc);
+  const float raw[2] = {1, 2};
+  const size_t start[3] = {0, 0, 0}, count[3] = {1, 1, 2};
+  nc_put_vara_float(nc, v, start, count, raw);
+  const double t = 3.0;
+  const size_t t_start = 0, t_count = 1;
+  nc_put_vara_double(nc, vt, &t_start, &t_count, &t);
+  nc_close(nc);
+  EXPECT_EQ(read_volume_file(path).times, std::vector<double>{3.0});
+  // numrecs is the big-endian word after the magic.
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(4);
+  f.write("\x7f\xff\xff\xf0", 4);
+  f.close();
+  try {
+    read_volume_file(path);
+    ADD_FAILURE() << "a file claiming 2^31 records was read";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+  }
+  // The last step alone reads, and its time is the file's (fill value) time.
+  VolumeReadOptions o;
+  o.time_begin = 0x7ffffff0 - 1;
+  const TimeSeries last = read_volume_file(path, o);
+  ASSERT_EQ(last.steps.size(), 1u);
+  fs::remove_all(d);
+}
+
 TEST(VolumeFiles, RealWindDataFromNcarGraphics) {
   const char* path = "/usr/share/ncarg/data/cdf/nc4uvt.nc";
   if (!fs::exists(path)) GTEST_SKIP() << "libncarg-data is not installed";
@@ -203,6 +246,37 @@ TEST(VolumeFiles, RealWindDataFromNcarGraphics) {
   const SceneRenderer r(s);
   r.render(0, RasterOptions{}, &info);
   EXPECT_GT(info.splats, 100000u);
+}
+
+// A CDF-1 file byte by byte: dimensions (name, length; 0 = unlimited) and
+// variables (name, dimension ids, type), no attributes, each variable's data
+// starting right after the header (64 zero bytes follow it).
+std::string classic_netcdf(const std::vector<std::pair<std::string, uint32_t>>& dims,
+                           const std::vector<std::tuple<std::string, std::vector<uint32_t>, uint32_t>>& vars) {
+  auto header = [&](uint32_t begin) {
+    std::string out("CDF\x01", 4);
+    auto u32 = [&](uint32_t v) {
+      for (int s = 24; s >= 0; s -= 8) out.push_back(char((v >> s) & 0xff));
+    };
+    auto name = [&](const std::string& n) {
+      u32(uint32_t(n.size()));
+      out += n;
+      out.append((4 - n.size() % 4) % 4, '\0');
+    };
+    u32(0);                                // numrecs
+    u32(10), u32(uint32_t(dims.size()));  // NC_DIMENSION
+    for (const auto& [n, len] : dims) name(n), u32(len);
+    u32(0), u32(0);                        // no global attributes
+    u32(11), u32(uint32_t(vars.size()));  // NC_VARIABLE
+    for (const auto& [n, ids, type] : vars) {
+      name(n);
+      u32(uint32_t(ids.size()));
+      for (uint32_t id : ids) u32(id);
+      u32(0), u32(0), u32(type), u32(0), u32(begin);  // no attributes, type, vsize, begin
+    }
+    return out;
+  };
+  return header(uint32_t(header(0).size())) + std::string(64, '\0');
 }
 
 TEST(VolumeFiles, BadFilesHaveClearErrors) {
@@ -242,6 +316,13 @@ TEST(VolumeFiles, BadFilesHaveClearErrors) {
       {write("o.json", R"({"data": "m.raw", "dims": [2, 2, 2], "colour": 1})"), "unknown key 'colour'"},
       {write("p.nc", "hello, not netcdf"), "not a readable NetCDF file"},
       {write("p2.nc", std::string("CDF\x01", 4) + std::string(28, 0)), "no 2D or 3D numeric variables"},
+      // libnetcdf dies of SIGFPE on an unknown type (found by fuzzing).
+      {write("p3.nc", classic_netcdf({{"x", 2}}, {{"v", {0}, 12}})), "a variable has an unknown type"},
+      {write("p4.nc", classic_netcdf({{"t", 0}, {"x", 2}}, {{"v", {1, 0}, 5}})),
+       "the unlimited dimension is not a variable's first"},
+      {write("p5.nc", classic_netcdf({{"t", 0}, {"u", 0}}, {})), "more than one unlimited dimension"},
+      // A stack overflow inside nc_inq_dim (found by fuzzing).
+      {write("p6.nc", classic_netcdf({{std::string(257, 'x'), 2}}, {})), "a name is longer than NC_MAX_NAME"},
       {write("q.xyz", ""), "unknown volume format"},
   };
   write("l.raw", "abc");

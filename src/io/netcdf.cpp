@@ -193,17 +193,22 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   const size_t t0 = size_t(std::max(0, opt.time_begin));
   const size_t t1 = opt.time_end < 0 ? steps_total : std::min(steps_total, size_t(opt.time_end));
   if (t0 >= t1) fail(name, "the time range is empty (the file has " + std::to_string(steps_total) + " steps)");
-  std::vector<double> times(steps_total);
+  // Only the chosen steps' times are read: the record count of a file with no
+  // record data is not bounded by its size (fuzzing found a 13 GB vector).
+  io_detail::check_dims(name, int64_t(coords[0].size()), int64_t(coords[1].size()), int64_t(coords[2].size()),
+                        int64_t(std::min(double(chosen.size()) * double(t1 - t0) + 1.0, 1e18)));
+  std::vector<double> times(t1 - t0);
+  for (size_t i = 0; i < times.size(); ++i) times[i] = double(t0 + i);
   if (time_dim >= 0) {
     const auto it = by_name.find(dim_names[size_t(time_dim)]);
-    if (it != by_name.end() && vars[size_t(it->second)].dims.size() == 1 && numeric(vars[size_t(it->second)].type))
-      check(name, nc_get_var_double(ncid, vars[size_t(it->second)].id, times.data()), "cannot read the time coordinate");
-    else
-      for (size_t i = 0; i < steps_total; ++i) times[i] = double(i);
+    if (it != by_name.end() && vars[size_t(it->second)].dims.size() == 1 && vars[size_t(it->second)].dims[0] == time_dim &&
+        numeric(vars[size_t(it->second)].type)) {
+      const size_t start = t0, count = t1 - t0;
+      check(name, nc_get_vara_double(ncid, vars[size_t(it->second)].id, &start, &count, times.data()),
+            "cannot read the time coordinate");
+    }
   }
 
-  io_detail::check_dims(name, int64_t(coords[0].size()), int64_t(coords[1].size()), int64_t(coords[2].size()),
-                        int64_t(chosen.size() * (t1 - t0) + 1));
   TimeSeries ts;
   ts.grid = grid;
   const size_t n = grid->point_count();
@@ -271,28 +276,38 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
         fail(name, e.what());
       }
     }
-    ts.times.push_back(times[t]);
+    ts.times.push_back(times[t - t0]);
     ts.steps.push_back(std::move(vol));
   }
   return ts;
 }
 
 // A walk over a classic-format header (CDF-1, -2, -5) that checks every
-// count against the bytes left before libnetcdf sees the file: libnetcdf
+// count against the file's size before libnetcdf sees the file: libnetcdf
 // allocates from these counts unchecked (fuzzing found a 6 GB malloc from a
-// 100-byte file). HDF5-based NetCDF-4 files are left to libnetcdf.
-bool plausible_classic_header(const uint8_t* d, size_t n, std::string& why) {
-  if (n < 4 || d[0] != 'C' || d[1] != 'D' || d[2] != 'F') return true;  // not classic: not ours to check
+// 100-byte file) and divides by the size of a type it has not checked (a
+// SIGFPE). `avail` bytes of a `total`-byte file are at hand; kNeedMore asks
+// for more of it. HDF5-based NetCDF-4 files are left to libnetcdf.
+enum class HeaderCheck { kOk, kBad, kNeedMore };
+
+HeaderCheck check_classic_header(const uint8_t* d, size_t avail, uint64_t total, std::string& why) {
+  if (avail < 4 || d[0] != 'C' || d[1] != 'D' || d[2] != 'F') return HeaderCheck::kOk;  // not classic: not ours
   const bool cdf5 = d[3] == 5;
   size_t at = 4;
+  bool more = false;  // a read ran past `avail` but not past `total`
+  auto have = [&](uint64_t bytes) {
+    if (bytes <= avail - at) return true;
+    if (bytes <= total - at) more = true;
+    return false;
+  };
   auto u32 = [&](uint64_t& v) {
-    if (n - at < 4) return false;
+    if (!have(4)) return false;
     v = (uint64_t(d[at]) << 24) | (uint64_t(d[at + 1]) << 16) | (uint64_t(d[at + 2]) << 8) | d[at + 3];
     at += 4;
     return true;
   };
   auto u64 = [&](uint64_t& v) {
-    if (n - at < 8) return false;
+    if (!have(8)) return false;
     v = 0;
     for (int i = 0; i < 8; ++i) v = (v << 8) | d[at + size_t(i)];
     at += 8;
@@ -301,19 +316,27 @@ bool plausible_classic_header(const uint8_t* d, size_t n, std::string& why) {
   auto count = [&](uint64_t& v) { return cdf5 ? u64(v) : u32(v); };
   auto skip = [&](uint64_t bytes) {
     const uint64_t padded = (bytes + 3) & ~uint64_t(3);
-    if (padded > n - at) return false;
+    if (!have(padded)) return false;
     at += size_t(padded);
     return true;
   };
+  const char* reason = nullptr;  // a specific complaint, where there is one
+  // libnetcdf copies names into the caller's NC_MAX_NAME + 1 buffers
+  // unchecked (a stack overflow found by fuzzing).
   auto name = [&]() {
     uint64_t len;
-    return count(len) && len <= 1024 && skip(len);
+    if (!count(len)) return false;
+    if (len > NC_MAX_NAME) {
+      reason = "a name is longer than NC_MAX_NAME (256 bytes)";
+      return false;
+    }
+    return skip(len);
   };
   auto list = [&](uint64_t min_entry, uint64_t& entries) {
     uint64_t tag;
     if (!u32(tag) || !count(entries)) return false;
     if (tag == 0 && entries == 0) return true;  // ABSENT
-    return entries <= (n - at) / min_entry;
+    return entries <= (total - at) / min_entry;
   };
   auto attributes = [&]() {
     uint64_t k;
@@ -322,38 +345,53 @@ bool plausible_classic_header(const uint8_t* d, size_t n, std::string& why) {
       uint64_t type, nelems;
       if (!name() || !u32(type) || !count(nelems)) return false;
       const uint64_t size = type == 1 || type == 2 || type == 7 ? 1 : type == 3 || type == 8 ? 2 : type == 10 || type == 11 || type == 6 ? 8 : 4;
-      if (nelems > (n - at) / size || !skip(nelems * size)) return false;
+      if (nelems > (total - at) / size || !skip(nelems * size)) return false;
     }
     return true;
   };
+  auto bad = [&](const char* what) {
+    if (more) return HeaderCheck::kNeedMore;
+    why = reason ? reason : what;
+    return HeaderCheck::kBad;
+  };
   uint64_t numrecs, ndims, nvars;
-  if (!count(numrecs)) return why = "truncated header", false;
-  if (!list(8, ndims)) return why = "the dimension count does not fit the file", false;
+  if (!count(numrecs)) return bad("truncated header");
+  if (!list(8, ndims)) return bad("the dimension count does not fit the file");
+  // Length 0 marks the record (unlimited) dimension; the format allows one.
+  uint64_t record_dim = ~uint64_t(0);
   for (uint64_t i = 0; i < ndims; ++i) {
     uint64_t len;
-    if (!name() || !count(len)) return why = "truncated dimension list", false;
+    if (!name() || !count(len)) return bad("truncated dimension list");
+    if (len == 0) {
+      if (record_dim != ~uint64_t(0)) return bad("more than one unlimited dimension");
+      record_dim = i;
+    }
   }
-  if (!attributes()) return why = "the global attributes do not fit the file", false;
-  if (!list(16, nvars)) return why = "the variable count does not fit the file", false;
+  if (!attributes()) return bad("the global attributes do not fit the file");
+  if (!list(16, nvars)) return bad("the variable count does not fit the file");
   for (uint64_t v = 0; v < nvars; ++v) {
     uint64_t nd;
-    if (!name() || !count(nd) || nd > 1024 || nd > (n - at) / 4) return why = "a variable does not fit the file", false;
+    if (!name() || !count(nd) || nd > 1024 || nd > (total - at) / 4) return bad("a variable does not fit the file");
     for (uint64_t k = 0; k < nd; ++k) {
       uint64_t id;
-      if (!count(id) || id >= ndims) return why = "a variable names a dimension that does not exist", false;
+      if (!count(id) || id >= ndims) return bad("a variable names a dimension that does not exist");
+      // The format allows the record dimension first only.
+      if (id == record_dim && k != 0) return bad("the unlimited dimension is not a variable's first");
     }
     uint64_t type, vsize, begin;
     if (!attributes() || !u32(type) || !count(vsize) || !(d[3] == 1 ? u32(begin) : u64(begin)))
-      return why = "a variable does not fit the file", false;
+      return bad("a variable does not fit the file");
+    if (type < 1 || type > (cdf5 ? 11u : 6u)) return bad("a variable has an unknown type");
   }
-  return true;
+  return HeaderCheck::kOk;
 }
 
 }  // namespace
 
 TimeSeries read_netcdf_memory(const uint8_t* data, size_t size, const std::string& name, const VolumeReadOptions& options) {
   int ncid;
-  if (std::string why; !plausible_classic_header(data, size, why)) fail(name, "not a readable NetCDF file: " + why);
+  if (std::string why; check_classic_header(data, size, size, why) != HeaderCheck::kOk)
+    fail(name, "not a readable NetCDF file: " + why);
   std::vector<uint8_t> copy(data, data + size);  // nc_open_mem may keep a pointer
   const int st = nc_open_mem(name.c_str(), NC_NOWRITE, copy.size(), copy.data(), &ncid);
   if (st != NC_NOERR) fail(name, std::string("not a readable NetCDF file: ") + nc_strerror(st));
@@ -368,19 +406,24 @@ TimeSeries read_netcdf_memory(const uint8_t* data, size_t size, const std::strin
 }
 
 TimeSeries read_netcdf_file(const std::string& path, const VolumeReadOptions& options) {
-  {
-    // The same header check as for memory (on the first 1 MB: the header).
-    std::vector<uint8_t> head(1 << 20);
-    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-      head.resize(std::fread(head.data(), 1, head.size(), f));
-      std::fseek(f, 0, SEEK_END);
-      const long total = std::ftell(f);
-      std::fclose(f);
-      // A header longer than what was read is only checked when the file is small.
-      if (total >= 0 && size_t(total) <= head.size())
-        if (std::string why; !plausible_classic_header(head.data(), head.size(), why))
-          fail(path, "not a readable NetCDF file: " + why);
+  // The same header check as for memory, on as much of the file as the
+  // header takes (1 MB, doubled while the walk asks for more).
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::fseek(f, 0, SEEK_END);
+    const long total = std::ftell(f);
+    std::fseek(f, 0, SEEK_SET);
+    std::vector<uint8_t> head;
+    std::string why;
+    HeaderCheck c = HeaderCheck::kNeedMore;
+    for (size_t want = 1 << 20; total >= 0 && c == HeaderCheck::kNeedMore; want *= 2) {
+      const size_t had = head.size();
+      head.resize(std::min(want, size_t(total)));
+      head.resize(had + std::fread(head.data() + had, 1, head.size() - had, f));
+      c = check_classic_header(head.data(), head.size(), uint64_t(total), why);
+      if (c == HeaderCheck::kNeedMore && head.size() < want) c = HeaderCheck::kOk;  // the file shrank: libnetcdf decides
     }
+    std::fclose(f);
+    if (c == HeaderCheck::kBad) fail(path, "not a readable NetCDF file: " + why);
   }
   int ncid;
   const int st = nc_open(path.c_str(), NC_NOWRITE, &ncid);
