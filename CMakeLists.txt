@@ -99,13 +99,14 @@ add_executable(refsplat_cli tools/refsplat.cpp tools/gallery.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)
 target_link_libraries(refsplat_cli PRIVATE refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
 
-# The GL replayer (GPU validation): on where EGL and desktop GL exist.
+# The GL replayer (GPU validation): on where EGL and desktop GL exist; OSMesa,
+# the fallback context, is loaded at run time.
 find_package(OpenGL COMPONENTS OpenGL EGL)
 option(REFSPLAT_GL "Build refsplat-gl, the OpenGL replayer of DrawLists" ${OpenGL_EGL_FOUND})
 if(REFSPLAT_GL)
-  add_library(refsplat_glreplay STATIC tools/gl/gl_replay.cpp)
+  add_library(refsplat_glreplay STATIC tools/gl/gl_context.cpp tools/gl/gl_replay.cpp)
   target_include_directories(refsplat_glreplay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/gl)
-  target_link_libraries(refsplat_glreplay PUBLIC refsplat OpenGL::GL OpenGL::EGL)
+  target_link_libraries(refsplat_glreplay PUBLIC refsplat OpenGL::GL OpenGL::EGL ${CMAKE_DL_LIBS})
   add_executable(refsplat_gl tools/gl/refsplat_gl.cpp)
   set_target_properties(refsplat_gl PROPERTIES OUTPUT_NAME refsplat-gl)
   target_link_libraries(refsplat_gl PRIVATE refsplat_glreplay CLI11::CLI11 fmt::fmt)

@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libhwy-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   fonts-dejavu-core
-  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6
   libnetcdf-dev netcdf-bin zlib1g-dev libncarg-data clang libclang-rt-14-dev
 )
 

@@ -35,6 +35,9 @@ if(REFSPLAT_GL)
   target_link_libraries(refsplat_gl_tests PRIVATE refsplat_glreplay GTest::gtest GTest::gtest_main)
   target_include_directories(refsplat_gl_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
   gtest_discover_tests(refsplat_gl_tests DISCOVERY_TIMEOUT 60)
+  add_test(NAME gl_osmesa_fallback COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gl_fallback_test.sh
+                                           $<TARGET_FILE:refsplat_cli> $<TARGET_FILE:refsplat_gl>)
+  set_tests_properties(gl_osmesa_fallback PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The readers' fuzzers, built with clang in their own tree and run for a few

@@ -1,17 +1,26 @@
 // refsplat's 8-bit framebuffer against a real OpenGL (Mesa llvmpipe here;
 // GALLIUM_DRIVER=softpipe for softpipe) on DrawLists that exercise one state
-// class each, within the tolerance model of docs/gpu-validation.md. Skipped,
-// not passed, where no GL context can be made.
+// class each, within the tolerance model of docs/gpu-validation.md, through
+// each kind of headless context (EGL and OSMesa). Skipped, not passed, where
+// that kind of context cannot be made.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <ostream>
 #include <memory>
+#include <string>
 
 #include "gl_replay.h"
 #include "test_util.h"
 
 using namespace refsplat;
+
+namespace refsplat {
+// Test names read "... GetParam() = egl", not a byte dump.
+void PrintTo(GlContextKind k, std::ostream* os) { *os << to_string(k); }
+}  // namespace refsplat
 
 namespace {
 
@@ -21,12 +30,12 @@ struct Diff {
   double over3 = 0;      // ... by more than 3 steps
 };
 
-Diff compare_with_gl(const DrawList& dl) {
+Diff compare_with_gl(const DrawList& dl, GlContextKind kind) {
   static std::unique_ptr<GlReplayer> gl;
   static int w = 0, h = 0;
-  if (!gl || w != dl.width() || h != dl.height()) {
+  if (!gl || w != dl.width() || h != dl.height() || gl->context_kind() != kind) {
     gl.reset();
-    gl = std::make_unique<GlReplayer>(dl.width(), dl.height());
+    gl = std::make_unique<GlReplayer>(dl.width(), dl.height(), kind);
     w = dl.width(), h = dl.height();
   }
   const std::vector<uint8_t> g = gl->replay(dl);
@@ -46,20 +55,25 @@ Diff compare_with_gl(const DrawList& dl) {
   return d;
 }
 
-bool have_gl() {
-  static const bool ok = [] {
-    try {
-      GlReplayer probe(8, 8);
-      return true;
-    } catch (const std::exception&) {
-      return false;
-    }
-  }();
-  return ok;
+// Why a context of this kind cannot be made here, or "" when it can.
+std::string why_no_gl(GlContextKind kind) {
+  try {
+    GlReplayer probe(8, 8, kind);
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
 }
 
-#define REQUIRE_GL() \
-  if (!have_gl()) GTEST_SKIP() << "no OpenGL context can be made here"
+class GlConformance : public ::testing::TestWithParam<GlContextKind> {
+ protected:
+  void SetUp() override {
+    static std::map<GlContextKind, std::string> why;
+    if (!why.count(GetParam())) why[GetParam()] = why_no_gl(GetParam());
+    if (!why[GetParam()].empty()) GTEST_SKIP() << "no " << to_string(GetParam()) << " context here: " << why[GetParam()];
+  }
+  Diff compare(const DrawList& dl) const { return compare_with_gl(dl, GetParam()); }
+};
 
 Vertex V(float x, float y, float z, const float c[4], float s, float t) { return {x, y, z, 1, c[0], c[1], c[2], c[3], s, t}; }
 
@@ -88,13 +102,12 @@ DrawList textured_quads(TexFormat fmt, TexEnvMode mode, TexFilter filter) {
   return dl;
 }
 
-TEST(GlConformance, TexturedQuadsInEachEnvMode) {
-  REQUIRE_GL();
+TEST_P(GlConformance, TexturedQuadsInEachEnvMode) {
   for (TexFilter filter : {TexFilter::Nearest, TexFilter::Linear})
     for (TexFormat fmt : {TexFormat::Luminance, TexFormat::LuminanceAlpha, TexFormat::Rgba})
       for (TexEnvMode mode : {TexEnvMode::Modulate, TexEnvMode::Blend, TexEnvMode::Replace, TexEnvMode::Decal}) {
         if (mode == TexEnvMode::Decal && fmt != TexFormat::Rgba) continue;  // undefined in GL
-        const Diff d = compare_with_gl(textured_quads(fmt, mode, filter));
+        const Diff d = compare(textured_quads(fmt, mode, filter));
         std::printf("[ textured %s %s %s: max %d LSB, %.3f%% pixels > 1 LSB, %.3f%% > 3 LSB ]\n", to_string(fmt),
                     to_string(mode), to_string(filter), d.max_lsb, 100 * d.over1, 100 * d.over3);
         // docs/gpu-validation.md: LINEAR within 3 steps (llvmpipe filters with
@@ -110,8 +123,7 @@ TEST(GlConformance, TexturedQuadsInEachEnvMode) {
       }
 }
 
-TEST(GlConformance, BlendFactors) {
-  REQUIRE_GL();
+TEST_P(GlConformance, BlendFactors) {
   int worst = 0;
   for (int s = 0; s < kBlendFactorCount; ++s)
     for (int t = 0; t < kBlendFactorCount - 1; ++t) {
@@ -124,15 +136,14 @@ TEST(GlConformance, BlendFactors) {
       dl.set_state(st);
       const float c[4] = {0.9f, 0.3f, 0.6f, 0.35f};
       dl.quad(V(4, 4, 0.5f, c, 0, 0), V(28, 4, 0.5f, c, 0, 0), V(28, 28, 0.5f, c, 0, 0), V(4, 28, 0.5f, c, 0, 0));
-      const Diff d = compare_with_gl(dl);
+      const Diff d = compare(dl);
       worst = std::max(worst, d.max_lsb);
       EXPECT_LE(d.max_lsb, 1) << to_string(BlendFactor(s)) << " / " << to_string(BlendFactor(t));
     }
   std::printf("[ blend factors (121 pairs): max %d LSB ]\n", worst);
 }
 
-TEST(GlConformance, DepthMaskAndFuncs) {
-  REQUIRE_GL();
+TEST_P(GlConformance, DepthMaskAndFuncs) {
   for (int f = 0; f < kCompareFuncCount; ++f)
     for (bool write : {false, true}) {
       DrawList dl(32, 32);
@@ -153,7 +164,7 @@ TEST(GlConformance, DepthMaskAndFuncs) {
       dl.quad(V(12, 12, 0.75f, green, 0, 0), V(30, 12, 0.75f, green, 0, 0), V(30, 30, 0.75f, green, 0, 0), V(12, 30, 0.75f, green, 0, 0));
       // A second layer that sees what the first wrote to the depth buffer.
       dl.quad(V(6, 6, 0.6f, green, 0, 0), V(26, 6, 0.6f, green, 0, 0), V(26, 26, 0.6f, green, 0, 0), V(6, 26, 0.6f, green, 0, 0));
-      const Diff d = compare_with_gl(dl);
+      const Diff d = compare(dl);
       EXPECT_LE(d.max_lsb, 1) << to_string(CompareFunc(f)) << (write ? " write" : " nowrite");
     }
 }
@@ -176,10 +187,9 @@ DrawList lines(bool smooth, float width) {
   return dl;
 }
 
-TEST(GlConformance, AliasedLines) {
-  REQUIRE_GL();
+TEST_P(GlConformance, AliasedLines) {
   for (float w : {1.0f, 3.0f}) {
-    const Diff d = compare_with_gl(lines(false, w));
+    const Diff d = compare(lines(false, w));
     std::printf("[ aliased lines width %.0f: max %d LSB, %.3f%% pixels > 1 LSB ]\n", w, d.max_lsb, 100 * d.over1);
     // The diamond-exit rule allows an implementation to differ at the ends
     // and near diamond corners; Mesa's wide lines differ more (see the doc).
@@ -187,15 +197,19 @@ TEST(GlConformance, AliasedLines) {
   }
 }
 
-TEST(GlConformance, SmoothLines) {
-  REQUIRE_GL();
+TEST_P(GlConformance, SmoothLines) {
   for (float w : {1.0f, 2.5f}) {
-    const Diff d = compare_with_gl(lines(true, w));
+    const Diff d = compare(lines(true, w));
     std::printf("[ smooth lines width %.1f: max %d LSB, %.3f%% pixels > 1 LSB ]\n", w, d.max_lsb, 100 * d.over1);
     // Coverage models differ (exact area here; Mesa uses its own): bounded.
     EXPECT_LE(d.max_lsb, 160);
     EXPECT_LE(d.over1, 0.25);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Contexts, GlConformance, ::testing::Values(GlContextKind::Egl, GlContextKind::OsMesa),
+                         [](const ::testing::TestParamInfo<GlContextKind>& p) {
+                           return std::string(p.param == GlContextKind::Egl ? "Egl" : "OsMesa");
+                         });
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Replaying a DrawList through OpenGL (fixed-function / compatibility
-// profile) in a headless EGL context: the GPU-validation path. The same code
-// runs on Mesa (llvmpipe, softpipe: GALLIUM_DRIVER) and on a vendor driver.
+// profile) in a headless context (EGL, or OSMesa as the fallback): the
+// GPU-validation path. The same code runs on Mesa (llvmpipe, softpipe:
+// GALLIUM_DRIVER) and on a vendor driver.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gl_context.h"
 #include "raster/drawlist.h"
 
 namespace refsplat {
@@ -15,12 +17,13 @@ namespace refsplat {
 class GlReplayer {
  public:
   // Throws std::runtime_error when no GL context can be made.
-  GlReplayer(int width, int height);
+  GlReplayer(int width, int height, GlContextKind kind = GlContextKind::Auto);
   ~GlReplayer();
   GlReplayer(const GlReplayer&) = delete;
   GlReplayer& operator=(const GlReplayer&) = delete;
 
-  std::string renderer() const;  // GL_RENDERER, GL_VERSION
+  std::string renderer() const;  // GL_RENDERER, GL_VERSION and the context kind
+  GlContextKind context_kind() const;
   // Replays dl (its size must equal the context's) and reads back RGBA8,
   // bottom-up rows as GL returns them. glFinish is called before returning.
   std::vector<uint8_t> replay(const DrawList& dl);

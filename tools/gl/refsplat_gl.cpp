@@ -1,5 +1,5 @@
-// refsplat-gl: replays a DrawList file through OpenGL in a headless EGL
-// context, reads back RGBA8 and writes the image, so that a GL
+// refsplat-gl: replays a DrawList file through OpenGL in a headless context
+// (EGL, or OSMesa where EGL cannot make one; --context chooses), reads back RGBA8 and writes the image, so that a GL
 // implementation (Mesa's llvmpipe or softpipe via GALLIUM_DRIVER, or a GPU's
 // vendor driver) can be compared with refsplat's output (`refsplat diff`).
 #include <CLI/CLI.hpp>
@@ -19,13 +19,17 @@ int main(int argc, char** argv) {
   CLI::App app{"refsplat-gl: replay a refsplat DrawList (.rsdl) through OpenGL and write the read-back image"};
   std::string in, out;
   bool alpha = false;
+  std::string context = "auto";
   app.add_option("drawlist", in, "the .rsdl file")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "output image (.png, .tif)")->required();
   app.add_flag("--alpha", alpha, "keep the alpha channel");
+  app.add_option("--context", context, "the headless GL context: egl, osmesa, or auto (EGL, else OSMesa)")
+      ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     const DrawList dl = read_drawlist_file(in);
-    GlReplayer gl(dl.width(), dl.height());
+    GlReplayer gl(dl.width(), dl.height(), parse_gl_context_kind(context));
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<uint8_t> rgba = gl.replay(dl);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
