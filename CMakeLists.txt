@@ -56,6 +56,7 @@ add_library(refsplat
   src/raster/line_raster.cpp
   src/raster/renderer.cpp
   src/volume/grid.cpp
+  src/volume/vertical.cpp
   src/volume/field.cpp
   src/volume/derived.cpp
   src/volume/procedural.cpp

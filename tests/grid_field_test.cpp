@@ -6,6 +6,7 @@
 #include "test_util.h"
 #include "volume/derived.h"
 #include "volume/field.h"
+#include "volume/vertical.h"
 
 using namespace refsplat;
 
@@ -37,6 +38,34 @@ TEST(Grid, BadGridsAreRejected) {
   EXPECT_THROW(Grid::rectilinear({0, 2, 1}, {0}, {0}), std::invalid_argument);
   EXPECT_THROW(Grid::rectilinear({}, {0}, {0}), std::invalid_argument);
   EXPECT_THROW(Grid::rectilinear({0, INFINITY}, {0}, {0}), std::invalid_argument);
+}
+
+// Pressure levels drawn as they are, evenly spaced, or as log-pressure.
+TEST(Grid, VerticalAxisRemapping) {
+  const Grid p = Grid::rectilinear({0, 2.5, 5}, {-1, 1}, {1000, 500, 100, 10});
+  const Grid idx = remap_vertical(p, VerticalAxis::Index, 3);
+  EXPECT_FALSE(idx.is_regular());  // x and y were rectilinear input
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(idx.coord(2, k), 3.0 * k);
+  EXPECT_EQ(idx.coord(0, 1), 2.5);
+  EXPECT_EQ(idx.coord(1, 0), -1.0);
+  const Grid lg = remap_vertical(p, VerticalAxis::Log, 2);
+  EXPECT_TRUE(lg.increasing(2));  // pressure falls with height: -ln p rises
+  EXPECT_DOUBLE_EQ(lg.coord(2, 3) - lg.coord(2, 0), 2 * std::log(100.0));
+  const Grid same = remap_vertical(p, VerticalAxis::Coordinate, 0.5);
+  EXPECT_EQ(same.coord(2, 0), 500.0);
+  EXPECT_FALSE(same.increasing(2));
+  // A regular grid stays regular where z stays evenly spaced.
+  const Grid r = Grid::regular({4, 3, 5}, {1, 2, 3}, {0.5, 0.5, 10});
+  const Grid rs = remap_vertical(r, VerticalAxis::Coordinate, 0.1);
+  ASSERT_TRUE(rs.is_regular());
+  EXPECT_DOUBLE_EQ(rs.coord(2, 4), (3 + 40) * 0.1);
+  EXPECT_EQ(rs.coord(0, 3), 2.5);
+  EXPECT_TRUE(remap_vertical(r, VerticalAxis::Index, 1).is_regular());
+  EXPECT_FALSE(remap_vertical(r, VerticalAxis::Log, 1).is_regular());
+  // Bad requests are errors, not NaN coordinates.
+  EXPECT_THROW(remap_vertical(Grid::regular({2, 2, 3}, {0, 0, -1}), VerticalAxis::Log, 1), std::invalid_argument);
+  EXPECT_THROW(remap_vertical(p, VerticalAxis::Index, 0), std::invalid_argument);
+  EXPECT_THROW(parse_vertical_axis("pressure"), std::invalid_argument);
 }
 
 TEST(Field, LengthsNamesAndMissingData) {

@@ -83,6 +83,8 @@ TEST(SceneFile, BadScenesAreRejectedWithThePathAndAHint) {
       {R"({"opaque": {"planes": [{"normal": [0, 0, 0]}]}})", "scene.opaque.planes[0].normal: must not be zero"},
       {R"({"opaque": {"isosurface": {"field": "magnitude"}}})", "scene.opaque.isosurface.value: missing"},
       {R"({"threads": -1})", "scene.threads: must be in 0..1024, got -1"},
+      {R"({"data": {"vertical": "pressure"}})", "scene.data.vertical: expected one of coordinate, index, log; got \"pressure\""},
+      {R"({"data": {"z_scale": 0}})", "scene.data.z_scale: must be in (0, 1000000], got 0"},
       {R"({"refsplat_scene": 2})", "scene.refsplat_scene: must be in 1..1, got 2"},
   };
   for (const auto& [text, want] : cases) {

@@ -246,6 +246,14 @@ TEST(VolumeFiles, RealWindDataFromNcarGraphics) {
   const SceneRenderer r(s);
   r.render(0, RasterOptions{}, &info);
   EXPECT_GT(info.splats, 100000u);
+  // Drawn with the levels evenly spaced; "height" keeps the pressure.
+  s.vertical = VerticalAxis::Index;
+  s.z_scale = 3;
+  const Volume v = make_scene_volume(s);
+  EXPECT_EQ(v.grid().coord(2, 13), 39.0);
+  EXPECT_EQ(v.grid().coord(0, 1), g.coord(0, 1));
+  EXPECT_EQ(v.field("height").data[v.grid().index(0, 0, 13)], float(g.coord(2, 13)));
+  EXPECT_EQ(v.field("T").data, ts.steps[0].field("T").data);
 }
 
 // A CDF-1 file byte by byte: dimensions (name, length; 0 = unlimited) and

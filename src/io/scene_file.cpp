@@ -226,7 +226,7 @@ Scene parse(const json& root) {
   }
   if (top.has("data")) {
     const Obj d = top.object("data");
-    d.only({"procedural", "size", "time", "file", "variables", "vector", "time_step"});
+    d.only({"procedural", "size", "time", "file", "variables", "vector", "time_step", "vertical", "z_scale"});
     s.file = d.text("file", "");
     auto names = [&](const char* key) {
       std::vector<std::string> out;
@@ -248,6 +248,8 @@ Scene parse(const json& root) {
     s.procedural = d.choice("procedural", {"tornado", "gravity", "sines"}, s.procedural);
     s.size = int(d.integer("size", 2, 1024, s.size));
     s.time = d.number("time", -1e9, 1e9, s.time);
+    s.vertical = parse_vertical_axis(d.choice("vertical", {"coordinate", "index", "log"}, "coordinate"));
+    s.z_scale = d.number("z_scale", 0, 1e6, s.z_scale, true);
   }
   s.scalar = top.text("scalar", !s.file_variables.empty()      ? s.file_variables[0]
                                 : s.procedural == "tornado" ? "magnitude"

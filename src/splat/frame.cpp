@@ -27,12 +27,18 @@ Volume make_scene_volume(const Scene& s) {
     if (s.procedural == "sines") return sines_volume(s.size);
     throw std::invalid_argument("unknown procedural field '" + s.procedural + "' (known: tornado, gravity, sines)");
   }();
-  // The z coordinate as a field ("height", the altitude of thesis 6-6).
+  // The z coordinate as a field ("height", the altitude of thesis 6-6): the
+  // data's own, before the vertical axis is remapped for drawing.
   std::vector<float> h(v.grid().point_count());
   const auto& d = v.grid().dims();
   for (int k = 0; k < d[2]; ++k)
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i) h[v.grid().index(i, j, k)] = float(v.grid().coord(2, k));
+  if (s.vertical != VerticalAxis::Coordinate || s.z_scale != 1) {
+    Volume drawn(remap_vertical(v.grid(), s.vertical, s.z_scale));
+    for (const Field& f : v.fields()) drawn.add(f);
+    v = std::move(drawn);
+  }
   v.add_scalar("height", std::move(h));
   return v;
 }

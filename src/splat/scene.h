@@ -18,6 +18,7 @@
 #include "splat/textured_splats.h"
 #include "volume/camera.h"
 #include "volume/traversal.h"
+#include "volume/vertical.h"
 
 namespace refsplat {
 
@@ -66,6 +67,10 @@ struct Scene {
   std::string procedural = "tornado";  // tornado, gravity, sines
   int size = 32;                       // points per axis
   double time = 0;
+  // The z axis as drawn (volume/vertical.h); the "height" field keeps the
+  // data's own z coordinate.
+  VerticalAxis vertical = VerticalAxis::Coordinate;
+  double z_scale = 1;
 
   // What is splatted and its transfer function.
   std::string scalar = "magnitude";

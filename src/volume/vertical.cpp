@@ -1,0 +1,42 @@
+#include "volume/vertical.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace refsplat {
+
+VerticalAxis parse_vertical_axis(const std::string& s) {
+  if (s == "coordinate") return VerticalAxis::Coordinate;
+  if (s == "index") return VerticalAxis::Index;
+  if (s == "log") return VerticalAxis::Log;
+  throw std::invalid_argument("unknown vertical axis '" + s + "' (coordinate, index or log)");
+}
+
+Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale) {
+  if (!(scale > 0) || !std::isfinite(scale)) throw std::invalid_argument("the z scale must be a finite number > 0");
+  const int nz = g.dim(2);
+  std::vector<double> z(static_cast<size_t>(nz));
+  for (int k = 0; k < nz; ++k) {
+    const double c = g.coord(2, k);
+    if (axis == VerticalAxis::Log && !(c > 0))
+      throw std::invalid_argument("a log vertical axis needs z coordinates > 0; level " + std::to_string(k) + " is " +
+                                  std::to_string(c));
+    z[size_t(k)] = (axis == VerticalAxis::Coordinate ? c : axis == VerticalAxis::Index ? double(k) : -std::log(c)) * scale;
+  }
+  // Regular stays regular where z is still evenly spaced (index always is;
+  // a scaled regular coordinate is too).
+  const bool even_z = axis == VerticalAxis::Index || (axis == VerticalAxis::Coordinate && g.is_regular());
+  if (g.is_regular() && even_z) {
+    const glm::dvec3 origin{g.coord(0, 0), g.coord(1, 0), z[0]};
+    const glm::dvec3 spacing{g.dim(0) > 1 ? g.coord(0, 1) - g.coord(0, 0) : 1.0,
+                             g.dim(1) > 1 ? g.coord(1, 1) - g.coord(1, 0) : 1.0, nz > 1 ? z[1] - z[0] : scale};
+    return Grid::regular(g.dims(), origin, spacing);
+  }
+  std::vector<double> x(size_t(g.dim(0))), y(size_t(g.dim(1)));
+  for (int i = 0; i < g.dim(0); ++i) x[size_t(i)] = g.coord(0, i);
+  for (int j = 0; j < g.dim(1); ++j) y[size_t(j)] = g.coord(1, j);
+  return Grid::rectilinear(std::move(x), std::move(y), std::move(z));
+}
+
+}  // namespace refsplat

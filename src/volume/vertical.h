@@ -1,0 +1,29 @@
+// The vertical (z) axis of a grid as a scene wants to see it. Atmospheric
+// data comes on pressure levels (1000 hPa down to 10 in Debian's nc4uvt.nc)
+// whose numbers dwarf degrees of longitude and latitude: drawn as they are,
+// the volume is a tall needle. A scene may draw the levels evenly spaced
+// (their index), or as -ln(z) (log-pressure, proportional to height in an
+// isothermal atmosphere), and scale the result.
+#pragma once
+
+#include <string>
+
+#include "volume/grid.h"
+
+namespace refsplat {
+
+enum class VerticalAxis {
+  Coordinate,  // z as it is
+  Index,       // z = k: levels evenly spaced
+  Log,         // z = -ln(z): needs every coordinate > 0
+};
+
+// "coordinate", "index", "log"; throws std::invalid_argument otherwise.
+VerticalAxis parse_vertical_axis(const std::string& s);
+
+// The grid with its z coordinates mapped by `axis` and then multiplied by
+// `scale` (> 0); x and y are kept. Regular where the result is. Throws
+// std::invalid_argument for Log on a coordinate <= 0 or a scale <= 0.
+Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale);
+
+}  // namespace refsplat
