@@ -46,7 +46,9 @@ for r in vtk nrrd raw_json netcdf; do
   extra=""
   [ "$r" = netcdf ] && extra="-malloc_limit_mb=65536 -rss_limit_mb=4096"
   status=0
-  REFSPLAT_MAX_VOLUME_VALUES=4000000 ./build-fuzz/tests/fuzz/fuzz_$r $budget -rss_limit_mb=2048 \
+  # An input that takes over 10 s is a hang worth reporting (libFuzzer's own
+  # default waits 20 minutes).
+  REFSPLAT_MAX_VOLUME_VALUES=4000000 ./build-fuzz/tests/fuzz/fuzz_$r $budget -rss_limit_mb=2048 -timeout=10 \
     $extra -max_len=65536 -artifact_prefix="$work/" "$work/$r" > "$work/$r.log" 2>&1 || status=$?
   grep -E "^#[0-9]+.*DONE|ERROR|SUMMARY" "$work/$r.log" || true
   if [ "$status" -ne 0 ]; then

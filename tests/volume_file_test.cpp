@@ -317,6 +317,10 @@ TEST(VolumeFiles, BadFilesHaveClearErrors) {
       {write("i.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nencoding: gzip\n\nnot gzip at all"),
        "gzip data is corrupt"},
       {write("j.nrrd", "PNG..."), "not a NRRD file"},
+      {write("j2.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 1 1 1\nencoding: raw\nline skip: 999999999999\n\n1234"),
+       "line skip beyond the data"},
+      {write("j3.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 1 1 1\nencoding: raw\nbyte skip: -2\n\n1234"),
+       "byte skip must be >= 0 or -1"},
       {write("k.json", R"({"data": "k.raw", "dims": [4, 4, 4], "type": "float32"})"), "cannot open"},
       {write("l.json", R"({"data": "l.raw", "dims": [2, 2, 2], "type": "float32"})"), "the data file has 3 bytes"},
       {write("m.json", R"({"data": "m.raw", "dims": [2, 2, 2], "type": "complex"})"), "type 'complex'"},
@@ -337,6 +341,14 @@ TEST(VolumeFiles, BadFilesHaveClearErrors) {
   for (const auto& [path, want] : cases) {
     const std::string got = error_of(path);
     EXPECT_NE(got.find(want), std::string::npos) << path << "\n  wanted: " << want << "\n  got:    " << got;
+  }
+  // byte skip -1: the data are the file's last bytes, whatever precedes them.
+  {
+    const float v = 2.5f;
+    std::string bytes(reinterpret_cast<const char*>(&v), 4);
+    std::ofstream(d / "tail.nrrd", std::ios::binary)
+        << "NRRD0004\ntype: float\ndimension: 3\nsizes: 1 1 1\nendian: little\nencoding: raw\nbyte skip: -1\n\njunk" << bytes;
+    EXPECT_EQ(read_volume_file((d / "tail.nrrd").string()).steps[0].fields()[0].data[0], 2.5f);
   }
   // NaN data in a file is missing data.
   std::ofstream(d / "nan.vtk") << header << "DIMENSIONS 2 1 1\nPOINT_DATA 2\nSCALARS s float\nLOOKUP_TABLE default\n1 nan\n";

@@ -150,11 +150,22 @@ TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, 
     p = detached.data();
     n = detached.size();
   }
+  // Bounded by the data, not by the count: a huge "line skip" once hung the
+  // reader (found by fuzzing).
   for (int64_t i = 0; i < line_skip; ++i) {
+    if (n == 0) fail(name, "line skip beyond the data");
     while (n > 0 && *p != '\n') ++p, --n;
     if (n > 0) ++p, --n;
   }
-  if (byte_skip > 0) {
+  if (byte_skip == -1) {
+    // teem's convention: the data are the last bytes of the file (raw only).
+    if (encoding != "raw") fail(name, "byte skip -1 needs raw encoding");
+    if (n < bytes) fail(name, "truncated: " + std::to_string(bytes) + " bytes of data needed, " + std::to_string(n) + " present");
+    p += n - bytes;
+    n = bytes;
+  } else if (byte_skip < 0) {
+    fail(name, "byte skip must be >= 0 or -1");
+  } else if (byte_skip > 0) {
     if (size_t(byte_skip) > n) fail(name, "byte skip beyond the data");
     p += byte_skip;
     n -= size_t(byte_skip);
