@@ -53,6 +53,7 @@ add_library(refsplat
   src/raster/texture_taps.cpp
   src/raster/fast_triangle.cpp
   src/raster/fast_triangle_avx2.cpp
+  src/raster/smooth_line_avx2.cpp
   src/raster/line_raster.cpp
   src/raster/renderer.cpp
   src/volume/grid.cpp

@@ -107,4 +107,61 @@ TEST(RasterPaths, FastEqualsReferenceOnRandomSplatStreams) {
   }
 }
 
+// Smooth lines alone, the geometry the row kernel finds hardest: axis-aligned
+// and 45-degree directions, ends on pixel edges and centres, sub-pixel and
+// zero lengths, widths up to 6, and rows longer than the kernel's chunk
+// (wide tiles). Every blend and depth class of the fast paths.
+TEST(RasterPaths, SmoothLinesFastEqualsReference) {
+  test::Rng rng{77};
+  DrawList dl(300, 200);
+  dl.clear({{0.1f, 0.2f, 0.3f, 0.5f}, 0.6f, true, true});
+  const std::pair<BlendFactor, BlendFactor> blends[] = {{BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha},
+                                                        {BlendFactor::One, BlendFactor::OneMinusSrcAlpha},
+                                                        {BlendFactor::One, BlendFactor::One}};
+  for (int i = 0; i < 6000; ++i) {
+    if (i % 50 == 0) {
+      PipelineState st;
+      st.line_smooth = true;
+      st.blend_enable = rng.coin(0.85);
+      std::tie(st.blend_src, st.blend_dst) = blends[rng.index(3)];
+      st.depth_test = rng.coin(0.7);
+      st.depth_func = CompareFunc::Less;
+      st.depth_write = rng.coin(0.3);
+      st.line_width = rng.coin(0.5) ? 1.0f : rng.range(0.25f, 6.0f);
+      dl.set_state(st);
+    }
+    // Ends on the pixel grid, at centres, or anywhere.
+    auto coord = [&](float lo, float hi) {
+      const float v = rng.range(lo, hi);
+      const int k = rng.index(3);
+      return k == 0 ? std::floor(v) : k == 1 ? std::floor(v) + 0.5f : v;
+    };
+    const float x0 = coord(-20, 320), y0 = coord(-20, 220);
+    const int dir = rng.index(5);
+    const float ang = dir == 0 ? 0.0f : dir == 1 ? 1.5707963f : dir == 2 ? 0.78539816f : rng.range(0, 6.2831853f);
+    const float len = rng.coin(0.05) ? 0.0f : rng.coin(0.1) ? rng.range(0, 1) : rng.coin(0.1) ? rng.range(60, 250) : rng.range(1, 20);
+    float x1 = x0 + len * std::cos(ang), y1 = y0 + len * std::sin(ang);
+    if (dir == 0) y1 = y0;
+    if (dir == 1) x1 = x0;
+    dl.line({x0, y0, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)},
+            {x1, y1, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)});
+  }
+  for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+    RasterOptions ref;
+    ref.reference = true;
+    Framebuffer a(dl.width(), dl.height(), f);
+    const RasterStats sa = rasterize(dl, a, ref);
+    for (int tile : {16, 256}) {
+      RasterOptions fast;
+      fast.tile_size = tile;
+      Framebuffer b(dl.width(), dl.height(), f);
+      const RasterStats sb = rasterize(dl, b, fast);
+      EXPECT_GE(sb.fast_path_primitives, sb.primitives - sb.culled);  // counted per tile drawn
+      EXPECT_EQ(sa.fragments, sb.fragments);
+      EXPECT_TRUE(test::same_pixels(a, b)) << to_string(f) << ", tile " << tile << ": first difference at "
+                                           << test::first_difference(a, b);
+    }
+  }
+}
+
 }  // namespace
