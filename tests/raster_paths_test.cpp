@@ -143,8 +143,14 @@ TEST(RasterPaths, SmoothLinesFastEqualsReference) {
     float x1 = x0 + len * std::cos(ang), y1 = y0 + len * std::sin(ang);
     if (dir == 0) y1 = y0;
     if (dir == 1) x1 = x0;
-    dl.line({x0, y0, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)},
-            {x1, y1, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)});
+    // Depth ties decide LESS: some lines lie exactly at the cleared depth,
+    // some are drawn twice.
+    const bool at_clear = rng.coin(0.1);
+    const float z0 = at_clear ? 0.6f : rng.range(0, 1), z1 = at_clear ? 0.6f : rng.range(0, 1);
+    const LineVertex a{x0, y0, z0, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)};
+    const LineVertex b{x1, y1, z1, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)};
+    dl.line(a, b);
+    if (rng.coin(0.1)) dl.line(a, b);
   }
   for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
     RasterOptions ref;

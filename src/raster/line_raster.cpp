@@ -25,41 +25,6 @@ REFSPLAT_INLINE void line_color(const LineSetup& l, float t, float c[4]) {
 
 REFSPLAT_INLINE float line_depth(const LineSetup& l, float t) { return clamp01(l.z0 * (1.0f - t) + l.z1 * t); }
 
-REFSPLAT_INLINE float min2(float a, float b) { return b < a ? b : a; }
-REFSPLAT_INLINE float max2(float a, float b) { return b > a ? b : a; }
-
-// x range of the line's rectangle (corners from setup) within the row band
-// [py, py + 1].
-REFSPLAT_INLINE bool smooth_row_range(const LineSetup& l, int py, int& lo, int& hi) {
-  const float* cx = l.corner_x;
-  const float* cy = l.corner_y;
-  const float b0 = float(py), b1 = float(py) + 1.0f;
-  float xmin = 3.0e38f, xmax = -3.0e38f;
-  for (int i = 0; i < 4; ++i) {
-    const int j = (i + 1) & 3;
-    if (cy[i] >= b0 && cy[i] <= b1) {
-      xmin = min2(xmin, cx[i]);
-      xmax = max2(xmax, cx[i]);
-    }
-    const float ylo = min2(cy[i], cy[j]), yhi = max2(cy[i], cy[j]);
-    if (b0 > ylo && b0 < yhi) {
-      const float x = cx[i] + (b0 - cy[i]) * l.edge_slope[i];
-      xmin = min2(xmin, x);
-      xmax = max2(xmax, x);
-    }
-    if (b1 > ylo && b1 < yhi) {
-      const float x = cx[i] + (b1 - cy[i]) * l.edge_slope[i];
-      xmin = min2(xmin, x);
-      xmax = max2(xmax, x);
-    }
-  }
-  if (xmin > xmax) return false;
-  // A little slack: coverage is computed exactly, so extra pixels cost only time.
-  lo = int(std::floor(xmin - 1e-3f));
-  hi = int(std::floor(xmax + 1e-3f));
-  return true;
-}
-
 template <class Write>
 REFSPLAT_INLINE uint64_t raster_smooth_line(const LineSetup& l, const PixelRect& r, Write&& write) {
   uint64_t n = 0;
@@ -191,10 +156,16 @@ SmoothRowFn simd_row() {
   return row;
 }
 
-// Smooth lines through the row kernel, aliased ones as raster_line_fast.
+// Smooth lines through the AVX2 kernels (fused with the fragment operations
+// for float framebuffers, through a row of fragments for 8-bit ones),
+// aliased ones as raster_line_fast.
 template <BlendKind BK, DepthKind DK>
 uint64_t raster_line_fast_simd(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
   if (!l.smooth) return raster_line_fast<BK, DK>(l, st, fb, clip);
+  if (fb.format() == ColorFormat::Float32) {
+    static const LineRasterFn fused = select_avx2_smooth_float_line(BK, DK);
+    return fused(l, st, fb, clip);
+  }
   const PixelRect r = intersect(l.box, clip);
   if (r.empty()) return 0;
   return raster_smooth_line_rows(l, r, simd_row(),

@@ -1,5 +1,6 @@
-// The AVX2 row kernel for smooth lines: coverage, colour parameter, colour
-// and depth of eight pixels of a row at a time.
+// The AVX2 kernels for smooth lines: coverage, colour parameter, colour and
+// depth of eight pixels of a row at a time, either handed back as a row of
+// fragments or, for float framebuffers, depth-tested and blended in place.
 //
 // Every lane performs the scalar operations of coverage(), parameter(),
 // line_color() and line_depth() in the same order (mul and add kept apart, no
@@ -11,8 +12,10 @@
 // reports AVX2.
 #include <immintrin.h>
 
+#include "raster/fragment_classes_p.h"
 #include "raster/line_coverage_p.h"
 #include "raster/smooth_line_row_p.h"
+#include "raster/tile_raster_p.h"
 
 namespace refsplat::detail {
 
@@ -66,27 +69,35 @@ AVX2 __m256 lerp_v(float a, float b, __m256 one_minus_t, __m256 t) {
   return _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(a), one_minus_t), _mm256_mul_ps(_mm256_set1_ps(b), t));
 }
 
-__attribute__((target("avx2"))) void smooth_row_avx2(const LineSetup& l, int py, int lo, int hi,
-                                                      SmoothRowFragments& out) {
-  const SmoothLineGeometry& g = l.geom;
-  const float nx = -g.uy, ny = g.ux;
-  const CdfConstants k = cdf_constants(nx, ny);
-  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-  const __m256 ux = _mm256_set1_ps(g.ux), uy = _mm256_set1_ps(g.uy), len = _mm256_set1_ps(g.len);
-  const __m256 hw = _mm256_set1_ps(g.hw), neg_hw = _mm256_set1_ps(-g.hw);
-  const __m256 x0 = _mm256_set1_ps(g.x0);
-  // Row constants: the y terms of coverage() and parameter().
-  const __m256 oy = _mm256_set1_ps(g.y0 - float(py));
-  const __m256 oy_uy = _mm256_mul_ps(oy, uy), oy_ux = _mm256_mul_ps(oy, ux);
-  const __m256 cy_uy = _mm256_mul_ps(_mm256_set1_ps((float(py) + 0.5f) - g.y0), uy);
-  const __m256 ku_min = _mm256_set1_ps((g.ux < 0.0f ? g.ux : 0.0f) + (g.uy < 0.0f ? g.uy : 0.0f));
-  const __m256 ku_max = _mm256_set1_ps((g.ux > 0.0f ? g.ux : 0.0f) + (g.uy > 0.0f ? g.uy : 0.0f));
-  const __m256 kn_min = _mm256_set1_ps((nx < 0.0f ? nx : 0.0f) + (ny < 0.0f ? ny : 0.0f));
-  const __m256 kn_max = _mm256_set1_ps((nx > 0.0f ? nx : 0.0f) + (ny > 0.0f ? ny : 0.0f));
-  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  out.n = 0;
-  for (int x = lo; x <= hi; x += 8) {
-    const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
+// One row of one line: the per-row constants, and the fragments of eight
+// pixels at a time.
+struct RowKernel {
+  const LineSetup& l;
+  int py;
+  CdfConstants k;
+  __m256 ux, uy, len, hw, neg_hw, x0, oy_uy, oy_ux, cy_uy, ku_min, ku_max, kn_min, kn_max;
+
+  AVX2 RowKernel(const LineSetup& line, int row) : l(line), py(row) {
+    const SmoothLineGeometry& g = l.geom;
+    const float nx = -g.uy, ny = g.ux;
+    k = cdf_constants(nx, ny);
+    ux = _mm256_set1_ps(g.ux), uy = _mm256_set1_ps(g.uy), len = _mm256_set1_ps(g.len);
+    hw = _mm256_set1_ps(g.hw), neg_hw = _mm256_set1_ps(-g.hw), x0 = _mm256_set1_ps(g.x0);
+    // The y terms of coverage() and parameter().
+    const __m256 oy = _mm256_set1_ps(g.y0 - float(py));
+    oy_uy = _mm256_mul_ps(oy, uy), oy_ux = _mm256_mul_ps(oy, ux);
+    cy_uy = _mm256_mul_ps(_mm256_set1_ps((float(py) + 0.5f) - g.y0), uy);
+    ku_min = _mm256_set1_ps((g.ux < 0.0f ? g.ux : 0.0f) + (g.uy < 0.0f ? g.uy : 0.0f));
+    ku_max = _mm256_set1_ps((g.ux > 0.0f ? g.ux : 0.0f) + (g.uy > 0.0f ? g.uy : 0.0f));
+    kn_min = _mm256_set1_ps((nx < 0.0f ? nx : 0.0f) + (ny < 0.0f ? ny : 0.0f));
+    kn_max = _mm256_set1_ps((nx > 0.0f ? nx : 0.0f) + (ny > 0.0f ? ny : 0.0f));
+  }
+
+  // Pixels x..x+7 (those <= hi): returns the lanes with coverage > 0 as
+  // bits, and their colour (alpha times coverage) and depth.
+  AVX2 int eight(int x, int hi, __m256 c[4], __m256& z) const {
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
     const __m256 px = _mm256_cvtepi32_ps(xi);
     const __m256 valid = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(hi + 1), xi));
     // coverage(): the start point relative to the pixel, projected on u, n.
@@ -106,33 +117,114 @@ __attribute__((target("avx2"))) void smooth_row_avx2(const LineSetup& l, int py,
     // Pixels an end crosses: the scalar polygon clip.
     int clipped = _mm256_movemask_ps(_mm256_andnot_ps(outside, _mm256_andnot_ps(between_ends, valid)));
     if (clipped) {
-      alignas(32) float c[8];
-      _mm256_store_ps(c, cov);
+      alignas(32) float cv[8];
+      _mm256_store_ps(cv, cov);
       for (; clipped; clipped &= clipped - 1) {
         const int i = __builtin_ctz(unsigned(clipped));
-        c[i] = coverage(g, x + i, py);
+        cv[i] = coverage(l.geom, x + i, py);
       }
-      cov = _mm256_load_ps(c);
+      cov = _mm256_load_ps(cv);
     }
     const int emit = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(cov, zero, _CMP_GT_OQ), valid));
-    if (!emit) continue;
+    if (!emit) return 0;
     // parameter(), line_color(), line_depth().
     const __m256 cx = _mm256_sub_ps(_mm256_add_ps(px, _mm256_set1_ps(0.5f)), x0);
     __m256 t = _mm256_div_ps(_mm256_add_ps(_mm256_mul_ps(cx, ux), cy_uy), len);
     t = select(_mm256_cmp_ps(t, zero, _CMP_GT_OQ), select(_mm256_cmp_ps(t, one, _CMP_LT_OQ), t, one), zero);
     const __m256 omt = _mm256_sub_ps(one, t);
-    alignas(32) float r[8], gg[8], b[8], a[8], z[8];
-    _mm256_store_ps(r, clamp01_v(lerp_v(l.c0[0], l.c1[0], omt, t)));
-    _mm256_store_ps(gg, clamp01_v(lerp_v(l.c0[1], l.c1[1], omt, t)));
-    _mm256_store_ps(b, clamp01_v(lerp_v(l.c0[2], l.c1[2], omt, t)));
-    _mm256_store_ps(a, _mm256_mul_ps(clamp01_v(lerp_v(l.c0[3], l.c1[3], omt, t)), cov));
-    _mm256_store_ps(z, clamp01_v(lerp_v(l.z0, l.z1, omt, t)));
+    for (int ch = 0; ch < 3; ++ch) c[ch] = clamp01_v(lerp_v(l.c0[ch], l.c1[ch], omt, t));
+    c[3] = _mm256_mul_ps(clamp01_v(lerp_v(l.c0[3], l.c1[3], omt, t)), cov);
+    z = clamp01_v(lerp_v(l.z0, l.z1, omt, t));
+    return emit;
+  }
+};
+
+__attribute__((target("avx2"))) void smooth_row_avx2(const LineSetup& l, int py, int lo, int hi,
+                                                      SmoothRowFragments& out) {
+  const RowKernel row(l, py);
+  out.n = 0;
+  for (int x = lo; x <= hi; x += 8) {
+    __m256 c[4], zv;
+    const int emit = row.eight(x, hi, c, zv);
+    if (!emit) continue;
+    alignas(32) float r[8], g[8], b[8], a[8], z[8];
+    _mm256_store_ps(r, c[0]);
+    _mm256_store_ps(g, c[1]);
+    _mm256_store_ps(b, c[2]);
+    _mm256_store_ps(a, c[3]);
+    _mm256_store_ps(z, zv);
     for (int m = emit; m; m &= m - 1) {
       const int i = __builtin_ctz(unsigned(m));
       const int j = out.n++;
       out.x[j] = x + i;
-      out.r[j] = r[i], out.g[j] = gg[i], out.b[j] = b[i], out.a[j] = a[i], out.z[j] = z[i];
+      out.r[j] = r[i], out.g[j] = g[i], out.b[j] = b[i], out.a[j] = a[i], out.z[j] = z[i];
     }
+  }
+}
+
+// Smooth lines into a float framebuffer, depth test and blend eight lanes at
+// a time: write_fragment<BL, DP>() per lane (the lanes are distinct pixels).
+template <BlendKind BL, DepthKind DP>
+__attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetup& l, const PipelineState&,
+                                                                   Framebuffer& fb, const PixelRect& clip) {
+  const PixelRect r = intersect(l.box, clip);
+  if (r.empty()) return 0;
+  const size_t w = size_t(fb.width());
+  float* depth = fb.depth_data();
+  float* plane[4] = {fb.plane_f32(0), fb.plane_f32(1), fb.plane_f32(2), fb.plane_f32(3)};
+  const __m256 one = _mm256_set1_ps(1.0f);
+  uint64_t n = 0;
+  for (int py = r.y0; py <= r.y1; ++py) {
+    int lo, hi;
+    if (!smooth_row_range(l, py, lo, hi)) continue;
+    if (lo < r.x0) lo = r.x0;
+    if (hi > r.x1) hi = r.x1;
+    if (lo > hi) continue;
+    const RowKernel row(l, py);
+    for (int x = lo; x <= hi; x += 8) {
+      __m256 c[4], z;
+      const int emit = row.eight(x, hi, c, z);
+      if (!emit) continue;
+      n += uint64_t(__builtin_popcount(unsigned(emit)));
+      const size_t pixel = size_t(py) * w + size_t(x);
+      const __m256i lanes = _mm256_cmpgt_epi32(
+          _mm256_and_si256(_mm256_set1_epi32(emit), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)), _mm256_setzero_si256());
+      __m256 pass = _mm256_castsi256_ps(lanes);
+      if constexpr (DP != DepthKind::Off) {
+        const __m256 d = _mm256_maskload_ps(depth + pixel, lanes);
+        pass = _mm256_and_ps(pass, _mm256_cmp_ps(z, d, _CMP_LT_OQ));
+        if (_mm256_movemask_ps(pass) == 0) continue;
+        if constexpr (DP == DepthKind::LessWrite) _mm256_maskstore_ps(depth + pixel, _mm256_castps_si256(pass), z);
+      }
+      const __m256i store = _mm256_castps_si256(pass);
+      if constexpr (BL == BlendKind::None) {
+        for (int ch = 0; ch < 4; ++ch) _mm256_maskstore_ps(plane[ch] + pixel, store, c[ch]);
+      } else {
+        const __m256 a = c[3], na = _mm256_sub_ps(one, c[3]);
+        for (int ch = 0; ch < 4; ++ch) {
+          const __m256 d = _mm256_maskload_ps(plane[ch] + pixel, store);
+          __m256 out;
+          if constexpr (BL == BlendKind::Over) out = _mm256_add_ps(_mm256_mul_ps(c[ch], a), _mm256_mul_ps(d, na));
+          if constexpr (BL == BlendKind::PremultipliedOver)
+            out = _mm256_add_ps(_mm256_mul_ps(c[ch], one), _mm256_mul_ps(d, na));
+          if constexpr (BL == BlendKind::Add) out = _mm256_add_ps(_mm256_mul_ps(c[ch], one), _mm256_mul_ps(d, one));
+          _mm256_maskstore_ps(plane[ch] + pixel, store, out);
+        }
+      }
+    }
+  }
+  return n;
+}
+
+template <BlendKind BL>
+LineRasterFn pick_float_depth(DepthKind dk) {
+  switch (dk) {
+    case DepthKind::Off:
+      return &raster_smooth_float_avx2<BL, DepthKind::Off>;
+    case DepthKind::LessNoWrite:
+      return &raster_smooth_float_avx2<BL, DepthKind::LessNoWrite>;
+    default:
+      return &raster_smooth_float_avx2<BL, DepthKind::LessWrite>;
   }
 }
 
@@ -141,6 +233,21 @@ __attribute__((target("avx2"))) void smooth_row_avx2(const LineSetup& l, int py,
 SmoothRowFn select_avx2_smooth_row() {
   static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
   return cpu_has_avx2 ? &smooth_row_avx2 : nullptr;
+}
+
+LineRasterFn select_avx2_smooth_float_line(BlendKind bk, DepthKind dk) {
+  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+  if (!cpu_has_avx2) return nullptr;
+  switch (bk) {
+    case BlendKind::None:
+      return pick_float_depth<BlendKind::None>(dk);
+    case BlendKind::Over:
+      return pick_float_depth<BlendKind::Over>(dk);
+    case BlendKind::PremultipliedOver:
+      return pick_float_depth<BlendKind::PremultipliedOver>(dk);
+    default:
+      return pick_float_depth<BlendKind::Add>(dk);
+  }
 }
 
 }  // namespace refsplat::detail

@@ -4,9 +4,52 @@
 // what raster_smooth_line() computes for that pixel, bit for bit.
 #pragma once
 
+#include <cmath>
+
+#include "raster/fragment_classes_p.h"
 #include "raster/setup_p.h"
+#include "raster/tile_raster_p.h"
+
+#ifndef REFSPLAT_INLINE
+#define REFSPLAT_INLINE inline __attribute__((always_inline))
+#endif
 
 namespace refsplat::detail {
+
+REFSPLAT_INLINE float min2(float a, float b) { return b < a ? b : a; }
+REFSPLAT_INLINE float max2(float a, float b) { return b > a ? b : a; }
+
+// x range of the line's rectangle (corners from setup) within the row band
+// [py, py + 1].
+REFSPLAT_INLINE bool smooth_row_range(const LineSetup& l, int py, int& lo, int& hi) {
+  const float* cx = l.corner_x;
+  const float* cy = l.corner_y;
+  const float b0 = float(py), b1 = float(py) + 1.0f;
+  float xmin = 3.0e38f, xmax = -3.0e38f;
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) & 3;
+    if (cy[i] >= b0 && cy[i] <= b1) {
+      xmin = min2(xmin, cx[i]);
+      xmax = max2(xmax, cx[i]);
+    }
+    const float ylo = min2(cy[i], cy[j]), yhi = max2(cy[i], cy[j]);
+    if (b0 > ylo && b0 < yhi) {
+      const float x = cx[i] + (b0 - cy[i]) * l.edge_slope[i];
+      xmin = min2(xmin, x);
+      xmax = max2(xmax, x);
+    }
+    if (b1 > ylo && b1 < yhi) {
+      const float x = cx[i] + (b1 - cy[i]) * l.edge_slope[i];
+      xmin = min2(xmin, x);
+      xmax = max2(xmax, x);
+    }
+  }
+  if (xmin > xmax) return false;
+  // A little slack: coverage is computed exactly, so extra pixels cost only time.
+  lo = int(std::floor(xmin - 1e-3f));
+  hi = int(std::floor(xmax + 1e-3f));
+  return true;
+}
 
 constexpr int kSmoothRowChunk = 64;  // pixels per call, a multiple of 8
 
@@ -22,5 +65,9 @@ using SmoothRowFn = void (*)(const LineSetup& l, int py, int lo, int hi, SmoothR
 
 // The AVX2 kernel, or nullptr when the CPU lacks AVX2.
 SmoothRowFn select_avx2_smooth_row();
+
+// Smooth lines (only) into a float framebuffer under one fast state class,
+// the AVX2 kernel fused with the depth test and blend; nullptr without AVX2.
+LineRasterFn select_avx2_smooth_float_line(BlendKind bk, DepthKind dk);
 
 }  // namespace refsplat::detail
