@@ -30,9 +30,7 @@ REFSPLAT_INLINE uint64_t raster_smooth_line(const LineSetup& l, const PixelRect&
   uint64_t n = 0;
   for (int py = r.y0; py <= r.y1; ++py) {
     int lo, hi;
-    if (!smooth_row_range(l, py, lo, hi)) continue;
-    if (lo < r.x0) lo = r.x0;
-    if (hi > r.x1) hi = r.x1;
+    if (!smooth_row_span(l, py, r, lo, hi)) continue;
     for (int px = lo; px <= hi; ++px) {
       const float cov = coverage(l.geom, px, py);
       if (!(cov > 0.0f)) continue;
@@ -55,9 +53,7 @@ REFSPLAT_INLINE uint64_t raster_smooth_line_rows(const LineSetup& l, const Pixel
   SmoothRowFragments f;
   for (int py = r.y0; py <= r.y1; ++py) {
     int lo, hi;
-    if (!smooth_row_range(l, py, lo, hi)) continue;
-    if (lo < r.x0) lo = r.x0;
-    if (hi > r.x1) hi = r.x1;
+    if (!smooth_row_span(l, py, r, lo, hi)) continue;
     for (int x = lo; x <= hi; x += kSmoothRowChunk) {
       row(l, py, x, std::min(hi, x + kSmoothRowChunk - 1), f);
       for (int i = 0; i < f.n; ++i) {

@@ -176,10 +176,7 @@ __attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetu
   uint64_t n = 0;
   for (int py = r.y0; py <= r.y1; ++py) {
     int lo, hi;
-    if (!smooth_row_range(l, py, lo, hi)) continue;
-    if (lo < r.x0) lo = r.x0;
-    if (hi > r.x1) hi = r.x1;
-    if (lo > hi) continue;
+    if (!smooth_row_span(l, py, r, lo, hi)) continue;
     const RowKernel row(l, py);
     for (int x = lo; x <= hi; x += 8) {
       __m256 c[4], z;

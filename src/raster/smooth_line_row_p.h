@@ -51,6 +51,14 @@ REFSPLAT_INLINE bool smooth_row_range(const LineSetup& l, int py, int& lo, int& 
   return true;
 }
 
+// The pixels of row py the line may cover, clipped to r; false when none.
+REFSPLAT_INLINE bool smooth_row_span(const LineSetup& l, int py, const PixelRect& r, int& lo, int& hi) {
+  if (!smooth_row_range(l, py, lo, hi)) return false;
+  if (lo < r.x0) lo = r.x0;
+  if (hi > r.x1) hi = r.x1;
+  return lo <= hi;
+}
+
 constexpr int kSmoothRowChunk = 64;  // pixels per call, a multiple of 8
 
 struct SmoothRowFragments {
