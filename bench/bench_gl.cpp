@@ -38,11 +38,18 @@ const DrawList& workload(int which) {
       case 2:
         dl = std::make_unique<DrawList>(bench::lines_workload(false));
         break;
-      default: {
+      case 3: {
         Scene s = example_scene("tornado");
         s.size = 64;
         s.select_range.reset();
         s.planes.clear();
+        dl = std::make_unique<DrawList>(SceneRenderer(s).draw_list(0));
+        break;
+      }
+      default: {
+        // The technique scenes as bench_splat draws them (raster only here).
+        Scene s = example_scene(which == 4 ? "tornado-line-bundles" : "tornado-vands");
+        s.size = 64;
         dl = std::make_unique<DrawList>(SceneRenderer(s).draw_list(0));
         break;
       }
@@ -51,7 +58,8 @@ const DrawList& workload(int which) {
   return *dl;
 }
 
-const char* kNames[] = {"T", "L_smooth", "L_aliased", "tornado64_texture_splats"};
+const char* kNames[] = {"T", "L_smooth", "L_aliased", "tornado64_texture_splats", "tornado64_line_bundles",
+                        "tornado64_vands"};
 
 void run_refsplat(benchmark::State& state, ColorFormat format) {
   const DrawList& dl = workload(int(state.range(0)));
@@ -80,8 +88,8 @@ void BM_gl(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_refsplat_float)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_refsplat_unorm8)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_gl)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_refsplat_float)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_refsplat_unorm8)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_gl)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

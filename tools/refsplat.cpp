@@ -58,16 +58,16 @@ class Progress {
 
 struct RasterFlags {
   int threads = 0;
-  int tile = 64;
-  size_t batch = 1 << 16;
+  int tile = RasterOptions{}.tile_size;
+  size_t batch = RasterOptions{}.batch_primitives;
   bool reference = false;
   bool alpha = false;
   std::string format;
 
   void add_to(CLI::App* cmd, bool with_format = true) {
     cmd->add_option("--threads", threads, "worker threads (0: all cores, or the scene's setting)")->check(CLI::Range(0, 1024));
-    cmd->add_option("--tile", tile, "tile size in pixels")->check(CLI::Range(4, 1024));
-    cmd->add_option("--batch", batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28));
+    cmd->add_option("--tile", tile, "tile size in pixels")->check(CLI::Range(4, 1024))->capture_default_str();
+    cmd->add_option("--batch", batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28))->capture_default_str();
     cmd->add_flag("--reference", reference, "force the generic reference raster path");
     cmd->add_flag("--alpha", alpha, "keep the framebuffer's alpha channel in the image (default: RGB)");
     if (with_format)

@@ -13,7 +13,10 @@ namespace refsplat {
 struct RasterOptions {
   int threads = 0;                    // worker threads; 0 = all hardware threads
   int tile_size = 64;                 // square tiles, in pixels (4..1024)
-  size_t batch_primitives = 1 << 16;  // bins are flushed after this many primitives
+  // Bins are flushed after this many primitives. Small enough that a batch's
+  // set-ups stay in cache: 8192 drew the tornado scenes 1.1-1.4x faster than
+  // 65536 (docs/performance.md); the result never depends on it.
+  size_t batch_primitives = 8192;
   // Forces the generic reference path for every primitive. The environment
   // variable REFSPLAT_REFERENCE=1 forces it too.
   bool reference = false;
