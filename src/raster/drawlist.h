@@ -14,6 +14,7 @@
 
 #include "raster/state.h"
 #include "raster/texture.h"
+#include "util/bulk_allocator.h"
 
 namespace refsplat {
 
@@ -33,6 +34,10 @@ struct LineVertex {
   float r, g, b, a;
   bool operator==(const LineVertex&) const = default;
 };
+
+// The DrawList's tables (util/bulk_allocator.h: huge pages, parallel fill).
+using VertexTable = std::vector<Vertex, BulkAllocator<Vertex>>;
+using LineVertexTable = std::vector<LineVertex, BulkAllocator<LineVertex>>;
 
 enum class Op : uint8_t {
   Clear,          // index: into clears()
@@ -87,13 +92,20 @@ class DrawList {
   // reallocate (and copy) the tables repeatedly.
   void reserve_more(size_t vertices, size_t line_vertices);
   void line(const LineVertex& a, const LineVertex& b);
+  // Appends `count` (even) line vertices as lines and returns them for the
+  // caller to fill, in parallel if it likes, before the DrawList is used:
+  // until then their contents are undefined.
+  std::span<LineVertex> append_lines(size_t count);
+  // The same for triangles (count a multiple of 3) and quads (of 4).
+  std::span<Vertex> append_triangles(size_t count);
+  std::span<Vertex> append_quads(size_t count);
 
   const std::vector<Command>& commands() const { return commands_; }
-  const std::vector<PipelineState>& states() const { return states_; }
+  const std::vector<PipelineState, BulkAllocator<PipelineState>>& states() const { return states_; }
   const std::vector<Texture>& textures() const { return textures_; }
   const std::vector<ClearValues>& clears() const { return clears_; }
-  const std::vector<Vertex>& vertices() const { return vertices_; }
-  const std::vector<LineVertex>& line_vertices() const { return line_vertices_; }
+  const VertexTable& vertices() const { return vertices_; }
+  const LineVertexTable& line_vertices() const { return line_vertices_; }
 
   // Primitives as the rasterizer counts them (a quad is one primitive here).
   uint64_t primitive_count() const;
@@ -106,20 +118,21 @@ class DrawList {
   uint32_t add_state_entry(const PipelineState& s);
   uint32_t add_clear_entry(const ClearValues& c);
   uint32_t add_texture_entry(Texture t);
-  std::vector<Vertex>& mutable_vertices() { return vertices_; }
-  std::vector<LineVertex>& mutable_line_vertices() { return line_vertices_; }
+  VertexTable& mutable_vertices() { return vertices_; }
+  LineVertexTable& mutable_line_vertices() { return line_vertices_; }
 
  private:
   void append_primitives(Op op, uint32_t first, uint32_t count);
+  std::span<Vertex> append_vertices(Op op, size_t count);
   void validate_state(const PipelineState& s) const;
 
   int width_, height_;
   std::vector<Command> commands_;
-  std::vector<PipelineState> states_;
+  std::vector<PipelineState, BulkAllocator<PipelineState>> states_;  // one per splat in some techniques
   std::vector<Texture> textures_;
   std::vector<ClearValues> clears_;
-  std::vector<Vertex> vertices_;
-  std::vector<LineVertex> line_vertices_;
+  VertexTable vertices_;
+  LineVertexTable line_vertices_;
   uint32_t current_state_ = 0;
   uint32_t uploaded_textures_ = 0;  // textures whose UploadTexture command was seen
 };

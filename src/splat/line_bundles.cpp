@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "splat/chunk_parts_p.h"
 #include "splat/scalar_splats.h"
 #include "splat/splat_rng.h"
 #include "volume/octree.h"
@@ -153,7 +154,7 @@ size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, c
   dl.set_state(st);
   constexpr size_t kChunk = 2048;
   const size_t chunks = (order.size() + kChunk - 1) / kChunk;
-  std::vector<std::vector<LineVertex>> parts(chunks);
+  std::vector<LineVertexTable> parts(chunks);
   std::vector<size_t> counts(chunks, 0);
   const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(nthreads);
@@ -182,14 +183,10 @@ size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, c
       }
     });
   });
-  size_t bundles = 0, total = 0;
-  for (const auto& part : parts) total += part.size();
-  dl.reserve_more(0, total);
-  for (size_t c = 0; c < chunks; ++c) {
-    bundles += counts[c];
-    dl.lines(parts[c]);
-    std::vector<LineVertex>().swap(parts[c]);
-  }
+  size_t bundles = 0;
+  for (size_t c : counts) bundles += c;
+  const std::span<LineVertex> out = dl.append_lines(detail::total_size(parts));
+  arena.execute([&] { detail::move_parts_into(parts, out); });
   return bundles;
 }
 

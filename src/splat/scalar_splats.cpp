@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "splat/chunk_parts_p.h"
 #include "util/pinned_math.h"
 
 namespace refsplat {
@@ -111,13 +112,13 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
                                                                   : 4;
   constexpr size_t kChunk = 8192;
   const size_t chunks = (order.size() + kChunk - 1) / kChunk;
-  std::vector<std::vector<Vertex>> parts(chunks);
+  std::vector<VertexTable> parts(chunks);
   const auto& d = grid.dims();
   const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(nthreads);
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunks, [&](size_t chunk) {
-      std::vector<Vertex>& out = parts[chunk];
+      VertexTable& out = parts[chunk];
       out.reserve(std::min(order.size() - chunk * kChunk, kChunk) * per_splat);
       const size_t end = std::min(order.size(), (chunk + 1) * kChunk);
       for (size_t n = chunk * kChunk; n < end; ++n) {
@@ -203,18 +204,10 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
       }
     });
   });
-  size_t splats = 0, total = 0;
-  for (const auto& part : parts) total += part.size();
-  dl.reserve_more(total, 0);
-  for (auto& part : parts) {
-    splats += part.size() / per_splat;
-    if (triangles)
-      dl.triangles(part);
-    else
-      dl.quads(part);
-    std::vector<Vertex>().swap(part);
-  }
-  return splats;
+  const size_t total = detail::total_size(parts);
+  const std::span<Vertex> out = triangles ? dl.append_triangles(total) : dl.append_quads(total);
+  arena.execute([&] { detail::move_parts_into(parts, out); });
+  return total / per_splat;
 }
 
 }  // namespace refsplat

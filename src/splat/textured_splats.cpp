@@ -13,6 +13,7 @@
 #include "splat/line_bundles.h"
 #include "splat/scalar_splats.h"
 #include "splat/splat_rng.h"
+#include "util/bulk_allocator.h"
 #include "util/pinned_math.h"
 #include "volume/octree.h"
 
@@ -54,7 +55,7 @@ size_t emit_textured_splats(DrawList& dl, const Grid& grid, const Field& vectors
   base.min_filter = base.mag_filter = TexFilter::Linear;
   base.wrap_s = base.wrap_t = TexWrap::ClampToEdge;
 
-  std::vector<SplatRecord> rec(order.size());
+  std::vector<SplatRecord, BulkAllocator<SplatRecord>> rec(order.size());
   const auto& d = grid.dims();
   const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(nthreads);
