@@ -95,3 +95,36 @@ TEST(DrawListFile, TexturesBoundBeforeUploadAreRejected) {
 }
 
 }  // namespace
+
+namespace {
+
+// The bulk appends the generators fill in parallel build the same DrawList
+// as the plain appends, commands merged the same way.
+TEST(DrawList, BulkAppendsEqualPlainAppends) {
+  test::Rng rng{5};
+  std::vector<Vertex> quads(8), tris(6);
+  std::vector<LineVertex> lines(6);
+  for (auto& v : quads) v = {rng.range(0, 64), rng.range(0, 64), rng.range(0, 1), 1, 1, 0.5f, 0.2f, 0.7f, rng.range(0, 1), 0};
+  for (auto& v : tris) v = {rng.range(0, 64), rng.range(0, 64), 0.5f, 1, 0, 1, 0, 1, 0, 0};
+  for (auto& v : lines) v = {rng.range(0, 64), rng.range(0, 64), 0.5f, 1, 1, 1, 0.5f};
+  DrawList a(64, 64), b(64, 64);
+  a.quads(std::span<const Vertex>(quads).first(4));
+  a.quads(std::span<const Vertex>(quads).subspan(4));
+  a.triangles(tris);
+  a.lines(lines);
+  a.lines(lines);
+  auto fill = [](auto span, const auto& from) { std::copy(from.begin(), from.end(), span.begin()); };
+  fill(b.append_quads(4), std::span<const Vertex>(quads).first(4));
+  fill(b.append_quads(4), std::span<const Vertex>(quads).subspan(4));
+  fill(b.append_triangles(6), tris);
+  fill(b.append_lines(6), lines);
+  fill(b.append_lines(6), lines);
+  EXPECT_TRUE(a == b);
+  EXPECT_EQ(b.commands().size(), 3u);  // one command per kind, as the plain appends make
+  EXPECT_THROW(b.append_lines(3), std::invalid_argument);
+  EXPECT_THROW(b.append_quads(6), std::invalid_argument);
+  EXPECT_THROW(b.append_triangles(4), std::invalid_argument);
+  EXPECT_TRUE(b.append_lines(0).empty());
+}
+
+}  // namespace
