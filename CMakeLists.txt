@@ -58,6 +58,7 @@ add_library(refsplat
   src/raster/renderer.cpp
   src/volume/grid.cpp
   src/volume/vertical.cpp
+  src/util/bulk_allocator.cpp
   src/volume/field.cpp
   src/volume/derived.cpp
   src/volume/procedural.cpp

@@ -10,19 +10,20 @@
 //    by 1.2-1.6x (docs/performance.md).
 #pragma once
 
-#include <sys/mman.h>
-
 #include <cstddef>
-#include <cstdlib>
 #include <new>
 #include <utility>
 
 namespace refsplat {
 
+// The blocks behind BulkAllocator (bulk_allocator.cpp): operator new below
+// 2 MB, 2 MB aligned and advised as huge pages from there on.
+void* bulk_allocate(size_t bytes);
+void bulk_free(void* p, size_t bytes) noexcept;
+
 template <class T>
 struct BulkAllocator {
   using value_type = T;
-  static constexpr size_t kHugePage = size_t(2) << 20;
 
   BulkAllocator() noexcept = default;
   template <class U>
@@ -30,21 +31,9 @@ struct BulkAllocator {
 
   T* allocate(size_t n) {
     if (n > size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
-    const size_t bytes = n * sizeof(T);
-    if (bytes < kHugePage) return static_cast<T*>(::operator new(bytes));
-    const size_t rounded = (bytes + kHugePage - 1) & ~(kHugePage - 1);
-    void* p = std::aligned_alloc(kHugePage, rounded);
-    if (p == nullptr) throw std::bad_alloc();
-    madvise(p, rounded, MADV_HUGEPAGE);
-    return static_cast<T*>(p);
+    return static_cast<T*>(bulk_allocate(n * sizeof(T)));
   }
-
-  void deallocate(T* p, size_t n) noexcept {
-    if (n * sizeof(T) < kHugePage)
-      ::operator delete(p);
-    else
-      std::free(p);
-  }
+  void deallocate(T* p, size_t n) noexcept { bulk_free(p, n * sizeof(T)); }
 
   template <class U>
   void construct(U* p) noexcept {
