@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "splat/scalar_splats.h"
+
 namespace refsplat::bench {
 
 namespace {
@@ -20,23 +22,12 @@ struct Rng {  // SplitMix64
   }
 };
 
-PipelineState splat_state() {
-  PipelineState st;
-  st.blend_enable = true;
-  st.blend_src = BlendFactor::SrcAlpha;
-  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
-  st.depth_test = true;
-  st.depth_func = CompareFunc::Less;
-  st.depth_write = false;
-  return st;
-}
-
 }  // namespace
 
 DrawList textured_quads_workload(int quads) {
   DrawList dl(512, 512);
   dl.clear({{0, 0, 0, 1}, 1.0f, true, true});
-  PipelineState st = splat_state();
+  PipelineState st = translucent_state();
   st.texture_enable = true;
   st.texture = dl.upload_texture(radial_bump_texture(32));
   st.env_mode = TexEnvMode::Blend;
@@ -60,7 +51,7 @@ DrawList textured_quads_workload(int quads) {
 DrawList lines_workload(bool smooth, int lines) {
   DrawList dl(512, 512);
   dl.clear({{0, 0, 0, 1}, 1.0f, true, true});
-  PipelineState st = splat_state();
+  PipelineState st = translucent_state();
   st.line_smooth = smooth;
   st.line_width = 1.0f;
   dl.set_state(st);

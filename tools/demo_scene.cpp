@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "splat/scalar_splats.h"
+
 namespace refsplat {
 
 namespace {
@@ -51,13 +53,7 @@ DrawList make_demo_drawlist(int width, int height) {
   // Translucent splats behind (z = 0.7) and in front of (z = 0.3) the floor:
   // depth test on, depth write off, BLEND env with a per-splat env colour.
   const uint32_t tex = dl.upload_texture(radial_bump_texture(32));
-  PipelineState splat;
-  splat.blend_enable = true;
-  splat.blend_src = BlendFactor::SrcAlpha;
-  splat.blend_dst = BlendFactor::OneMinusSrcAlpha;
-  splat.depth_test = true;
-  splat.depth_func = CompareFunc::Less;
-  splat.depth_write = false;
+  PipelineState splat = translucent_state();
   splat.texture_enable = true;
   splat.texture = tex;
   splat.env_mode = TexEnvMode::Blend;

@@ -172,29 +172,32 @@ void DrawList::lines(std::span<const LineVertex> v) {
   append_primitives(Op::Lines, first, uint32_t(v.size()));
 }
 
-std::span<Vertex> DrawList::append_vertices(Op op, size_t count) {
-  const uint32_t first = checked_size(vertices_.size());
-  checked_size(vertices_.size() + count);
-  vertices_.resize(vertices_.size() + count);
-  append_primitives(op, first, uint32_t(count));
-  return {vertices_.data() + first, count};
+// Grows a vertex table by `count` uninitialised entries; returns the first.
+template <class Table>
+static uint32_t grow(Table& table, size_t count) {
+  const uint32_t first = checked_size(table.size());
+  checked_size(table.size() + count);
+  table.resize(table.size() + count);
+  return first;
 }
 
 std::span<Vertex> DrawList::append_triangles(size_t count) {
   if (count % 3) throw std::invalid_argument("triangles: vertex count must be a multiple of 3");
-  return append_vertices(Op::Triangles, count);
+  const uint32_t first = grow(vertices_, count);
+  append_primitives(Op::Triangles, first, uint32_t(count));
+  return {vertices_.data() + first, count};
 }
 
 std::span<Vertex> DrawList::append_quads(size_t count) {
   if (count % 4) throw std::invalid_argument("quads: vertex count must be a multiple of 4");
-  return append_vertices(Op::Quads, count);
+  const uint32_t first = grow(vertices_, count);
+  append_primitives(Op::Quads, first, uint32_t(count));
+  return {vertices_.data() + first, count};
 }
 
 std::span<LineVertex> DrawList::append_lines(size_t count) {
   if (count % 2) throw std::invalid_argument("lines: vertex count must be even");
-  const uint32_t first = checked_size(line_vertices_.size());
-  checked_size(line_vertices_.size() + count);
-  line_vertices_.resize(line_vertices_.size() + count);
+  const uint32_t first = grow(line_vertices_, count);
   append_primitives(Op::Lines, first, uint32_t(count));
   return {line_vertices_.data() + first, count};
 }

@@ -123,7 +123,6 @@ class DrawList {
 
  private:
   void append_primitives(Op op, uint32_t first, uint32_t count);
-  std::span<Vertex> append_vertices(Op op, size_t count);
   void validate_state(const PipelineState& s) const;
 
   int width_, height_;

@@ -69,28 +69,34 @@ AVX2 __m256 lerp_v(float a, float b, __m256 one_minus_t, __m256 t) {
   return _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(a), one_minus_t), _mm256_mul_ps(_mm256_set1_ps(b), t));
 }
 
-// One row of one line: the per-row constants, and the fragments of eight
-// pixels at a time.
-struct RowKernel {
+// One line: its constants, set once; then, row by row, the fragments of
+// eight pixels at a time.
+struct LineKernel {
   const LineSetup& l;
-  int py;
+  int py = 0;
   CdfConstants k;
-  __m256 ux, uy, len, hw, neg_hw, x0, oy_uy, oy_ux, cy_uy, ku_min, ku_max, kn_min, kn_max;
+  __m256 ux, uy, len, hw, neg_hw, x0, ku_min, ku_max, kn_min, kn_max;
+  __m256 oy_uy, oy_ux, cy_uy;  // the current row's
 
-  AVX2 RowKernel(const LineSetup& line, int row) : l(line), py(row) {
+  AVX2 explicit LineKernel(const LineSetup& line) : l(line) {
     const SmoothLineGeometry& g = l.geom;
     const float nx = -g.uy, ny = g.ux;
     k = cdf_constants(nx, ny);
     ux = _mm256_set1_ps(g.ux), uy = _mm256_set1_ps(g.uy), len = _mm256_set1_ps(g.len);
     hw = _mm256_set1_ps(g.hw), neg_hw = _mm256_set1_ps(-g.hw), x0 = _mm256_set1_ps(g.x0);
-    // The y terms of coverage() and parameter().
-    const __m256 oy = _mm256_set1_ps(g.y0 - float(py));
-    oy_uy = _mm256_mul_ps(oy, uy), oy_ux = _mm256_mul_ps(oy, ux);
-    cy_uy = _mm256_mul_ps(_mm256_set1_ps((float(py) + 0.5f) - g.y0), uy);
     ku_min = _mm256_set1_ps((g.ux < 0.0f ? g.ux : 0.0f) + (g.uy < 0.0f ? g.uy : 0.0f));
     ku_max = _mm256_set1_ps((g.ux > 0.0f ? g.ux : 0.0f) + (g.uy > 0.0f ? g.uy : 0.0f));
     kn_min = _mm256_set1_ps((nx < 0.0f ? nx : 0.0f) + (ny < 0.0f ? ny : 0.0f));
     kn_max = _mm256_set1_ps((nx > 0.0f ? nx : 0.0f) + (ny > 0.0f ? ny : 0.0f));
+  }
+
+  // The y terms of coverage() and parameter() for row `row`.
+  AVX2 void set_row(int row) {
+    const SmoothLineGeometry& g = l.geom;
+    py = row;
+    const __m256 oy = _mm256_set1_ps(g.y0 - float(py));
+    oy_uy = _mm256_mul_ps(oy, uy), oy_ux = _mm256_mul_ps(oy, ux);
+    cy_uy = _mm256_mul_ps(_mm256_set1_ps((float(py) + 0.5f) - g.y0), uy);
   }
 
   // Pixels x..x+7 (those <= hi): returns the lanes with coverage > 0 as
@@ -141,7 +147,8 @@ struct RowKernel {
 
 __attribute__((target("avx2"))) void smooth_row_avx2(const LineSetup& l, int py, int lo, int hi,
                                                       SmoothRowFragments& out) {
-  const RowKernel row(l, py);
+  LineKernel row(l);
+  row.set_row(py);
   out.n = 0;
   for (int x = lo; x <= hi; x += 8) {
     __m256 c[4], zv;
@@ -174,10 +181,11 @@ __attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetu
   float* plane[4] = {fb.plane_f32(0), fb.plane_f32(1), fb.plane_f32(2), fb.plane_f32(3)};
   const __m256 one = _mm256_set1_ps(1.0f);
   uint64_t n = 0;
+  LineKernel row(l);
   for (int py = r.y0; py <= r.y1; ++py) {
     int lo, hi;
     if (!smooth_row_span(l, py, r, lo, hi)) continue;
-    const RowKernel row(l, py);
+    row.set_row(py);
     for (int x = lo; x <= hi; x += 8) {
       __m256 c[4], z;
       const int emit = row.eight(x, hi, c, z);
