@@ -42,7 +42,15 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 
-add_library(refsplat
+# One library target per module; the links say which module may use which
+# (DESIGN.md, docs/architecture.md), and tests/check_layering.sh fails the
+# suite on an #include against them:
+#   util <- raster, volume <- scene <- splat;  io <- raster, volume, scene;
+#   demo <- raster, splat;  tools <- everything.
+add_library(refsplat_util STATIC src/util/bulk_allocator.cpp)
+target_include_directories(refsplat_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+add_library(refsplat_raster STATIC
   src/raster/state.cpp
   src/raster/texture.cpp
   src/raster/framebuffer.cpp
@@ -51,14 +59,18 @@ add_library(refsplat
   src/raster/line_coverage.cpp
   src/raster/triangle_raster.cpp
   src/raster/texture_taps.cpp
+  src/raster/fast_paths.cpp
   src/raster/fast_triangle.cpp
   src/raster/fast_triangle_avx2.cpp
   src/raster/smooth_line_avx2.cpp
   src/raster/line_raster.cpp
   src/raster/renderer.cpp
+)
+target_link_libraries(refsplat_raster PUBLIC refsplat_util PRIVATE TBB::tbb)
+
+add_library(refsplat_volume STATIC
   src/volume/grid.cpp
   src/volume/vertical.cpp
-  src/util/bulk_allocator.cpp
   src/volume/field.cpp
   src/volume/derived.cpp
   src/volume/procedural.cpp
@@ -67,16 +79,34 @@ add_library(refsplat
   src/volume/camera.cpp
   src/volume/traversal.cpp
   src/volume/colormap.cpp
+  src/volume/isosurface.cpp
+)
+target_link_libraries(refsplat_volume PUBLIC refsplat_util glm::glm PRIVATE TBB::tbb)
+
+# The scene description: plain data that io reads and the frame driver draws.
+add_library(refsplat_scene STATIC
+  src/scene/names.cpp
+  src/scene/examples.cpp
+)
+target_link_libraries(refsplat_scene PUBLIC refsplat_raster refsplat_volume)
+
+add_library(refsplat_splat STATIC
   src/splat/kernels.cpp
   src/splat/footprint_texture.cpp
-  src/splat/scene.cpp
+  src/splat/splat_common.cpp
   src/splat/scalar_splats.cpp
   src/splat/line_bundles.cpp
   src/splat/vector_icons.cpp
   src/splat/textured_splats.cpp
+  src/splat/techniques.cpp
   src/splat/opaque.cpp
   src/splat/frame.cpp
+)
+target_link_libraries(refsplat_splat PUBLIC refsplat_scene refsplat_raster refsplat_volume PRIVATE TBB::tbb)
+
+add_library(refsplat_io STATIC
   src/io/scene_file.cpp
+  src/io/scene_volume.cpp
   src/io/atomic_file.cpp
   src/io/drawlist_file.cpp
   src/io/image_io.cpp
@@ -90,17 +120,23 @@ add_library(refsplat
   src/io/raw_json.cpp
   src/io/netcdf.cpp
 )
-target_include_directories(refsplat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(refsplat PUBLIC TBB::tbb glm::glm PRIVATE PkgConfig::OIIO PkgConfig::NETCDF ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(refsplat_io PUBLIC refsplat_scene refsplat_raster refsplat_volume
+                      PRIVATE PkgConfig::OIIO PkgConfig::NETCDF ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json)
 
-# The built-in demo scene is shared by the command line and the tests.
-add_library(refsplat_demo STATIC tools/demo_scene.cpp)
-target_link_libraries(refsplat_demo PUBLIC refsplat)
-target_include_directories(refsplat_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+# The built-in demo DrawList (the raster core with no data), shared by the
+# command line, the tests and the benchmarks.
+add_library(refsplat_demo STATIC src/demo/demo_drawlist.cpp)
+target_link_libraries(refsplat_demo PUBLIC refsplat_raster PRIVATE refsplat_splat)
+
+# Everything, for programs that use the whole library.
+add_library(refsplat INTERFACE)
+target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_scene refsplat_raster refsplat_volume
+                      refsplat_util TBB::tbb)
 
 add_executable(refsplat_cli tools/refsplat.cpp tools/gallery.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)
 target_link_libraries(refsplat_cli PRIVATE refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
+target_include_directories(refsplat_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 
 # The GL replayer (GPU validation): on where EGL and desktop GL exist; OSMesa,
 # the fallback context, is loaded at run time.
@@ -109,10 +145,10 @@ option(REFSPLAT_GL "Build refsplat-gl, the OpenGL replayer of DrawLists" ${OpenG
 if(REFSPLAT_GL)
   add_library(refsplat_glreplay STATIC tools/gl/gl_context.cpp tools/gl/gl_replay.cpp)
   target_include_directories(refsplat_glreplay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/gl)
-  target_link_libraries(refsplat_glreplay PUBLIC refsplat OpenGL::GL OpenGL::EGL ${CMAKE_DL_LIBS})
+  target_link_libraries(refsplat_glreplay PUBLIC refsplat_raster OpenGL::GL OpenGL::EGL ${CMAKE_DL_LIBS})
   add_executable(refsplat_gl tools/gl/refsplat_gl.cpp)
   set_target_properties(refsplat_gl PROPERTIES OUTPUT_NAME refsplat-gl)
-  target_link_libraries(refsplat_gl PRIVATE refsplat_glreplay CLI11::CLI11 fmt::fmt)
+  target_link_libraries(refsplat_gl PRIVATE refsplat_glreplay refsplat_io CLI11::CLI11 fmt::fmt)
 endif()
 
 if(REFSPLAT_BUILD_TESTS)

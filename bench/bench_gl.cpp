@@ -12,6 +12,8 @@
 
 #include "gl_replay.h"
 #include "raster/renderer.h"
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 #include "workloads.h"
 
@@ -43,14 +45,14 @@ const DrawList& workload(int which) {
         s.size = 64;
         s.select_range.reset();
         s.planes.clear();
-        dl = std::make_unique<DrawList>(SceneRenderer(s).draw_list(0));
+        dl = std::make_unique<DrawList>(SceneRenderer(s, load_scene_volume(s)).draw_list(0));
         break;
       }
       default: {
         // The technique scenes as bench_splat draws them (raster only here).
         Scene s = example_scene(which == 4 ? "tornado-line-bundles" : "tornado-vands");
         s.size = 64;
-        dl = std::make_unique<DrawList>(SceneRenderer(s).draw_list(0));
+        dl = std::make_unique<DrawList>(SceneRenderer(s, load_scene_volume(s)).draw_list(0));
         break;
       }
     }

@@ -13,7 +13,7 @@ void run(benchmark::State& state, const DrawList& dl, bool reference, const char
   Framebuffer fb(dl.width(), dl.height());
   RasterOptions opt;
   opt.threads = int(state.range(0));
-  opt.reference = reference;
+  if (reference) opt.path = RasterPath::Reference;
   RasterStats st;
   for (auto _ : state) {
     st = rasterize(dl, fb, opt);

@@ -2,6 +2,8 @@
 // threads: traversal, DrawList generation and rasterization.
 #include <benchmark/benchmark.h>
 
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 
 using namespace refsplat;
@@ -14,7 +16,7 @@ void run_scene(benchmark::State& state, Scene s, bool count_primitives) {
   const int threads = int(state.range(0));
   s.threads = threads;
   s.planes.clear();
-  const SceneRenderer sr(s);
+  const SceneRenderer sr(s, load_scene_volume(s));
   RasterOptions opt;
   opt.threads = threads;
   FrameInfo info;

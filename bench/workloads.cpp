@@ -1,12 +1,12 @@
 #include "workloads.h"
 
-#include "demo_scene.h"
+#include "demo/demo_drawlist.h"
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-#include "splat/scalar_splats.h"
+#include "splat/splat_common.h"
 
 namespace refsplat::bench {
 

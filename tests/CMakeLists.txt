@@ -26,13 +26,13 @@ add_executable(refsplat_tests
   volume_file_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
-target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools)
+target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 gtest_discover_tests(refsplat_tests DISCOVERY_TIMEOUT 60)
 
 # refsplat against a real OpenGL (skipped where no context can be made).
 if(REFSPLAT_GL)
   add_executable(refsplat_gl_tests gl_conformance_test.cpp test_util.cpp)
-  target_link_libraries(refsplat_gl_tests PRIVATE refsplat_glreplay GTest::gtest GTest::gtest_main)
+  target_link_libraries(refsplat_gl_tests PRIVATE refsplat_glreplay refsplat GTest::gtest GTest::gtest_main)
   target_include_directories(refsplat_gl_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
   gtest_discover_tests(refsplat_gl_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME gl_osmesa_fallback COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gl_fallback_test.sh

@@ -13,43 +13,46 @@ namespace {
 struct Config {
   int threads, tile;
   size_t batch;
-  bool reference;
 };
 
-void expect_all_configs_equal(const DrawList& dl, ColorFormat format) {
+// Every configuration on every tier against the reference tier on one
+// thread; a mismatch is bisected to the first primitive that differs.
+void expect_all_configs_equal(const DrawList& dl, ColorFormat format, const std::string& name) {
   RasterOptions base;
   base.threads = 1;
-  base.reference = true;
+  base.path = RasterPath::Reference;
   base.tile_size = 64;
   const Framebuffer ref = test::render(dl, format, base);
   const Config configs[] = {
-      {1, 64, 1 << 16, false}, {2, 64, 1 << 16, false}, {3, 16, 1 << 16, false}, {8, 8, 1 << 16, false},
-      {2, 128, 1 << 16, false}, {2, 16, 7, false},      {8, 64, 1, false},       {2, 8, 100, true},
+      {1, 64, 1 << 16}, {2, 64, 1 << 16}, {3, 16, 1 << 16}, {8, 8, 1 << 16},
+      {2, 128, 1 << 16}, {2, 16, 7},      {8, 64, 1},       {2, 8, 100},
   };
-  for (const Config& c : configs) {
-    RasterOptions opt;
-    opt.threads = c.threads;
-    opt.tile_size = c.tile;
-    opt.batch_primitives = c.batch;
-    opt.reference = c.reference;
-    const Framebuffer fb = test::render(dl, format, opt);
-    EXPECT_TRUE(test::same_pixels(ref, fb)) << "threads " << c.threads << " tile " << c.tile << " batch " << c.batch
-                                            << (c.reference ? " reference" : " fast") << ": first difference at "
-                                            << test::first_difference(ref, fb);
-  }
+  for (const Config& c : configs)
+    for (RasterPath path : test::kAllPaths) {
+      RasterOptions opt;
+      opt.threads = c.threads;
+      opt.tile_size = c.tile;
+      opt.batch_primitives = c.batch;
+      opt.path = path;
+      if (test::same_pixels(ref, test::render(dl, format, opt))) continue;
+      ADD_FAILURE() << "threads " << c.threads << " tile " << c.tile << " batch " << c.batch << " " << to_string(path)
+                    << ": " << test::compare_renders(dl, format, base, opt, name);
+    }
 }
 
 TEST(Determinism, RandomStreamsFloatFramebuffer) {
   for (uint64_t seed : {1, 2, 3}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    expect_all_configs_equal(test::random_drawlist(seed, 200, 150, 3000), ColorFormat::Float32);
+    expect_all_configs_equal(test::random_drawlist(seed, 200, 150, 3000), ColorFormat::Float32,
+                             "determinism-f32-" + std::to_string(seed));
   }
 }
 
 TEST(Determinism, RandomStreamsUnorm8Framebuffer) {
   for (uint64_t seed : {4, 5}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    expect_all_configs_equal(test::random_drawlist(seed, 130, 170, 3000), ColorFormat::Unorm8);
+    expect_all_configs_equal(test::random_drawlist(seed, 130, 170, 3000), ColorFormat::Unorm8,
+                             "determinism-u8-" + std::to_string(seed));
   }
 }
 
@@ -59,13 +62,43 @@ TEST(Determinism, RepeatedRunsGiveTheSameHash) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(hash_framebuffer(test::render(dl)), h);
 }
 
-TEST(Determinism, ReferenceSwitchFromEnvironment) {
+TEST(Determinism, PathFromEnvironment) {
+  ::unsetenv("REFSPLAT_RASTER_PATH");
   ::setenv("REFSPLAT_REFERENCE", "1", 1);
-  EXPECT_TRUE(reference_forced_by_environment());
+  EXPECT_EQ(raster_path_from_environment(), RasterPath::Reference);
   ::setenv("REFSPLAT_REFERENCE", "0", 1);
-  EXPECT_FALSE(reference_forced_by_environment());
+  EXPECT_EQ(raster_path_from_environment(), RasterPath::Simd);
   ::unsetenv("REFSPLAT_REFERENCE");
-  EXPECT_FALSE(reference_forced_by_environment());
+  EXPECT_EQ(raster_path_from_environment(), RasterPath::Simd);
+  ::setenv("REFSPLAT_RASTER_PATH", "scalar", 1);
+  EXPECT_EQ(raster_path_from_environment(), RasterPath::Scalar);
+  ::setenv("REFSPLAT_RASTER_PATH", "fast", 1);
+  EXPECT_THROW(raster_path_from_environment(), std::invalid_argument);
+  ::unsetenv("REFSPLAT_RASTER_PATH");
+}
+
+// The bisection a tier mismatch reports must point at the primitive that
+// differs: ten separate quads, the second renderer drawing quad 6 in
+// another colour, as a wrong kernel would.
+TEST(Determinism, MismatchIsBisectedToThePrimitive) {
+  DrawList dl(80, 16);
+  dl.clear({{0, 0, 0, 1}, 1.0f, true, true});
+  for (int q = 0; q < 10; ++q) {
+    const float x0 = 8.0f * float(q) + 1, x1 = x0 + 6;
+    auto v = [&](float x, float y) { return Vertex{x, y, 0.5f, 1, 0.5f, 0.5f, 0.5f, 1, 0, 0}; };
+    dl.quad(v(x0, 2), v(x1, 2), v(x1, 12), v(x0, 12));
+  }
+  const test::Renderer plain = [](const DrawList& d) { return test::render(d); };
+  const test::Renderer wrong = [](const DrawList& d) {
+    DrawList m = d;
+    if (m.vertices().size() >= 28)
+      for (int k = 24; k < 28; ++k) m.mutable_vertices()[size_t(k)].g = 1.0f;
+    return test::render(m);
+  };
+  EXPECT_EQ(test::compare_renderers(dl, plain, plain, "bisect-same"), "");
+  const std::string r = test::compare_renderers(dl, plain, wrong, "bisect");
+  EXPECT_NE(r.find("primitive 6 (command 1, Quads #6)"), std::string::npos) << r;
+  EXPECT_EQ(test::drawlist_prefix(dl, 4).primitive_count(), 8u);  // four quads, two triangles each
 }
 
 TEST(Determinism, BadOptionsAreRejected) {

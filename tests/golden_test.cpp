@@ -3,7 +3,7 @@
 // colour and depth planes (io/image_hash.h).
 #include <gtest/gtest.h>
 
-#include "demo_scene.h"
+#include "demo/demo_drawlist.h"
 #include "io/image_hash.h"
 #include "test_util.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "demo_scene.h"
+#include "demo/demo_drawlist.h"
 #include "io/image_io.h"
 #include "test_util.h"
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scene/names.h"
 #include "splat/kernels.h"
 
 using namespace refsplat;

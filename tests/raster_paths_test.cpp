@@ -88,21 +88,26 @@ TEST(RasterPaths, FastEqualsReferenceOnRandomSplatStreams) {
     const DrawList dl = fast_path_stream(seed, 4000);
     for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
       RasterOptions ref;
-      ref.reference = true;
+      ref.path = RasterPath::Reference;
       ref.threads = 1;
-      Framebuffer a(dl.width(), dl.height(), f), b(dl.width(), dl.height(), f);
+      Framebuffer a(dl.width(), dl.height(), f);
       const RasterStats sa = rasterize(dl, a, ref);
-      RasterOptions fast;
-      fast.threads = 2;
-      fast.tile_size = 32;
-      const RasterStats sb = rasterize(dl, b, fast);
       EXPECT_EQ(sa.fast_path_primitives, 0u);
-      EXPECT_GT(sb.fast_path_primitives, sb.primitives / 2) << "the fast paths were not exercised";
-      EXPECT_GT(sb.paired_quads, sb.primitives / 16) << "no quads were paired";
       EXPECT_EQ(sa.paired_quads, 0u);
-      EXPECT_EQ(sa.fragments, sb.fragments);
-      EXPECT_TRUE(test::same_pixels(a, b)) << "seed " << seed << " " << to_string(f) << ": first difference at "
-                                           << test::first_difference(a, b);
+      for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd}) {
+        RasterOptions fast;
+        fast.threads = 2;
+        fast.tile_size = 32;
+        fast.path = path;
+        Framebuffer b(dl.width(), dl.height(), f);
+        const RasterStats sb = rasterize(dl, b, fast);
+        EXPECT_GT(sb.fast_path_primitives, sb.primitives / 2) << to_string(path) << ": the fast paths were not exercised";
+        EXPECT_GT(sb.paired_quads, sb.primitives / 16) << to_string(path) << ": no quads were paired";
+        EXPECT_EQ(sa.fragments, sb.fragments);
+        if (!test::same_pixels(a, b))
+          ADD_FAILURE() << "seed " << seed << " " << to_string(f) << " " << to_string(path) << ": "
+                        << test::compare_renders(dl, f, ref, fast, "paths-" + std::to_string(seed));
+      }
     }
   }
 }
@@ -154,19 +159,22 @@ TEST(RasterPaths, SmoothLinesFastEqualsReference) {
   }
   for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
     RasterOptions ref;
-    ref.reference = true;
+    ref.path = RasterPath::Reference;
     Framebuffer a(dl.width(), dl.height(), f);
     const RasterStats sa = rasterize(dl, a, ref);
-    for (int tile : {16, 256}) {
-      RasterOptions fast;
-      fast.tile_size = tile;
-      Framebuffer b(dl.width(), dl.height(), f);
-      const RasterStats sb = rasterize(dl, b, fast);
-      EXPECT_GE(sb.fast_path_primitives, sb.primitives - sb.culled);  // counted per tile drawn
-      EXPECT_EQ(sa.fragments, sb.fragments);
-      EXPECT_TRUE(test::same_pixels(a, b)) << to_string(f) << ", tile " << tile << ": first difference at "
-                                           << test::first_difference(a, b);
-    }
+    for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd})
+      for (int tile : {16, 256}) {
+        RasterOptions fast;
+        fast.tile_size = tile;
+        fast.path = path;
+        Framebuffer b(dl.width(), dl.height(), f);
+        const RasterStats sb = rasterize(dl, b, fast);
+        EXPECT_GE(sb.fast_path_primitives, sb.primitives - sb.culled);  // counted per tile drawn
+        EXPECT_EQ(sa.fragments, sb.fragments);
+        if (!test::same_pixels(a, b))
+          ADD_FAILURE() << to_string(f) << " " << to_string(path) << ", tile " << tile << ": "
+                        << test::compare_renders(dl, f, ref, fast, "smooth-lines-" + std::to_string(tile));
+      }
   }
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "io/scene_file.h"
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 
 using namespace refsplat;
@@ -51,7 +53,7 @@ TEST(SceneFile, DefaultsAndAFullScene) {
   // It renders, and the orbit's frame 16 is frame 0.
   Scene small = s;
   small.width = small.height = 48;
-  const SceneRenderer r(small);
+  const SceneRenderer r(small, load_scene_volume(small));
   EXPECT_EQ(r.camera(16).eye(), r.camera(0).eye());
   EXPECT_GT(r.draw_list(0).primitive_count(), 100u);
 }
@@ -96,7 +98,7 @@ TEST(SceneFile, BadScenesAreRejectedWithThePathAndAHint) {
 TEST(SceneFile, UnknownFieldsFailWhenTheSceneIsPrepared) {
   Scene s = parse_scene(R"({"scalar": "vorticity", "data": {"size": 8}})");
   try {
-    SceneRenderer r(s);
+    SceneRenderer r(s, load_scene_volume(s));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no field 'vorticity' (the volume has: velocity, magnitude, height)"), std::string::npos);

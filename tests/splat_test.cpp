@@ -8,8 +8,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene/names.h"
 #include "io/image_hash.h"
 #include "splat/footprint_texture.h"
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 #include "test_util.h"
 
@@ -31,12 +34,12 @@ Ripple constant_layer(KernelKind kind, int tex_size, TexelType type, SplatKind s
   cam.set_ortho_height(40).set_clip_planes(1, 20);
   DrawList dl(320, 320);
   dl.clear({{0, 0, 0, 0}, 1, true, true});
-  ScalarSplatConfig cfg;
+  ScalarSplatParams cfg;
   cfg.kind = splat;
   cfg.model = OpticalModel::Emission;
   cfg.kernel = &k;
   cfg.texture_extent = k.support();
-  FootprintTextureSpec spec;
+  FootprintTextureParams spec;
   spec.resolution = tex_size;
   spec.extent = k.support();
   spec.type = type;
@@ -44,7 +47,7 @@ Ripple constant_layer(KernelKind kind, int tex_size, TexelType type, SplatKind s
   std::vector<uint32_t> order(1600);
   for (uint32_t i = 0; i < 1600; ++i) order[i] = i;
   const TransferFunction tf(ColorMap::named("grey"), 0, 1);
-  emit_scalar_splats(dl, v.grid(), f, order, cam, tf, cfg);
+  emit_scalar_splats(dl, SplatPoints(v.grid(), order), f, cam, tf, cfg);
   const Framebuffer fb = test::render(dl);
   Ripple r{1e9f, -1e9f};
   for (int y = 80; y < 240; ++y)
@@ -82,18 +85,18 @@ TEST(Splat, ThickSlabUnderEmissionIntegratesThePathLength) {
   cam.set_ortho_height(64).set_clip_planes(1, 80);
   DrawList dl(64, 64);
   dl.clear({{0, 0, 0, 0}, 1, true, true});
-  ScalarSplatConfig cfg;
+  ScalarSplatParams cfg;
   cfg.kind = SplatKind::Texture;
   cfg.model = OpticalModel::Emission;
   cfg.kernel = &k;
   cfg.texture_extent = k.support();
-  FootprintTextureSpec spec;
+  FootprintTextureParams spec;
   spec.resolution = 256;
   spec.type = TexelType::F32;
   cfg.texture = dl.upload_texture(footprint_texture(k, spec));
   Octree o(v.grid());
   const auto order = back_to_front(o, cam, Selection{});
-  emit_scalar_splats(dl, v.grid(), f, order, cam, TransferFunction(ColorMap::named("grey"), 0, 1), cfg);
+  emit_scalar_splats(dl, SplatPoints(v.grid(), order), f, cam, TransferFunction(ColorMap::named("grey"), 0, 1), cfg);
   const Framebuffer fb = test::render(dl);
   // The central ray enters and leaves through the z faces of the cells'
   // box [-0.5, 23.5]^3: path length 24 / cos(theta).
@@ -125,12 +128,12 @@ TEST(Splat, EveryKindAndModelIsThreadCountIndependent) {
     for (OpticalModel model : {OpticalModel::Over, OpticalModel::Emission, OpticalModel::Absorption})
       for (Projection proj : {Projection::Orthographic, Projection::Perspective}) {
         Scene s = small_scene(kind, model, proj);
-        const Framebuffer a = SceneRenderer(s).render(0, RasterOptions{});
+        const Framebuffer a = SceneRenderer(s, load_scene_volume(s)).render(0, RasterOptions{});
         s.threads = 2;
         RasterOptions two;
         two.threads = 2;
         two.tile_size = 16;
-        const Framebuffer b = SceneRenderer(s).render(0, two);
+        const Framebuffer b = SceneRenderer(s, load_scene_volume(s)).render(0, two);
         EXPECT_TRUE(test::same_pixels(a, b)) << to_string(kind) << " " << to_string(model);
         // Something was drawn.
         float lo = 1e9f, hi = -1e9f;
@@ -147,13 +150,13 @@ TEST(Splat, OpaqueGeometryHidesSplatsBehindIt) {
   Scene s = small_scene(SplatKind::Texture, OpticalModel::Emission, Projection::Orthographic);
   s.eye = glm::dvec3(0.5, 0.5, 3);
   s.up = {0, 1, 0};
-  PlaneSpec p;
+  PlaneParams p;
   p.center = {0.5, 0.5, 1.2};  // in front of the whole volume: hides everything
   p.normal = {0, 0, 1};
   p.size = 4;
   p.color = {0.2f, 0.4f, 0.6f};
   s.planes.push_back(p);
-  const Framebuffer fb = SceneRenderer(s).render(0, RasterOptions{});
+  const Framebuffer fb = SceneRenderer(s, load_scene_volume(s)).render(0, RasterOptions{});
   const Rgba c = fb.color(48, 48);
   EXPECT_NEAR(c[2], 0.6f, 1e-6f);  // the lit plane, facing the light: full colour
   EXPECT_NEAR(c[0], 0.2f, 1e-6f);
@@ -199,7 +202,7 @@ TEST(Splat, GoldenHashes) {
     Scene s = small_scene(c.kind, OpticalModel::Over, c.proj);
     s.size = 32;
     s.width = s.height = 128;
-    const Framebuffer fb = SceneRenderer(s).render(0, RasterOptions{});
+    const Framebuffer fb = SceneRenderer(s, load_scene_volume(s)).render(0, RasterOptions{});
     EXPECT_EQ(hex64(hash_framebuffer(fb)), c.hash) << to_string(c.kind) << (c.proj == Projection::Orthographic ? " ortho" : " persp");
   }
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "raster/drawlist.h"
@@ -40,5 +41,31 @@ bool same_pixels(const Framebuffer& a, const Framebuffer& b);
 
 // The first pixel where two framebuffers differ, as "x,y: a vs b" (or "").
 std::string first_difference(const Framebuffer& a, const Framebuffer& b);
+
+// The DrawList cut after its first `primitives` primitives, counted as its
+// commands store them (a triangle, a quad, a line or a point each); state
+// changes, textures and clears before the cut are kept.
+DrawList drawlist_prefix(const DrawList& dl, uint64_t primitives);
+
+// Every raster tier, for tests that run them against each other.
+constexpr RasterPath kAllPaths[] = {RasterPath::Reference, RasterPath::Scalar, RasterPath::Simd};
+
+// Renders dl under options a and b. When the framebuffers agree (colour and
+// depth, byte for byte) returns "". Otherwise bisects the DrawList to the
+// first primitive after which they differ, writes that prefix's two images
+// and a difference image (differing pixels red over a dimmed copy of a) as
+// NAME-a.png, NAME-b.png, NAME-diff.png into the test output directory
+// (REFSPLAT_TEST_OUTPUT, else GoogleTest's temporary directory), and
+// returns what it found: the command, its primitive, the first pixel.
+std::string compare_renders(const DrawList& dl, ColorFormat format, const RasterOptions& a, const RasterOptions& b,
+                            const std::string& name);
+
+// The same for any two renderers (for testing the bisection itself).
+using Renderer = std::function<Framebuffer(const DrawList&)>;
+std::string compare_renderers(const DrawList& dl, const Renderer& a, const Renderer& b, const std::string& name);
+
+// compare_renders() of every tier against the reference, with `base`'s
+// other options; "" when all agree.
+std::string compare_tiers(const DrawList& dl, ColorFormat format, const std::string& name, RasterOptions base = {});
 
 }  // namespace refsplat::test

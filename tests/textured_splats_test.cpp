@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 
 #include "io/image_hash.h"
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 #include "test_util.h"
 
@@ -19,7 +21,7 @@ namespace {
 
 TEST(IconTable, OpacityCoversTheFootprintAndPhasesAreCyclicShifts) {
   const Kernel k(KernelKind::CrawfisMax);
-  IconTableSpec spec;
+  IconTableParams spec;
   const IconTable t(k, spec, IconTextureKind::IconsAndFootprint);
   const int n = spec.resolution, shift = n / spec.phases;
   for (int r = 0; r < spec.foreshortening; ++r)
@@ -41,7 +43,7 @@ TEST(IconTable, OpacityCoversTheFootprintAndPhasesAreCyclicShifts) {
 
 TEST(IconTable, IconsWrapInUVanishAtTheVEdgesAndGrowAlongTheRows) {
   const Kernel k(KernelKind::CrawfisMax);
-  IconTableSpec spec;
+  IconTableParams spec;
   spec.icons = 12;
   const IconTable t(k, spec, IconTextureKind::IconsOnly);
   const int n = spec.resolution;
@@ -104,7 +106,8 @@ Scene textured_scene(TexturedTechnique t) {
 }
 
 TEST(TexturedSplats, SixteenFrameLoopClosesBitForBit) {
-  const SceneRenderer r(textured_scene(TexturedTechnique::VandS));
+  const Scene vands = textured_scene(TexturedTechnique::VandS);
+  const SceneRenderer r(vands, load_scene_volume(vands));
   const Framebuffer f0 = r.render(0, RasterOptions{});
   const Framebuffer f1 = r.render(1, RasterOptions{});
   const Framebuffer f16 = r.render(16, RasterOptions{});
@@ -122,7 +125,7 @@ TEST(TexturedSplats, IconsFollowTheProjectedVector) {
   for (int p = 0; p < n * n * n; ++p) xyz.insert(xyz.end(), {dir.x, dir.y, dir.z});
   const Field& f = v.add_vector("v", xyz);
   const Kernel k(KernelKind::CrawfisMax);
-  IconTableSpec spec;
+  IconTableParams spec;
   spec.foreshortening = 3;
   spec.phases = 4;
   const IconTable table(k, spec, IconTextureKind::IconsOnly);
@@ -137,7 +140,7 @@ TEST(TexturedSplats, IconsFollowTheProjectedVector) {
     for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
     TexturedSplatParams prm;
     prm.technique = TexturedTechnique::Vectors;
-    emit_textured_splats(dl, v.grid(), f, order, cam, prm, {}, table, ids, 0);
+    emit_textured_splats(dl, SplatPoints(v.grid(), order), f, cam, prm, {}, table, ids, 0);
     const auto& vs = dl.vertices();
     ASSERT_EQ(vs.size(), 4 * order.size());
     double worst = 0;
@@ -166,12 +169,12 @@ TEST(TexturedSplats, ThreadsFrameOrderAndGolden) {
                                                              {TexturedTechnique::VandS, "81a7cb2b76bca42d"}};
   for (const auto& [tech, golden] : cases) {
     Scene s = textured_scene(tech);
-    const SceneRenderer one(s);
+    const SceneRenderer one(s, load_scene_volume(s));
     const Framebuffer a = one.render(3, RasterOptions{});
     s.threads = 2;
     RasterOptions two;
     two.threads = 2;
-    const SceneRenderer par(s);
+    const SceneRenderer par(s, load_scene_volume(s));
     const Framebuffer b = par.render(3, two);
     EXPECT_TRUE(test::same_pixels(a, b));
     // Frames rendered concurrently on other threads equal frames in sequence.

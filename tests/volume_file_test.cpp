@@ -9,6 +9,8 @@
 #include <tuple>
 
 #include "io/volume_file.h"
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 #include "volume/procedural.h"
 
@@ -243,13 +245,13 @@ TEST(VolumeFiles, RealWindDataFromNcarGraphics) {
   s.width = s.height = 64;
   s.line_bundles.lines = 3;
   FrameInfo info;
-  const SceneRenderer r(s);
+  const SceneRenderer r(s, load_scene_volume(s));
   r.render(0, RasterOptions{}, &info);
   EXPECT_GT(info.splats, 100000u);
   // Drawn with the levels evenly spaced; "height" keeps the pressure.
   s.vertical = VerticalAxis::Index;
   s.z_scale = 3;
-  const Volume v = make_scene_volume(s);
+  const Volume v = load_scene_volume(s);
   EXPECT_EQ(v.grid().coord(2, 13), 39.0);
   EXPECT_EQ(v.grid().coord(0, 1), g.coord(0, 1));
   EXPECT_EQ(v.field("height").data[v.grid().index(0, 0, 13)], float(g.coord(2, 13)));

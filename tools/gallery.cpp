@@ -8,6 +8,8 @@
 
 #include "io/animation.h"
 #include "io/contact_sheet.h"
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 
 namespace refsplat {
@@ -29,7 +31,7 @@ Scene bundle_base(int size, int threads) {
 }
 
 Panel panel(const std::string& label, const Scene& s, int frame = 0) {
-  return Panel{label, SceneRenderer(s).render(frame, RasterOptions{})};
+  return Panel{label, SceneRenderer(s, load_scene_volume(s)).render(frame, RasterOptions{})};
 }
 
 // A texture channel as a grey image, enlarged with nearest-neighbour.
@@ -52,7 +54,7 @@ void textured_gallery(const std::string& dir, int size, int threads,
   base.width = base.height = size;
   base.threads = threads;
   const Kernel k(KernelKind::CrawfisMax);
-  IconTableSpec spec = base.icons;
+  IconTableParams spec = base.icons;
   spec.seed = base.seed;
   const IconTable table(k, spec, IconTextureKind::IconsAndFootprint);
   const int n = spec.resolution;
@@ -89,7 +91,7 @@ void textured_gallery(const std::string& dir, int size, int threads,
   {
     std::vector<Panel> p;
     std::vector<Framebuffer> frames;
-    const SceneRenderer r(base);
+    const SceneRenderer r(base, load_scene_volume(base));
     for (int f = 0; f < 16; ++f) {
       frames.push_back(r.render(f, RasterOptions{}));
       p.push_back(Panel{fmt::format("frame {}", f), frames.back()});

@@ -15,7 +15,8 @@
 #include <exception>
 #include <string>
 
-#include "demo_scene.h"
+#include "scene/names.h"
+#include "demo/demo_drawlist.h"
 #include "gallery.h"
 #include "io/animation.h"
 #include "io/drawlist_file.h"
@@ -25,6 +26,8 @@
 #include "io/scene_file.h"
 #include "io/volume_file.h"
 #include "raster/renderer.h"
+#include "io/scene_volume.h"
+#include "scene/examples.h"
 #include "splat/frame.h"
 
 using namespace refsplat;
@@ -61,6 +64,7 @@ struct RasterFlags {
   int tile = RasterOptions{}.tile_size;
   size_t batch = RasterOptions{}.batch_primitives;
   bool reference = false;
+  std::string path;
   bool alpha = false;
   std::string format;
 
@@ -68,7 +72,9 @@ struct RasterFlags {
     cmd->add_option("--threads", threads, "worker threads (0: all cores, or the scene's setting)")->check(CLI::Range(0, 1024));
     cmd->add_option("--tile", tile, "tile size in pixels")->check(CLI::Range(4, 1024))->capture_default_str();
     cmd->add_option("--batch", batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28))->capture_default_str();
-    cmd->add_flag("--reference", reference, "force the generic reference raster path");
+    cmd->add_flag("--reference", reference, "force the generic reference raster path (the same as --path reference)");
+    cmd->add_option("--path", path, "raster kernel tier: reference, scalar or simd (default: simd, or REFSPLAT_RASTER_PATH)")
+        ->check(CLI::IsMember({"reference", "scalar", "simd"}));
     cmd->add_flag("--alpha", alpha, "keep the framebuffer's alpha channel in the image (default: RGB)");
     if (with_format)
       cmd->add_option("--framebuffer", format, "colour buffer: float (32-bit) or unorm8 (8-bit, as a GPU read-back)")
@@ -79,7 +85,8 @@ struct RasterFlags {
     o.threads = threads;
     o.tile_size = tile;
     o.batch_primitives = batch;
-    o.reference = reference;
+    if (!path.empty()) o.path = raster_path_from_string(path);
+    if (reference) o.path = RasterPath::Reference;
     return o;
   }
   ColorFormat color_format(ColorFormat def) const {
@@ -272,7 +279,7 @@ int main(int argc, char** argv) {
       if (render_flags.threads) scene.threads = render_flags.threads;
       scene.framebuffer = render_flags.color_format(scene.framebuffer);
       const auto t0 = std::chrono::steady_clock::now();
-      const SceneRenderer sr(scene);
+      const SceneRenderer sr(scene, load_scene_volume(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(render_frame, &fi);
       const double t_build = seconds_since(t0);
@@ -281,7 +288,8 @@ int main(int argc, char** argv) {
       render_drawlist(dl, render_flags, scene.framebuffer, render_out);
     } else if (*record) {
       need_one(record_scene, record_example);
-      const SceneRenderer sr(load_scene(record_scene, record_example));
+      const Scene scene = load_scene(record_scene, record_example);
+      const SceneRenderer sr(scene, load_scene_volume(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(record_frame, &fi);
       write_drawlist_file(dl, record_out);
@@ -302,7 +310,7 @@ int main(int argc, char** argv) {
     } else if (*info) {
       need_one(info_scene, info_example);
       const Scene scene = load_scene(info_scene, info_example);
-      const SceneRenderer sr(scene);
+      const SceneRenderer sr(scene, load_scene_volume(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(0, &fi);
       const Grid& g = sr.volume().grid();
@@ -326,10 +334,7 @@ int main(int argc, char** argv) {
       if (anim_time_series) {
         // One frame per time step, the colour range fixed over all of them.
         if (scene.file.empty()) throw std::runtime_error("--time-series needs a scene with a data file");
-        VolumeReadOptions o;
-        o.variables = scene.file_variables;
-        o.vector_components = scene.file_vector;
-        const TimeSeries ts = read_volume_file(scene.file, o);
+        const TimeSeries ts = load_scene_time_series(scene);  // read once, drawn step by step
         if (!scene.range) {
           float lo = INFINITY, hi = -INFINITY;
           for (const Volume& v : ts.steps)
@@ -341,13 +346,14 @@ int main(int argc, char** argv) {
         for (int f = 0; f < anim_frames; ++f) {
           Scene step = scene;
           step.time_step = f;
-          const Framebuffer fb = SceneRenderer(step).render(0, anim_flags.options());
+          const SceneRenderer sr(step, scene_volume_of_step(step, ts, size_t(f)));
+          const Framebuffer fb = sr.render(0, anim_flags.options());
           write_image(fb, frame_path(anim_out, f), anim_flags.alpha);
           fmt::print("{}: time {:g}, hash {}\n", frame_path(anim_out, f), ts.times[size_t(f)], hex64(hash_framebuffer(fb)));
         }
         return 0;
       }
-      const SceneRenderer sr(scene);
+      const SceneRenderer sr(scene, load_scene_volume(scene));
       std::vector<Framebuffer> frames;
       frames.reserve(size_t(anim_frames));
       for (int f = 0; f < anim_frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);

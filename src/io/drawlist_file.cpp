@@ -182,7 +182,8 @@ std::vector<uint8_t> encode_drawlist(const DrawList& dl) {
   w.u64(dl.line_vertices().size());
   w.u64(dl.commands().size());
   for (const PipelineState& s : dl.states()) write_state(w, s);
-  for (const Texture& t : dl.textures()) {
+  for (const auto& tp : dl.textures()) {
+    const Texture& t = *tp;
     w.u8(uint8_t(t.format()));
     w.u8(uint8_t(t.type()));
     w.u16(0);
@@ -257,12 +258,12 @@ DrawList decode_drawlist(const uint8_t* data, size_t size) {
       if (type == TexelType::U8) {
         const uint8_t* p = body.take(values);
         body.take((4 - values % 4) % 4);
-        dl.add_texture_entry(Texture::from_u8(format, int(w), int(h), std::vector<uint8_t>(p, p + values)));
+        dl.add_texture_entry(std::make_shared<const Texture>(Texture::from_u8(format, int(w), int(h), std::vector<uint8_t>(p, p + values))));
       } else {
         body.need(values * 4);
         std::vector<float> texels(values);
         for (float& v : texels) v = body.f32();
-        dl.add_texture_entry(Texture::from_f32(format, int(w), int(h), std::move(texels)));
+        dl.add_texture_entry(std::make_shared<const Texture>(Texture::from_f32(format, int(w), int(h), std::move(texels))));
       }
     }
     for (uint64_t i = 0; i < n_clears; ++i) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "scene/names.h"
 #include "volume/colormap.h"
 
 namespace refsplat {
@@ -180,7 +181,7 @@ Scene parse(const json& root) {
     if (t.has("icons")) {
       const Obj ic = t.object("icons");
       ic.only({"resolution", "foreshortening", "phases", "count", "extent", "texture_type"});
-      IconTableSpec& is = s.icons;
+      IconTableParams& is = s.icons;
       is.resolution = int(ic.integer("resolution", 4, 1024, is.resolution));
       is.foreshortening = int(ic.integer("foreshortening", 1, 256, is.foreshortening));
       is.phases = int(ic.integer("phases", 1, 256, is.phases));
@@ -337,7 +338,7 @@ Scene parse(const json& root) {
       for (size_t n = 0; n < ps.size(); ++n) {
         const Obj p(ps[n], fmt::format("{}[{}]", o.path("planes"), n));
         p.only({"center", "normal", "size", "color"});
-        PlaneSpec plane;
+        PlaneParams plane;
         plane.center = p.vec3("center", plane.center);
         plane.normal = p.vec3("normal", plane.normal);
         if (!(glm::length(plane.normal) > 0)) Obj::fail(p.path("normal"), "must not be zero");
@@ -349,7 +350,7 @@ Scene parse(const json& root) {
     if (o.has("isosurface")) {
       const Obj p = o.object("isosurface");
       p.only({"field", "value", "color"});
-      IsosurfaceSpec iso;
+      IsosurfaceParams iso;
       iso.field = p.text("field", s.scalar);
       if (!p.has("value")) Obj::fail(p.path("value"), "missing: the isosurface needs a value");
       iso.value = float(p.number("value", -1e30, 1e30, 0));

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "splat/scene.h"
+#include "scene/scene.h"
 
 namespace refsplat {
 

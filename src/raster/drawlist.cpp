@@ -1,5 +1,6 @@
 #include "raster/drawlist.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -72,17 +73,20 @@ uint32_t DrawList::add_clear_entry(const ClearValues& c) {
   return uint32_t(clears_.size() - 1);
 }
 
-uint32_t DrawList::add_texture_entry(Texture t) {
+uint32_t DrawList::add_texture_entry(std::shared_ptr<const Texture> t) {
+  if (t == nullptr) throw std::invalid_argument("a texture entry needs a texture");
   if (textures_.size() >= 0xfffffff0u) throw std::length_error("too many textures");
   textures_.push_back(std::move(t));
   return uint32_t(textures_.size() - 1);
 }
 
-uint32_t DrawList::upload_texture(Texture t) {
+uint32_t DrawList::upload_texture(std::shared_ptr<const Texture> t) {
   const uint32_t id = add_texture_entry(std::move(t));
   append_command({Op::UploadTexture, id, 0});
   return id;
 }
+
+uint32_t DrawList::upload_texture(Texture t) { return upload_texture(std::make_shared<const Texture>(std::move(t))); }
 
 void DrawList::append_command(const Command& c) {
   auto fail = [&](const std::string& why) {
@@ -221,7 +225,7 @@ uint64_t DrawList::primitive_count() const {
         n += c.count / 3;
         break;
       case Op::Quads:
-        n += c.count / 4;
+        n += c.count / 2;  // two triangles each
         break;
       case Op::Lines:
         n += c.count / 2;
@@ -237,8 +241,11 @@ uint64_t DrawList::primitive_count() const {
 }
 
 bool DrawList::operator==(const DrawList& o) const {
+  const bool same_textures =
+      std::equal(textures_.begin(), textures_.end(), o.textures_.begin(), o.textures_.end(),
+                 [](const auto& a, const auto& b) { return a == b || *a == *b; });
   return width_ == o.width_ && height_ == o.height_ && commands_ == o.commands_ && states_ == o.states_ &&
-         textures_ == o.textures_ && clears_ == o.clears_ && vertices_ == o.vertices_ &&
+         same_textures && clears_ == o.clears_ && vertices_ == o.vertices_ &&
          line_vertices_ == o.line_vertices_;
 }
 

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -80,6 +81,11 @@ class DrawList {
   // or a factor GL does not allow (SRC_ALPHA_SATURATE as a destination).
   void set_state(const PipelineState& s);
   const PipelineState& state() const { return states_[current_state_]; }
+  // Textures are immutable and may be shared: a texture that outlives the
+  // DrawList (a technique's table, drawn in every frame) is uploaded by
+  // pointer, with no copy of its texels, and its derived tables (the tap
+  // tables of the fast paths) are built once for all the frames.
+  uint32_t upload_texture(std::shared_ptr<const Texture> t);
   uint32_t upload_texture(Texture t);
 
   // Bulk appends. Consecutive primitives of one kind share one command.
@@ -102,12 +108,14 @@ class DrawList {
 
   const std::vector<Command>& commands() const { return commands_; }
   const std::vector<PipelineState, BulkAllocator<PipelineState>>& states() const { return states_; }
-  const std::vector<Texture>& textures() const { return textures_; }
+  const std::vector<std::shared_ptr<const Texture>>& textures() const { return textures_; }
+  const Texture& texture(uint32_t id) const { return *textures_[id]; }
   const std::vector<ClearValues>& clears() const { return clears_; }
   const VertexTable& vertices() const { return vertices_; }
   const LineVertexTable& line_vertices() const { return line_vertices_; }
 
-  // Primitives as the rasterizer counts them (a quad is one primitive here).
+  // Primitives as GL and the rasterizer count them (RasterStats::primitives):
+  // triangles, with a quad as its two triangles, lines and points.
   uint64_t primitive_count() const;
 
   bool operator==(const DrawList& o) const;
@@ -117,7 +125,7 @@ class DrawList {
   void append_command(const Command& c);
   uint32_t add_state_entry(const PipelineState& s);
   uint32_t add_clear_entry(const ClearValues& c);
-  uint32_t add_texture_entry(Texture t);
+  uint32_t add_texture_entry(std::shared_ptr<const Texture> t);
   VertexTable& mutable_vertices() { return vertices_; }
   LineVertexTable& mutable_line_vertices() { return line_vertices_; }
 
@@ -128,7 +136,7 @@ class DrawList {
   int width_, height_;
   std::vector<Command> commands_;
   std::vector<PipelineState, BulkAllocator<PipelineState>> states_;  // one per splat in some techniques
-  std::vector<Texture> textures_;
+  std::vector<std::shared_ptr<const Texture>> textures_;
   std::vector<ClearValues> clears_;
   VertexTable vertices_;
   LineVertexTable line_vertices_;

@@ -15,9 +15,9 @@
 // later operation can see), so the results equal the reference bit for bit;
 // tests/raster_paths_test.cpp checks it on random streams.
 #include <array>
-#include <cstdlib>
 #include <utility>
 
+#include "raster/fast_paths_p.h"
 #include "raster/fragment_classes_p.h"
 #include "raster/texture_sample_p.h"
 #include "raster/texture_taps_p.h"
@@ -26,15 +26,6 @@
 namespace refsplat::detail {
 
 namespace {
-
-enum class TexKind { None, LA_Blend, LA_Modulate, L_Modulate, RGBA_Modulate, Count };
-
-constexpr TexFormat format_of(TexKind k) {
-  return k == TexKind::L_Modulate      ? TexFormat::Luminance
-         : k == TexKind::RGBA_Modulate ? TexFormat::Rgba
-                                       : TexFormat::LuminanceAlpha;
-}
-constexpr TexEnvMode env_of(TexKind k) { return k == TexKind::LA_Blend ? TexEnvMode::Blend : TexEnvMode::Modulate; }
 
 // The LINEAR taps along one axis for one coordinate value.
 struct AxisTaps {
@@ -72,7 +63,7 @@ uint64_t raster_fast(const TriangleSetup& t, const PipelineState& st, const Text
   const int width = fb.width();
 
   // Column taps of an aligned texture, for the columns of this tile.
-  std::array<AxisTaps, 1024> col;
+  std::array<AxisTaps, kMaxTileSize> col;  // a clip rectangle is at most one tile wide
   if (aligned) {
     for (int px = r.x0; px <= r.x1; ++px) {
       const float X = (float(px) + 0.5f) - t.x0;
@@ -138,44 +129,15 @@ uint64_t raster_fast(const TriangleSetup& t, const PipelineState& st, const Text
   return n;
 }
 
-constexpr int kTex = int(TexKind::Count), kBlend = int(BlendKind::Count), kDepth = int(DepthKind::Count);
-
-template <size_t I>
-constexpr TriangleRasterFn entry() {
-  return &raster_fast<TexKind(I / (kBlend * kDepth)), BlendKind((I / kDepth) % kBlend), DepthKind(I % kDepth)>;
-}
-
 template <size_t... I>
-constexpr std::array<TriangleRasterFn, sizeof...(I)> make_table(std::index_sequence<I...>) {
-  return {entry<I>()...};
+constexpr TriangleKernels make_table(std::index_sequence<I...>) {
+  // The scalar kernels read the framebuffer format at run time: both
+  // formats of a class share one entry.
+  return {&raster_fast<triangle_key_tex(I), triangle_key_blend(I), triangle_key_depth(I)>...};
 }
-
-constexpr auto kTable = make_table(std::make_index_sequence<kTex * kBlend * kDepth>{});
 
 }  // namespace
 
-TriangleRasterFn select_fast_triangle_path(const PipelineState& st, const Texture* tex, ColorFormat fb_format,
-                                           bool taps) {
-  if (std::getenv("REFSPLAT_NO_SIMD") == nullptr)
-    if (TriangleRasterFn f = select_avx2_triangle_path(st, tex, fb_format, taps)) return f;
-  TexKind tk = TexKind::None;
-  if (st.texture_enable && tex != nullptr) {
-    const TexFormat f = tex->format();
-    if (f == TexFormat::LuminanceAlpha && st.env_mode == TexEnvMode::Blend)
-      tk = TexKind::LA_Blend;
-    else if (f == TexFormat::LuminanceAlpha && st.env_mode == TexEnvMode::Modulate)
-      tk = TexKind::LA_Modulate;
-    else if (f == TexFormat::Luminance && st.env_mode == TexEnvMode::Modulate)
-      tk = TexKind::L_Modulate;
-    else if (f == TexFormat::Rgba && st.env_mode == TexEnvMode::Modulate)
-      tk = TexKind::RGBA_Modulate;
-    else
-      return nullptr;
-  }
-  BlendKind bk;
-  DepthKind dk;
-  if (!classify_fragment_state(st, bk, dk)) return nullptr;
-  return kTable[size_t(tk) * kBlend * kDepth + size_t(bk) * kDepth + size_t(dk)];
-}
+constinit const TriangleKernels kScalarTriangleKernels = make_table(std::make_index_sequence<kTriangleKeys>{});
 
 }  // namespace refsplat::detail

@@ -16,8 +16,9 @@
 // channel. Gathers measured slower here (PERF-NOTES).
 #include <immintrin.h>
 
-#include <cstdlib>
+#include <utility>
 
+#include "raster/fast_paths_p.h"
 #include "raster/fragment_classes_p.h"
 #include "raster/texture_sample_p.h"
 #include "raster/texture_taps_p.h"
@@ -96,7 +97,7 @@ AVX2 void transpose8(__m256 r[8]) {
   r[7] = _mm256_permute2f128_ps(s3, s7, 0x31);
 }
 
-constexpr int kMaxTile = 1024;
+constexpr int kMaxTile = kMaxTileSize;  // a clip rectangle is at most one tile wide
 
 template <Tex TX, Blend BL, Depth DP, bool U8>
 __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, const PipelineState& st,
@@ -319,53 +320,30 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
 
 #undef AVX2
 
-template <Tex TX, Blend BL, bool U8>
-TriangleRasterFn pick_depth(DepthKind dk) {
-  switch (dk) {
-    case Depth::Off:
-      return &raster_avx2<TX, BL, Depth::Off, U8>;
-    case Depth::LessNoWrite:
-      return &raster_avx2<TX, BL, Depth::LessNoWrite, U8>;
-    default:
-      return &raster_avx2<TX, BL, Depth::LessWrite, U8>;
-  }
+// The kernels cover untextured and LUMINANCE_ALPHA classes; the others
+// have no SIMD entry (select_kernels() then takes the scalar tier).
+constexpr Tex simd_tex(TexKind k) {
+  return k == TexKind::None ? Tex::None : k == TexKind::LA_Blend ? Tex::LA_Blend : Tex::LA_Modulate;
+}
+constexpr bool covered(TexKind k) {
+  return k == TexKind::None || k == TexKind::LA_Blend || k == TexKind::LA_Modulate;
 }
 
-template <Tex TX, bool U8>
-TriangleRasterFn pick_format(BlendKind bk, DepthKind dk) {
-  switch (bk) {
-    case Blend::None:
-      return pick_depth<TX, Blend::None, U8>(dk);
-    case Blend::Over:
-      return pick_depth<TX, Blend::Over, U8>(dk);
-    case Blend::PremultipliedOver:
-      return pick_depth<TX, Blend::PremultipliedOver, U8>(dk);
-    default:
-      return pick_depth<TX, Blend::Add, U8>(dk);
-  }
+template <size_t I>
+constexpr TriangleRasterFn entry() {
+  if constexpr (covered(triangle_key_tex(I)))
+    return &raster_avx2<simd_tex(triangle_key_tex(I)), triangle_key_blend(I), triangle_key_depth(I), triangle_key_u8(I)>;
+  else
+    return nullptr;
 }
 
-template <Tex TX>
-TriangleRasterFn pick(BlendKind bk, DepthKind dk, bool u8) {
-  return u8 ? pick_format<TX, true>(bk, dk) : pick_format<TX, false>(bk, dk);
+template <size_t... I>
+constexpr TriangleKernels make_table(std::index_sequence<I...>) {
+  return {entry<I>()...};
 }
 
 }  // namespace
 
-TriangleRasterFn select_avx2_triangle_path(const PipelineState& st, const Texture* tex, ColorFormat fb_format,
-                                           bool taps) {
-  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
-  BlendKind bk;
-  DepthKind dk;
-  if (!cpu_has_avx2 || !classify_fragment_state(st, bk, dk)) return nullptr;
-  const bool u8 = fb_format == ColorFormat::Unorm8;
-  if (st.texture_enable && tex != nullptr) {
-    if (tex->format() != TexFormat::LuminanceAlpha || !taps) return nullptr;
-    if (st.env_mode == TexEnvMode::Blend) return pick<Tex::LA_Blend>(bk, dk, u8);
-    if (st.env_mode == TexEnvMode::Modulate) return pick<Tex::LA_Modulate>(bk, dk, u8);
-    return nullptr;
-  }
-  return pick<Tex::None>(bk, dk, u8);
-}
+constinit const TriangleKernels kSimdTriangleKernels = make_table(std::make_index_sequence<kTriangleKeys>{});
 
 }  // namespace refsplat::detail

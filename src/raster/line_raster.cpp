@@ -8,8 +8,9 @@
 // are computed by the same code in both, so they agree bit for bit.
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <utility>
 
+#include "raster/fast_paths_p.h"
 #include "raster/fragment_classes_p.h"
 #include "raster/line_coverage_p.h"
 #include "raster/smooth_line_row_p.h"
@@ -40,27 +41,6 @@ REFSPLAT_INLINE uint64_t raster_smooth_line(const LineSetup& l, const PixelRect&
       c[3] = c[3] * cov;
       write(px, py, c, line_depth(l, t));
       ++n;
-    }
-  }
-  return n;
-}
-
-// raster_smooth_line() with a row kernel computing the fragments in bulk;
-// the same fragments, written in the same order.
-template <class Write>
-REFSPLAT_INLINE uint64_t raster_smooth_line_rows(const LineSetup& l, const PixelRect& r, SmoothRowFn row, Write&& write) {
-  uint64_t n = 0;
-  SmoothRowFragments f;
-  for (int py = r.y0; py <= r.y1; ++py) {
-    int lo, hi;
-    if (!smooth_row_span(l, py, r, lo, hi)) continue;
-    for (int x = lo; x <= hi; x += kSmoothRowChunk) {
-      row(l, py, x, std::min(hi, x + kSmoothRowChunk - 1), f);
-      for (int i = 0; i < f.n; ++i) {
-        const float c[4] = {f.r[i], f.g[i], f.b[i], f.a[i]};
-        write(f.x[i], py, c, f.z[i]);
-      }
-      n += uint64_t(f.n);
     }
   }
   return n;
@@ -146,43 +126,10 @@ uint64_t raster_line_fast(const LineSetup& l, const PipelineState&, Framebuffer&
   return raster_line_with(l, clip, [&](int x, int y, const float c[4], float z) { write_fragment<BK, DK>(fb, x, y, c, z); });
 }
 
-// The AVX2 row kernel, when the CPU has it and REFSPLAT_NO_SIMD is unset.
-SmoothRowFn simd_row() {
-  static const SmoothRowFn row = std::getenv("REFSPLAT_NO_SIMD") == nullptr ? select_avx2_smooth_row() : nullptr;
-  return row;
-}
-
-// Smooth lines through the AVX2 kernels (fused with the fragment operations
-// for float framebuffers, through a row of fragments for 8-bit ones),
-// aliased ones as raster_line_fast.
-template <BlendKind BK, DepthKind DK>
-uint64_t raster_line_fast_simd(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
-  if (!l.smooth) return raster_line_fast<BK, DK>(l, st, fb, clip);
-  if (fb.format() == ColorFormat::Float32) {
-    static const LineRasterFn fused = select_avx2_smooth_float_line(BK, DK);
-    return fused(l, st, fb, clip);
-  }
-  const PixelRect r = intersect(l.box, clip);
-  if (r.empty()) return 0;
-  return raster_smooth_line_rows(l, r, simd_row(),
-                                 [&](int x, int y, const float c[4], float z) { write_fragment<BK, DK>(fb, x, y, c, z); });
-}
-
-template <BlendKind BK, DepthKind DK>
-LineRasterFn pick_line_simd(bool simd) {
-  return simd ? &raster_line_fast_simd<BK, DK> : &raster_line_fast<BK, DK>;
-}
-
-template <BlendKind BK>
-LineRasterFn pick_line_depth(DepthKind dk, bool simd) {
-  switch (dk) {
-    case DepthKind::Off:
-      return pick_line_simd<BK, DepthKind::Off>(simd);
-    case DepthKind::LessNoWrite:
-      return pick_line_simd<BK, DepthKind::LessNoWrite>(simd);
-    default:
-      return pick_line_simd<BK, DepthKind::LessWrite>(simd);
-  }
+template <size_t... I>
+constexpr LineKernels make_table(std::index_sequence<I...>) {
+  // raster_line_fast draws smooth and aliased lines into either format.
+  return {&raster_line_fast<line_key_blend(I), line_key_depth(I)>...};
 }
 
 }  // namespace
@@ -194,22 +141,7 @@ uint64_t raster_line(const LineSetup& l, const PipelineState& st, Framebuffer& f
   });
 }
 
-LineRasterFn select_fast_line_path(const PipelineState& st) {
-  BlendKind bk;
-  DepthKind dk;
-  if (!classify_fragment_state(st, bk, dk)) return nullptr;
-  const bool simd = simd_row() != nullptr;
-  switch (bk) {
-    case BlendKind::None:
-      return pick_line_depth<BlendKind::None>(dk, simd);
-    case BlendKind::Over:
-      return pick_line_depth<BlendKind::Over>(dk, simd);
-    case BlendKind::PremultipliedOver:
-      return pick_line_depth<BlendKind::PremultipliedOver>(dk, simd);
-    default:
-      return pick_line_depth<BlendKind::Add>(dk, simd);
-  }
-}
+constinit const LineKernels kScalarLineKernels = make_table(std::make_index_sequence<kLineKeys>{});
 
 uint64_t raster_point(const PointSetup& p, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
   const PixelRect r = intersect(p.box, clip);

@@ -24,16 +24,45 @@
 #include <thread>
 #include <vector>
 
+#include "raster/fast_paths_p.h"
 #include "raster/setup_functions_p.h"
 #include "raster/texture_taps_p.h"
 #include "raster/tile_raster_p.h"
 #include "util/fp_env.h"
+#include "util/threads.h"
 
 namespace refsplat {
 
-bool reference_forced_by_environment() {
-  const char* v = std::getenv("REFSPLAT_REFERENCE");
-  return v != nullptr && v[0] != '\0' && !(v[0] == '0' && v[1] == '\0');
+const char* to_string(RasterPath p) {
+  switch (p) {
+    case RasterPath::Reference:
+      return "reference";
+    case RasterPath::Scalar:
+      return "scalar";
+    case RasterPath::Simd:
+      return "simd";
+  }
+  return "?";
+}
+
+RasterPath raster_path_from_string(const std::string& name) {
+  if (name == "reference") return RasterPath::Reference;
+  if (name == "scalar") return RasterPath::Scalar;
+  if (name == "simd") return RasterPath::Simd;
+  throw std::invalid_argument("unknown raster path '" + name + "' (known: reference, scalar, simd)");
+}
+
+RasterPath raster_path_from_environment() {
+  if (const char* v = std::getenv("REFSPLAT_RASTER_PATH"); v != nullptr && v[0] != '\0')
+    return raster_path_from_string(v);
+  const char* r = std::getenv("REFSPLAT_REFERENCE");
+  if (r != nullptr && r[0] != '\0' && std::string(r) != "0") return RasterPath::Reference;
+  return RasterPath::Simd;
+}
+
+RasterPath default_raster_path() {
+  static const RasterPath path = raster_path_from_environment();
+  return path;
 }
 
 namespace {
@@ -52,8 +81,12 @@ struct PendingPrim {
   uint32_t state;
 };
 
-constexpr size_t kChunk = 2048;
+// Primitives set up and binned per task (one chunk of a batch).
+constexpr size_t kBinChunk = 2048;
+// A bin entry is (kind << kKindShift) | index into the batch's set-ups.
 constexpr uint32_t kKindShift = 30;
+static_assert(kMaxBatchPrimitives <= (size_t(1) << kKindShift), "bin entries must hold any batch index");
+static_assert(int(PrimKind::Point) < (1 << (32 - kKindShift)), "bin entries must hold every primitive kind");
 
 struct ChunkBins {
   std::vector<uint32_t> offsets;  // per tile, into ids (size tiles + 1)
@@ -90,27 +123,17 @@ class Rasterizer {
     ts_ = opt.tile_size;
     tiles_x_ = (fb.width() + ts_ - 1) / ts_;
     tiles_y_ = (fb.height() + ts_ - 1) / ts_;
-    reference_ = opt.reference || reference_forced_by_environment();
-    // Fast routines are chosen once per state, not per pixel; tap tables are
-    // built once per (texture, wraps, border), however many states share it.
-    fast_.resize(dl.states().size(), nullptr);
-    fast_lines_.resize(dl.states().size(), nullptr);
-    taps_of_state_.resize(dl.states().size(), nullptr);
-    if (!reference_) {
-      for (size_t i = 0; i < dl.states().size(); ++i) {
-        const PipelineState& st = dl.states()[i];
-        const Texture* tex = texture_of(st);
-        if (tex != nullptr && detail::tap_table_fits(*tex)) taps_of_state_[i] = taps_for(st);
-        fast_[i] = detail::select_fast_triangle_path(st, tex, fb.format(), taps_of_state_[i] != nullptr);
-        fast_lines_[i] = detail::select_fast_line_path(st);
-      }
-    }
+    // Kernels are chosen once per state, not per pixel (fast_paths_p.h);
+    // tap tables live with their textures and are built once per
+    // (texture, wraps, border), however many states and frames share it.
+    kernels_.resize(dl.states().size());
+    for (size_t i = 0; i < dl.states().size(); ++i)
+      kernels_[i] = detail::select_kernels(dl.states()[i], texture_of(dl.states()[i]), fb.format(), opt.path);
   }
 
   RasterStats run() {
     uint32_t state = 0;
-    for (const Command& c : dl_.commands())
-      total_primitives_ += c.op == Op::Triangles ? c.count / 3 : c.op == Op::Quads ? c.count / 2 : c.op == Op::Lines ? c.count / 2 : c.op == Op::Points ? c.count : 0;
+    total_primitives_ = dl_.primitive_count();
     for (const Command& c : dl_.commands()) {
       switch (c.op) {
         case Op::Clear:
@@ -146,18 +169,7 @@ class Rasterizer {
  private:
   const Texture* texture_of(const PipelineState& st) const {
     if (!st.texture_enable || st.texture == kNoTexture || st.texture >= dl_.textures().size()) return nullptr;
-    return &dl_.textures()[st.texture];
-  }
-
-  const detail::TapTable* taps_for(const PipelineState& st) {
-    const auto key = std::make_tuple(st.texture, st.wrap_s, st.wrap_t, st.border_color);
-    auto it = tap_tables_.find(key);
-    if (it == tap_tables_.end()) {
-      auto table = std::make_unique<detail::TapTable>(
-          detail::build_tap_table(dl_.textures()[st.texture], st.wrap_s, st.wrap_t, st.border_color));
-      it = tap_tables_.emplace(key, std::move(table)).first;
-    }
-    return it->second.get();
+    return &dl_.texture(st.texture);
   }
 
   void push(const PendingPrim& p) {
@@ -232,7 +244,7 @@ class Rasterizer {
     triangles_.resize(nt);
     lines_.resize(nl);
     points_.resize(np);
-    const size_t chunks = (n + kChunk - 1) / kChunk;
+    const size_t chunks = (n + kBinChunk - 1) / kBinChunk;
     if (bins_.size() < chunks) bins_.resize(chunks);
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
     std::vector<uint64_t> culled(chunks, 0), paired(chunks, 0);
@@ -241,7 +253,7 @@ class Rasterizer {
       enforce_fp_environment();
       ChunkBins& b = bins_[k];
       b.scratch.clear();
-      const size_t end = std::min(n, (k + 1) * kChunk);
+      const size_t end = std::min(n, (k + 1) * kBinChunk);
       auto bin = [&](size_t i) {
         const PendingPrim& p = pending_[i];
         const PixelRect& r = box_of(p.kind, slot_[i]);
@@ -249,7 +261,7 @@ class Rasterizer {
         for (int ty = r.y0 / ts_; ty <= r.y1 / ts_; ++ty)
           for (int tx = r.x0 / ts_; tx <= r.x1 / ts_; ++tx) b.scratch.push_back({uint32_t(ty * tiles_x_ + tx), id});
       };
-      for (size_t i = k * kChunk; i < end; ++i) {
+      for (size_t i = k * kBinChunk; i < end; ++i) {
         const PendingPrim& p = pending_[i];
         if (!setup(p, slot_[i])) {
           ++culled[k];
@@ -258,7 +270,7 @@ class Rasterizer {
         // The two halves of a quad drawn by a fast path: set up the second
         // here too, and let the first draw both when their planes match.
         const bool pairable = p.sub == 1 && i + 1 < end && pending_[i + 1].sub == 2 &&
-                              pending_[i + 1].vertex == p.vertex && fast_[p.state] != nullptr;
+                              pending_[i + 1].vertex == p.vertex && kernels_[p.state].triangle != nullptr;
         bin(i);
         if (!pairable) continue;
         ++i;
@@ -310,8 +322,9 @@ class Rasterizer {
             case PrimKind::Triangle: {
               const TriangleSetup& t = triangles_[index];
               const PipelineState& st = dl_.states()[t.state];
-              if (detail::TriangleRasterFn f = fast_[t.state]) {
-                nf += f(t, st, texture_of(st), taps_of_state_[t.state], fb_, clip);
+              const detail::StateKernels& k = kernels_[t.state];
+              if (k.triangle != nullptr) {
+                nf += k.triangle(t, st, texture_of(st), k.taps, fb_, clip);
                 ++nfast;
               } else {
                 nf += detail::raster_triangle_reference(t, st, texture_of(st), fb_, clip);
@@ -321,7 +334,7 @@ class Rasterizer {
             case PrimKind::Line: {
               const LineSetup& l = lines_[index];
               const PipelineState& st = dl_.states()[l.state];
-              if (detail::LineRasterFn f = fast_lines_[l.state]) {
+              if (detail::LineRasterFn f = kernels_[l.state].line) {
                 nf += f(l, st, fb_, clip);
                 ++nfast;
               } else {
@@ -357,11 +370,7 @@ class Rasterizer {
   Framebuffer& fb_;
   RasterOptions opt_;
   int ts_, tiles_x_, tiles_y_;
-  bool reference_;
-  std::vector<detail::TriangleRasterFn> fast_;
-  std::vector<detail::LineRasterFn> fast_lines_;
-  std::vector<const detail::TapTable*> taps_of_state_;
-  std::map<std::tuple<uint32_t, TexWrap, TexWrap, Rgba>, std::unique_ptr<detail::TapTable>> tap_tables_;
+  std::vector<detail::StateKernels> kernels_;  // per DrawList state
   std::vector<PendingPrim>& pending_;
   std::vector<uint32_t>& slot_;
   std::vector<TriangleSetup>& triangles_;
@@ -379,12 +388,13 @@ RasterStats rasterize(const DrawList& dl, Framebuffer& fb, const RasterOptions& 
     throw std::invalid_argument("framebuffer is " + std::to_string(fb.width()) + "x" + std::to_string(fb.height()) +
                                 " but the DrawList is " + std::to_string(dl.width()) + "x" +
                                 std::to_string(dl.height()));
-  if (options.tile_size < 4 || options.tile_size > 1024) throw std::invalid_argument("tile size must be in 4..1024");
-  if (options.batch_primitives < 1 || options.batch_primitives > (1u << 28))
+  if (options.tile_size < 4 || options.tile_size > kMaxTileSize)
+    throw std::invalid_argument("tile size must be in 4.." + std::to_string(kMaxTileSize));
+  if (options.batch_primitives < 1 || options.batch_primitives > kMaxBatchPrimitives)
     throw std::invalid_argument("batch size must be in 1..2^28 primitives");
   if (options.threads < 0 || options.threads > 1024) throw std::invalid_argument("thread count must be in 0..1024");
   enforce_fp_environment();
-  const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolve_threads(options.threads);
   tbb::task_arena arena(threads);
   RasterStats stats;
   arena.execute([&] {

@@ -4,22 +4,42 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "raster/drawlist.h"
 #include "raster/framebuffer.h"
 
 namespace refsplat {
 
+// The tiers of raster kernels (DESIGN.md, determinism contract 2). All
+// three give the same bits; the reference is the generic code every rule of
+// docs/raster.md is written in, the others specialise it per state class.
+enum class RasterPath : uint8_t {
+  Reference,  // the generic reference path for every primitive
+  Scalar,     // the specialised scalar kernels where a state class has one
+  Simd,       // the SIMD (AVX2) kernels where the class and the CPU have one, else scalar
+};
+const char* to_string(RasterPath p);
+// Throws std::invalid_argument for a name other than reference, scalar, simd.
+RasterPath raster_path_from_string(const std::string& name);
+
+// The default tier: simd, unless the environment says otherwise:
+// REFSPLAT_RASTER_PATH=reference|scalar|simd, or REFSPLAT_REFERENCE=1 (the
+// older spelling of reference). Read once per process.
+RasterPath default_raster_path();
+
+// Limits the raster's fixed-size structures are built for.
+constexpr int kMaxTileSize = 1024;
+constexpr size_t kMaxBatchPrimitives = size_t(1) << 28;
+
 struct RasterOptions {
   int threads = 0;                    // worker threads; 0 = all hardware threads
-  int tile_size = 64;                 // square tiles, in pixels (4..1024)
+  int tile_size = 64;                 // square tiles, in pixels (4..kMaxTileSize)
   // Bins are flushed after this many primitives. Small enough that a batch's
   // set-ups stay in cache: 8192 drew the tornado scenes 1.1-1.4x faster than
   // 65536 (docs/performance.md); the result never depends on it.
   size_t batch_primitives = 8192;
-  // Forces the generic reference path for every primitive. The environment
-  // variable REFSPLAT_REFERENCE=1 forces it too.
-  bool reference = false;
+  RasterPath path = default_raster_path();
   // Called on the calling thread after each batch with the primitives done
   // and the total (for progress reports); may be empty.
   std::function<void(uint64_t done, uint64_t total)> progress;
@@ -30,7 +50,7 @@ struct RasterStats {
   uint64_t culled = 0;      // dropped at setup: off-screen, degenerate or invalid
   uint64_t fragments = 0;   // fragments that reached the per-fragment operations
   uint64_t batches = 0;
-  uint64_t fast_path_primitives = 0;  // triangle tile jobs drawn by a specialised routine
+  uint64_t fast_path_primitives = 0;  // tile jobs (a primitive in one tile) drawn by a scalar or SIMD kernel
   uint64_t paired_quads = 0;          // quads drawn as one primitive (see TriangleSetup::paired)
 };
 
@@ -39,7 +59,9 @@ struct RasterStats {
 // Throws std::invalid_argument on a size mismatch or bad options.
 RasterStats rasterize(const DrawList& dl, Framebuffer& fb, const RasterOptions& options = {});
 
-// True when REFSPLAT_REFERENCE is set to a non-empty value other than "0".
-bool reference_forced_by_environment();
+// The tier REFSPLAT_RASTER_PATH / REFSPLAT_REFERENCE ask for, read now
+// (default_raster_path() reads it once); simd when they ask for nothing.
+// Throws std::invalid_argument for an unknown REFSPLAT_RASTER_PATH.
+RasterPath raster_path_from_environment();
 
 }  // namespace refsplat

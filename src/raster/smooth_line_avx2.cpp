@@ -12,6 +12,9 @@
 // reports AVX2.
 #include <immintrin.h>
 
+#include <utility>
+
+#include "raster/fast_paths_p.h"
 #include "raster/fragment_classes_p.h"
 #include "raster/line_coverage_p.h"
 #include "raster/smooth_line_row_p.h"
@@ -221,38 +224,34 @@ __attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetu
   return n;
 }
 
-template <BlendKind BL>
-LineRasterFn pick_float_depth(DepthKind dk) {
-  switch (dk) {
-    case DepthKind::Off:
-      return &raster_smooth_float_avx2<BL, DepthKind::Off>;
-    case DepthKind::LessNoWrite:
-      return &raster_smooth_float_avx2<BL, DepthKind::LessNoWrite>;
-    default:
-      return &raster_smooth_float_avx2<BL, DepthKind::LessWrite>;
-  }
+// Smooth lines into an 8-bit framebuffer: the row kernel's fragments
+// through write_fragment<BL, DP>().
+template <BlendKind BL, DepthKind DP>
+uint64_t raster_smooth_rows_avx2(const LineSetup& l, const PipelineState&, Framebuffer& fb, const PixelRect& clip) {
+  const PixelRect r = intersect(l.box, clip);
+  if (r.empty()) return 0;
+  return raster_smooth_line_rows(l, r, &smooth_row_avx2,
+                                 [&](int x, int y, const float c[4], float z) { write_fragment<BL, DP>(fb, x, y, c, z); });
+}
+
+// Aliased lines have no SIMD kernel (select_kernels() takes the scalar tier).
+template <size_t I>
+constexpr LineRasterFn entry() {
+  if constexpr (!line_key_smooth(I))
+    return nullptr;
+  else if constexpr (line_key_u8(I))
+    return &raster_smooth_rows_avx2<line_key_blend(I), line_key_depth(I)>;
+  else
+    return &raster_smooth_float_avx2<line_key_blend(I), line_key_depth(I)>;
+}
+
+template <size_t... I>
+constexpr LineKernels make_table(std::index_sequence<I...>) {
+  return {entry<I>()...};
 }
 
 }  // namespace
 
-SmoothRowFn select_avx2_smooth_row() {
-  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
-  return cpu_has_avx2 ? &smooth_row_avx2 : nullptr;
-}
-
-LineRasterFn select_avx2_smooth_float_line(BlendKind bk, DepthKind dk) {
-  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
-  if (!cpu_has_avx2) return nullptr;
-  switch (bk) {
-    case BlendKind::None:
-      return pick_float_depth<BlendKind::None>(dk);
-    case BlendKind::Over:
-      return pick_float_depth<BlendKind::Over>(dk);
-    case BlendKind::PremultipliedOver:
-      return pick_float_depth<BlendKind::PremultipliedOver>(dk);
-    default:
-      return pick_float_depth<BlendKind::Add>(dk);
-  }
-}
+constinit const LineKernels kSimdLineKernels = make_table(std::make_index_sequence<kLineKeys>{});
 
 }  // namespace refsplat::detail

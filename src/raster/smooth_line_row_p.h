@@ -4,7 +4,9 @@
 // what raster_smooth_line() computes for that pixel, bit for bit.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "raster/fragment_classes_p.h"
 #include "raster/setup_p.h"
@@ -71,11 +73,25 @@ struct SmoothRowFragments {
 // Fragments of pixels lo..hi (hi - lo < kSmoothRowChunk) of row py.
 using SmoothRowFn = void (*)(const LineSetup& l, int py, int lo, int hi, SmoothRowFragments& out);
 
-// The AVX2 kernel, or nullptr when the CPU lacks AVX2.
-SmoothRowFn select_avx2_smooth_row();
-
-// Smooth lines (only) into a float framebuffer under one fast state class,
-// the AVX2 kernel fused with the depth test and blend; nullptr without AVX2.
-LineRasterFn select_avx2_smooth_float_line(BlendKind bk, DepthKind dk);
+// raster_smooth_line() with a row kernel computing the fragments in bulk;
+// the same fragments, written in the same order.
+template <class Write>
+REFSPLAT_INLINE uint64_t raster_smooth_line_rows(const LineSetup& l, const PixelRect& r, SmoothRowFn row, Write&& write) {
+  uint64_t n = 0;
+  SmoothRowFragments f;
+  for (int py = r.y0; py <= r.y1; ++py) {
+    int lo, hi;
+    if (!smooth_row_span(l, py, r, lo, hi)) continue;
+    for (int x = lo; x <= hi; x += kSmoothRowChunk) {
+      row(l, py, x, std::min(hi, x + kSmoothRowChunk - 1), f);
+      for (int i = 0; i < f.n; ++i) {
+        const float c[4] = {f.r[i], f.g[i], f.b[i], f.a[i]};
+        write(f.x[i], py, c, f.z[i]);
+      }
+      n += uint64_t(f.n);
+    }
+  }
+  return n;
+}
 
 }  // namespace refsplat::detail

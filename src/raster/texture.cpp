@@ -4,6 +4,7 @@
 #include <string>
 
 #include "raster/texture_sample_p.h"
+#include "raster/texture_taps_p.h"
 
 namespace refsplat {
 
@@ -40,6 +41,7 @@ Texture Texture::from_u8(TexFormat format, int width, int height, std::vector<ui
   t.values_.resize(texels.size());
   for (size_t i = 0; i < texels.size(); ++i) t.values_[i] = float(texels[i]) / 255.0f;
   t.u8_ = std::move(texels);
+  t.taps_ = std::make_shared<detail::TapCache>();
   return t;
 }
 
@@ -54,6 +56,7 @@ Texture Texture::from_f32(TexFormat format, int width, int height, std::vector<f
   t.height_ = height;
   t.values_ = texels;
   t.f32_ = std::move(texels);
+  t.taps_ = std::make_shared<detail::TapCache>();
   return t;
 }
 

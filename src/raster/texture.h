@@ -4,12 +4,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "raster/state.h"
 
 namespace refsplat {
+
+namespace detail {
+class TapCache;
+}
 
 enum class TexFormat : uint8_t { Luminance, LuminanceAlpha, Rgba };
 enum class TexelType : uint8_t { U8, F32 };
@@ -38,6 +43,10 @@ class Texture {
   // Texel (i, j) channel c as float; i, j must be in range.
   float texel(int i, int j, int c) const { return values_[(size_t(j) * width_ + i) * channels() + c]; }
   const float* values() const { return values_.data(); }
+  // Tables derived from the texels for the fast paths (texture_taps_p.h),
+  // built on first use and shared by every copy of the texture and every
+  // DrawList it is uploaded to. Null for a default-constructed texture.
+  detail::TapCache* tap_cache() const { return taps_.get(); }
 
   bool operator==(const Texture& o) const {
     return format_ == o.format_ && type_ == o.type_ && width_ == o.width_ && height_ == o.height_ && u8_ == o.u8_ &&
@@ -51,6 +60,7 @@ class Texture {
   std::vector<uint8_t> u8_;
   std::vector<float> f32_;
   std::vector<float> values_;
+  std::shared_ptr<detail::TapCache> taps_;
 };
 
 constexpr int kMaxTextureSize = 8192;

@@ -27,4 +27,16 @@ TapTable build_tap_table(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, con
   return t;
 }
 
+const TapTable* TapCache::get(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, const Rgba& border) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_ptr<TapTable>& table = tables_[std::make_tuple(wrap_s, wrap_t, border)];
+  if (table == nullptr) table = std::make_unique<TapTable>(build_tap_table(tex, wrap_s, wrap_t, border));
+  return table.get();
+}
+
+const TapTable* tap_table_for(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, const Rgba& border) {
+  if (tex.tap_cache() == nullptr || !tap_table_fits(tex)) return nullptr;
+  return tex.tap_cache()->get(tex, wrap_s, wrap_t, border);
+}
+
 }  // namespace refsplat::detail

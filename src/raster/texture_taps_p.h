@@ -8,6 +8,10 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
 #include <vector>
 
 #include "raster/texture.h"
@@ -28,5 +32,21 @@ constexpr size_t kMaxTapTableBytes = size_t(8) << 20;
 
 bool tap_table_fits(const Texture& tex);
 TapTable build_tap_table(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, const Rgba& border);
+
+// The tap tables of one texture, one per (wraps, border) it is sampled
+// with, built on first use. A texture drawn in every frame of an animation
+// is tabulated once, not once per rasterize() call. Thread-safe.
+class TapCache {
+ public:
+  const TapTable* get(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, const Rgba& border);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::tuple<TexWrap, TexWrap, Rgba>, std::unique_ptr<TapTable>> tables_;
+};
+
+// The texture's table for the sampler, or nullptr when it has none or
+// would not fit kMaxTapTableBytes.
+const TapTable* tap_table_for(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, const Rgba& border);
 
 }  // namespace refsplat::detail

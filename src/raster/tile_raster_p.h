@@ -15,23 +15,15 @@ uint64_t raster_point(const PointSetup& p, const PipelineState& st, Framebuffer&
 
 struct TapTable;
 
-// A line raster routine specialised for one class of states, or nullptr.
+// A line raster routine specialised for one class of states
+// (fast_paths_p.h chooses them).
 using LineRasterFn = uint64_t (*)(const LineSetup&, const PipelineState&, Framebuffer&, const PixelRect&);
-LineRasterFn select_fast_line_path(const PipelineState& st);
 
 // A triangle raster routine specialised for one class of states. taps is the
 // bilinear tap table of the bound texture under the state's wrap modes and
 // border colour, or nullptr when none was built.
 using TriangleRasterFn = uint64_t (*)(const TriangleSetup&, const PipelineState&, const Texture*, const TapTable*,
                                       Framebuffer&, const PixelRect&);
-// The fast routine for a state, or nullptr when only the reference applies.
-// `taps` says whether a tap table will be passed.
-TriangleRasterFn select_fast_triangle_path(const PipelineState& st, const Texture* tex, ColorFormat fb_format,
-                                           bool taps);
-// The AVX2 span kernels (fast_triangle_avx2.cpp): nullptr when the CPU lacks
-// AVX2 or the state is outside what they cover.
-TriangleRasterFn select_avx2_triangle_path(const PipelineState& st, const Texture* tex, ColorFormat fb_format,
-                                           bool taps);
 
 inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1};

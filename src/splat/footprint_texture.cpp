@@ -6,7 +6,7 @@
 
 namespace refsplat {
 
-Texture footprint_texture(const Kernel& k, const FootprintTextureSpec& spec, bool opaque_luminance) {
+Texture footprint_texture(const Kernel& k, const FootprintTextureParams& spec, bool opaque_luminance) {
   if (spec.resolution < 2 || spec.resolution > 4096) throw std::invalid_argument("footprint texture size must be in 2..4096");
   if (!(spec.extent > 0.1 && spec.extent < 10)) throw std::invalid_argument("footprint extent must be in (0.1, 10) grid units");
   const int n = spec.resolution;

@@ -9,7 +9,7 @@
 
 namespace refsplat {
 
-struct FootprintTextureSpec {
+struct FootprintTextureParams {
   int resolution = 32;
   double extent = crawfis_max::t;  // half the texture's width, in grid units
   TexelType type = TexelType::U8;
@@ -18,6 +18,6 @@ struct FootprintTextureSpec {
 // LUMINANCE_ALPHA with L = A = F(r) / F(0) at each texel centre (u8: rounded
 // to nearest). With `opaque_luminance`, L = 1 (an opacity-only footprint,
 // for compositing with over).
-Texture footprint_texture(const Kernel& kernel, const FootprintTextureSpec& spec, bool opaque_luminance = false);
+Texture footprint_texture(const Kernel& kernel, const FootprintTextureParams& spec, bool opaque_luminance = false);
 
 }  // namespace refsplat

@@ -7,25 +7,6 @@
 
 namespace refsplat {
 
-KernelKind kernel_from_string(const std::string& n) {
-  if (n == "crawfis-max") return KernelKind::CrawfisMax;
-  if (n == "gaussian") return KernelKind::Gaussian;
-  if (n == "max-quadratic") return KernelKind::MaxQuadratic;
-  throw std::invalid_argument("unknown kernel '" + n + "' (known: crawfis-max, gaussian, max-quadratic)");
-}
-
-const char* to_string(KernelKind k) {
-  switch (k) {
-    case KernelKind::CrawfisMax:
-      return "crawfis-max";
-    case KernelKind::Gaussian:
-      return "gaussian";
-    case KernelKind::MaxQuadratic:
-      return "max-quadratic";
-  }
-  return "?";
-}
-
 namespace crawfis_max {
 
 double h(double R) {

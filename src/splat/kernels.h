@@ -7,18 +7,11 @@
 // constant density to about its length (in grid units).
 #pragma once
 
-#include <string>
+#include "scene/technique_params.h"
 
 namespace refsplat {
 
-enum class KernelKind {
-  CrawfisMax,    // the optimal piecewise cubic of Crawfis and Max (support 1.5562)
-  Gaussian,      // Westover / Laur-Hanrahan: a Gaussian truncated at the same support
-  MaxQuadratic,  // Max's optimal 2D quadratic filter, used as the footprint directly
-};
 
-KernelKind kernel_from_string(const std::string& name);  // "crawfis-max", "gaussian", "max-quadratic"
-const char* to_string(KernelKind k);
 
 // Crawfis-Max constants (DESIGN.md).
 namespace crawfis_max {
@@ -29,6 +22,7 @@ double h(double R);
 // The footprint in closed form (piecewise polynomials and log terms).
 double footprint(double r);
 }  // namespace crawfis_max
+static_assert(crawfis_max::t == kCrawfisMaxSupport);
 
 class Kernel {
  public:

@@ -1,19 +1,14 @@
 #include "splat/line_bundles.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include <glm/geometric.hpp>
 
 #include "splat/chunk_parts_p.h"
-#include "splat/scalar_splats.h"
+#include "splat/splat_common.h"
 #include "splat/splat_rng.h"
-#include "volume/octree.h"
 
 namespace refsplat {
 
@@ -69,16 +64,16 @@ double largest_magnitude(const Field& v) {
   return m;
 }
 
-std::vector<BundleLine> make_bundle(const Grid& grid, const Field& vectors, size_t p, const LineBundleParams& prm,
-                                    const BundleColoring& coloring, double vref, const Camera& light) {
+std::vector<BundleLine> make_bundle(const Grid& grid, const Field& vectors, const SplatPoint& pt,
+                                    const LineBundleParams& prm, const BundleColoring& coloring, double vref,
+                                    const Camera& light) {
   std::vector<BundleLine> out;
+  const size_t p = pt.index;
   if (vectors.is_missing(p)) return out;
   const glm::dvec3 v(vectors.vector(p));
   const double mag = glm::length(v);
   if (!(mag > 0) || mag < prm.min_vec_length || mag > prm.max_vec_length) return out;  // zero vectors have no direction
-  const auto& d = grid.dims();
-  const int i = int(p % size_t(d[0])), j = int(p / size_t(d[0]) % size_t(d[1])), k = int(p / (size_t(d[0]) * size_t(d[1])));
-  const uint64_t id = Octree::point_id(i, j, k);
+  const uint64_t id = pt.node_id;
   const double unit = grid.min_spacing();
 
   // Base colour and opacity.
@@ -118,7 +113,7 @@ std::vector<BundleLine> make_bundle(const Grid& grid, const Field& vectors, size
   SplatRng jr(prm.seed, id, RngPurpose::BundleJitter);
   const glm::dvec3 jitter{jr.symmetric() * prm.vec_jitter.x, jr.symmetric() * prm.vec_jitter.y,
                           jr.symmetric() * prm.vec_jitter.z};
-  const glm::dvec3 centre = grid.position(i, j, k) + jitter * unit;
+  const glm::dvec3 centre = pt.position + jitter * unit;
   float shade = 1.0f;
   if (prm.lighting) {
     // Diffuse light on a line: the best normal's cosine, sqrt(1 - (T.L)^2).
@@ -143,8 +138,8 @@ std::vector<BundleLine> make_bundle(const Grid& grid, const Field& vectors, size
   return out;
 }
 
-size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, const std::vector<uint32_t>& order,
-                         const Camera& cam, const LineBundleParams& prm, const BundleColoring& coloring, int threads) {
+size_t emit_line_bundles(DrawList& dl, const SplatPoints& points, const Field& vectors, const Camera& cam,
+                         const LineBundleParams& prm, const BundleColoring& coloring, int threads) {
   if (prm.lines < 1 || prm.lines > 10000) throw std::invalid_argument("line bundles need 1..10000 lines");
   if (!(prm.splat_size > 0) || !(prm.vec_scale >= 0)) throw std::invalid_argument("bundle size and vector scale must be positive");
   const double vref = prm.vec_reference > 0 ? prm.vec_reference : std::max(largest_magnitude(vectors), 1e-30);
@@ -152,42 +147,49 @@ size_t emit_line_bundles(DrawList& dl, const Grid& grid, const Field& vectors, c
   st.line_smooth = prm.smooth;
   st.line_width = prm.line_width;
   dl.set_state(st);
-  constexpr size_t kChunk = 2048;
-  const size_t chunks = (order.size() + kChunk - 1) / kChunk;
-  std::vector<LineVertexTable> parts(chunks);
-  std::vector<size_t> counts(chunks, 0);
-  const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::task_arena arena(nthreads);
-  arena.execute([&] {
-    tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-      const size_t end = std::min(order.size(), (c + 1) * kChunk);
-      parts[c].reserve((end - c * kChunk) * size_t(prm.lines) * (prm.head_and_tail ? 4 : 2));
-      for (size_t n = c * kChunk; n < end; ++n) {
-        const std::vector<BundleLine> lines = make_bundle(grid, vectors, order[n], prm, coloring, vref, cam);
-        if (lines.empty()) continue;
-        ++counts[c];
-        auto vert = [](const WindowPoint& w, const glm::vec4& col) {
-          return LineVertex{float(w.x), float(w.y), float(w.z), col.r, col.g, col.b, col.a};
-        };
-        for (const BundleLine& l : lines) {
-          const WindowPoint wt = cam.to_window(l.tail), wm = cam.to_window(l.middle), wh = cam.to_window(l.head);
-          // Lines reaching behind a perspective eye are dropped whole.
-          if (!wt.in_front || !wh.in_front) continue;
-          const LineVertex t = vert(wt, l.tail_color), m = vert(wm, l.middle_color), h = vert(wh, l.head_color);
-          if (prm.head_and_tail) {
-            parts[c].insert(parts[c].end(), {t, m, m, h});
-          } else {
-            parts[c].insert(parts[c].end(), {t, h});
-          }
+  auto fill = [&](size_t begin, size_t end, LineVertexTable& out) {
+    size_t bundles = 0;
+    out.reserve((end - begin) * size_t(prm.lines) * (prm.head_and_tail ? 4 : 2));
+    for (size_t n = begin; n < end; ++n) {
+      const std::vector<BundleLine> lines = make_bundle(points.grid(), vectors, points[n], prm, coloring, vref, cam);
+      if (lines.empty()) continue;
+      ++bundles;
+      auto vert = [](const WindowPoint& w, const glm::vec4& col) {
+        return LineVertex{float(w.x), float(w.y), float(w.z), col.r, col.g, col.b, col.a};
+      };
+      for (const BundleLine& l : lines) {
+        const WindowPoint wt = cam.to_window(l.tail), wm = cam.to_window(l.middle), wh = cam.to_window(l.head);
+        // Lines reaching behind a perspective eye are dropped whole.
+        if (!wt.in_front || !wh.in_front) continue;
+        const LineVertex t = vert(wt, l.tail_color), m = vert(wm, l.middle_color), h = vert(wh, l.head_color);
+        if (prm.head_and_tail) {
+          out.insert(out.end(), {t, m, m, h});
+        } else {
+          out.insert(out.end(), {t, h});
         }
       }
-    });
-  });
-  size_t bundles = 0;
-  for (size_t c : counts) bundles += c;
-  const std::span<LineVertex> out = dl.append_lines(detail::total_size(parts));
-  arena.execute([&] { detail::move_parts_into(parts, out); });
-  return bundles;
+    }
+    return bundles;
+  };
+  return detail::build_in_chunks<LineVertexTable>(points.size(), threads, fill,
+                                                  [&](size_t n) { return dl.append_lines(n); });
+}
+
+LineBundleTechnique LineBundleTechnique::prepare(const TechniqueInputs& in, Selection& selection) {
+  LineBundleTechnique t;
+  t.vectors_ = &scene_vector_field(in);
+  selection.require(*t.vectors_);
+  t.params_ = in.scene.line_bundles;
+  t.params_.seed = in.scene.seed;
+  if (in.scene.color_by_scalar) {
+    t.coloring_.scalar = &in.scalar;
+    t.coloring_.tf = &in.tf;
+  }
+  return t;
+}
+
+size_t LineBundleTechnique::emit(DrawList& dl, const FrameInputs& f) const {
+  return emit_line_bundles(dl, f.points, *vectors_, f.camera, params_, coloring_, f.threads);
 }
 
 }  // namespace refsplat

@@ -1,15 +1,14 @@
 #include "splat/scalar_splats.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
-#include <thread>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
 #include "splat/chunk_parts_p.h"
+#include "splat/footprint_texture.h"
+#include "splat/splat_common.h"
 #include "util/pinned_math.h"
 
 namespace refsplat {
@@ -19,40 +18,17 @@ namespace {
 constexpr int kPolygonSides = 8;
 constexpr int kMeshRing1 = 6, kMeshRing2 = 12;  // Laur-Hanrahan mesh: 6 + 18 = 24 triangles
 
-Vertex window_vertex(const Camera& cam, const glm::dvec3& p, const float c[4], float s, float t) {
-  const WindowPoint w = cam.to_window(p);
+Vertex window_vertex(const WindowPoint& w, const float c[4], float s, float t) {
   return Vertex{float(w.x), float(w.y), float(w.z), float(w.q), c[0], c[1], c[2], c[3], s, t};
+}
+
+Vertex window_vertex(const Camera& cam, const glm::dvec3& p, const float c[4], float s, float t) {
+  return window_vertex(cam.to_window(p), c, s, t);
 }
 
 }  // namespace
 
-void splat_basis(const Camera& cam, const glm::dvec3& centre, glm::dvec3& u, glm::dvec3& v) {
-  if (cam.projection() == Projection::Orthographic) {
-    u = cam.right();
-    v = cam.true_up();
-    return;
-  }
-  glm::dvec3 n = centre - cam.eye();
-  const double len = glm::length(n);
-  n = len > 0 ? n / len : cam.direction();
-  glm::dvec3 r = cam.right() - n * glm::dot(n, cam.right());
-  const double rl = glm::length(r);
-  u = rl > 1e-9 ? r / rl : cam.right();
-  v = glm::cross(u, n);
-}
-
-PipelineState translucent_state() {
-  PipelineState st;
-  st.depth_test = true;
-  st.depth_func = CompareFunc::Less;
-  st.depth_write = false;  // "test but do not set" (thesis 5.2)
-  st.blend_enable = true;
-  st.blend_src = BlendFactor::SrcAlpha;
-  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
-  return st;
-}
-
-PipelineState scalar_splat_state(const ScalarSplatConfig& cfg) {
+PipelineState scalar_splat_state(const ScalarSplatParams& cfg) {
   PipelineState st = translucent_state();
   switch (cfg.model) {
     case OpticalModel::Over:
@@ -79,13 +55,13 @@ PipelineState scalar_splat_state(const ScalarSplatConfig& cfg) {
   return st;
 }
 
-size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, const std::vector<uint32_t>& order,
-                          const Camera& cam, const TransferFunction& tf, const ScalarSplatConfig& cfg, int threads) {
+size_t emit_scalar_splats(DrawList& dl, const SplatPoints& points, const Field& scalar, const Camera& cam,
+                          const TransferFunction& tf, const ScalarSplatParams& cfg, int threads) {
   if (cfg.kernel == nullptr) throw std::invalid_argument("scalar splats need a kernel");
   if (!(cfg.splat_size > 0)) throw std::invalid_argument("splat size must be positive");
   dl.set_state(scalar_splat_state(cfg));
   const Kernel& k = *cfg.kernel;
-  const double unit = grid.min_spacing();  // one grid unit in world space
+  const double unit = points.grid().min_spacing();  // one grid unit in world space
   const double size = cfg.splat_size;
   // Emission scale so that each splat integrates to its value over the image
   // plane (in grid units): the footprint's peak, or the shape's equivalent.
@@ -110,23 +86,14 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
   const size_t per_splat = cfg.kind == SplatKind::Polygon ? 3 * kPolygonSides
                            : cfg.kind == SplatKind::GaussianMesh ? 3 * (kMeshRing1 + 3 * kMeshRing1)
                                                                   : 4;
-  constexpr size_t kChunk = 8192;
-  const size_t chunks = (order.size() + kChunk - 1) / kChunk;
-  std::vector<VertexTable> parts(chunks);
-  const auto& d = grid.dims();
-  const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::task_arena arena(nthreads);
-  arena.execute([&] {
-    tbb::parallel_for(size_t(0), chunks, [&](size_t chunk) {
-      VertexTable& out = parts[chunk];
-      out.reserve(std::min(order.size() - chunk * kChunk, kChunk) * per_splat);
-      const size_t end = std::min(order.size(), (chunk + 1) * kChunk);
-      for (size_t n = chunk * kChunk; n < end; ++n) {
-        const uint32_t p = order[n];
-        const int i = int(p % uint32_t(d[0])), j = int(p / uint32_t(d[0]) % uint32_t(d[1])),
-                  kk = int(p / (uint32_t(d[0]) * uint32_t(d[1])));
-        const glm::dvec3 c = grid.position(i, j, kk);
-        if (!cam.to_window(c).in_front) continue;
+  auto fill = [&](size_t begin, size_t end, VertexTable& out) {
+      size_t drawn = 0;
+      out.reserve((end - begin) * per_splat);
+      for (size_t n = begin; n < end; ++n) {
+        const SplatPoint sp = points[n];
+        const uint32_t p = sp.index;
+        const glm::dvec3 c = sp.position;
+        if (!cam.in_front(c)) continue;
         const glm::vec4 rgba = tf(scalar.data[p]);
         const float alpha = std::clamp(rgba.a * cfg.opacity_scale, 0.0f, 1.0f);
         float col[4] = {0, 0, 0, 0};
@@ -165,7 +132,7 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
           case SplatKind::Polygon: {
             const double R = support * unit;
             const auto rim = scaled(0.0f);
-            const Vertex centre = window_vertex(cam, c, col, 0, 0);
+            const Vertex centre = window_vertex(cam.to_window(c), col, 0, 0);
             for (int s = 0; s < kPolygonSides; ++s) {
               const double a0 = 2 * pm::kPi * s / kPolygonSides, a1 = 2 * pm::kPi * (s + 1) / kPolygonSides;
               out.push_back(centre);
@@ -180,7 +147,7 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
             const double R = support * unit;
             const float f1 = float(k.footprint(0.5 * k.support()) / k.footprint(0));
             const auto ring1 = scaled(f1), ring2 = scaled(0.0f);
-            const Vertex centre = window_vertex(cam, c, col, 0, 0);
+            const Vertex centre = window_vertex(cam.to_window(c), col, 0, 0);
             auto ring = [&](int count, double radius, int s, const std::array<float, 4>& cc) {
               const double a = 2 * pm::kPi * s / count;
               return window_vertex(cam, c + radius * (pm::cosd(a) * u + pm::sind(a) * v), cc.data(), 0, 0);
@@ -201,13 +168,40 @@ size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, c
             break;
           }
         }
+        ++drawn;
       }
-    });
+      return drawn;
+  };
+  return detail::build_in_chunks<VertexTable>(points.size(), threads, fill, [&](size_t n) {
+    return triangles ? dl.append_triangles(n) : dl.append_quads(n);
   });
-  const size_t total = detail::total_size(parts);
-  const std::span<Vertex> out = triangles ? dl.append_triangles(total) : dl.append_quads(total);
-  arena.execute([&] { detail::move_parts_into(parts, out); });
-  return total / per_splat;
+}
+
+ScalarSplatTechnique ScalarSplatTechnique::prepare(const TechniqueInputs& in, Selection&) {
+  const Scene& s = in.scene;
+  ScalarSplatTechnique t;
+  t.scalar_ = &in.scalar;
+  t.tf_ = &in.tf;
+  t.params_.kind = s.kind;
+  t.params_.model = s.model;
+  t.params_.kernel = &in.kernel;
+  t.params_.splat_size = s.splat_size;
+  t.params_.texture_extent = s.texture_extent;
+  t.params_.opacity_scale = s.opacity_scale;
+  if (s.kind == SplatKind::Texture) {
+    FootprintTextureParams fp;
+    fp.resolution = s.texture_size;
+    fp.extent = s.texture_extent;
+    fp.type = s.texture_type;
+    t.footprint_ = std::make_shared<const Texture>(footprint_texture(in.kernel, fp, s.model == OpticalModel::Over));
+  }
+  return t;
+}
+
+size_t ScalarSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
+  ScalarSplatParams params = params_;
+  if (footprint_ != nullptr) params.texture = dl.upload_texture(footprint_);
+  return emit_scalar_splats(dl, f.points, *scalar_, f.camera, *tf_, params, f.threads);
 }
 
 }  // namespace refsplat

@@ -6,16 +6,17 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
+#include <memory>
 
 #include "raster/drawlist.h"
-#include "splat/scene.h"
+#include "splat/technique.h"
 #include "volume/colormap.h"
 #include "volume/field.h"
+#include "volume/splat_points.h"
 
 namespace refsplat {
 
-struct ScalarSplatConfig {
+struct ScalarSplatParams {
   SplatKind kind = SplatKind::Texture;
   OpticalModel model = OpticalModel::Over;
   const Kernel* kernel = nullptr;
@@ -25,24 +26,28 @@ struct ScalarSplatConfig {
   float opacity_scale = 1.0f;
 };
 
-// What every splat and bundle is drawn with: depth test LESS without depth
-// writes ("test but do not set", thesis 5.2) and over blending.
-PipelineState translucent_state();
-
 // The pipeline state the splats are drawn with (depth test without depth
 // writes, thesis 5.2; blending per optical model; texturing for Texture).
-PipelineState scalar_splat_state(const ScalarSplatConfig& cfg);
+PipelineState scalar_splat_state(const ScalarSplatParams& params);
 
-// Appends the state and the splats of `order` (grid indices) to dl. Runs in
-// parallel over chunks; the DrawList is the same for every thread count.
-// Returns the number of splats emitted (points behind a perspective eye are
-// skipped).
-size_t emit_scalar_splats(DrawList& dl, const Grid& grid, const Field& scalar, const std::vector<uint32_t>& order,
-                          const Camera& camera, const TransferFunction& tf, const ScalarSplatConfig& cfg,
-                          int threads = 0);
+// Appends the state and the splats of `points` to dl. Runs in parallel over
+// chunks; the DrawList is the same for every thread count. Returns the
+// number of splats emitted (points behind a perspective eye are skipped).
+size_t emit_scalar_splats(DrawList& dl, const SplatPoints& points, const Field& scalar, const Camera& camera,
+                          const TransferFunction& tf, const ScalarSplatParams& params, int threads = 0);
 
-// The splat's orientation: unit vectors spanning its plane, u towards the
-// image's right, v towards its top.
-void splat_basis(const Camera& camera, const glm::dvec3& centre, glm::dvec3& u, glm::dvec3& v);
+// The technique (splat/technique.h): the scene's scalar splatted with its
+// transfer function, kernel and splat kind.
+class ScalarSplatTechnique {
+ public:
+  static ScalarSplatTechnique prepare(const TechniqueInputs& in, Selection& selection);
+  size_t emit(DrawList& dl, const FrameInputs& frame) const;
+
+ private:
+  const Field* scalar_ = nullptr;
+  const TransferFunction* tf_ = nullptr;
+  ScalarSplatParams params_;
+  std::shared_ptr<const Texture> footprint_;  // for SplatKind::Texture, shared by every frame's DrawList
+};
 
 }  // namespace refsplat

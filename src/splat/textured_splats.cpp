@@ -6,16 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include <glm/geometric.hpp>
 
 #include "splat/line_bundles.h"
-#include "splat/scalar_splats.h"
+#include "splat/splat_common.h"
 #include "splat/splat_rng.h"
 #include "util/bulk_allocator.h"
 #include "util/pinned_math.h"
-#include "volume/octree.h"
+#include "util/threads.h"
 
 namespace refsplat {
 
@@ -39,37 +38,34 @@ struct SplatRecord {
 
 }  // namespace
 
-size_t emit_textured_splats(DrawList& dl, const Grid& grid, const Field& vectors, const std::vector<uint32_t>& order,
-                            const Camera& cam, const TexturedSplatParams& prm, const TexturedColoring& col,
-                            const IconTable& table, const std::vector<uint32_t>& ids, int frame, int threads) {
-  const IconTableSpec& spec = table.spec();
+size_t emit_textured_splats(DrawList& dl, const SplatPoints& points, const Field& vectors, const Camera& cam,
+                            const TexturedSplatParams& prm, const TexturedColoring& col, const IconTable& table,
+                            const std::vector<uint32_t>& ids, int frame, int threads) {
+  const IconTableParams& spec = table.spec();
   if (ids.size() != size_t(spec.foreshortening) * size_t(spec.phases))
     throw std::invalid_argument("textured splats need the ids of every table texture");
   if (prm.loop_length < 1 || prm.loop_length % 16 != 0) throw std::invalid_argument("the loop length must be a multiple of 16");
   if (!(prm.splat_size > 0)) throw std::invalid_argument("splat size must be positive");
   const double vref = std::max(largest_magnitude(vectors), 1e-30);
-  const double unit = grid.min_spacing();
+  const double unit = points.grid().min_spacing();
   PipelineState base = translucent_state();
   base.texture_enable = true;
   base.env_mode = prm.technique == TexturedTechnique::Vectors ? TexEnvMode::Modulate : TexEnvMode::Blend;
   base.min_filter = base.mag_filter = TexFilter::Linear;
   base.wrap_s = base.wrap_t = TexWrap::ClampToEdge;
 
-  std::vector<SplatRecord, BulkAllocator<SplatRecord>> rec(order.size());
-  const auto& d = grid.dims();
-  const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::task_arena arena(nthreads);
+  std::vector<SplatRecord, BulkAllocator<SplatRecord>> rec(points.size());
+  tbb::task_arena arena(resolve_threads(threads));
   arena.execute([&] {
-    tbb::parallel_for(size_t(0), order.size(), [&](size_t n) {
-      const uint32_t p = order[n];
+    tbb::parallel_for(size_t(0), points.size(), [&](size_t n) {
+      const SplatPoint sp = points[n];
+      const uint32_t p = sp.index;
       if (vectors.is_missing(p)) return;
       const glm::dvec3 v(vectors.vector(p));
       const double mag = glm::length(v);
       if (!(mag > 0)) return;  // a zero vector has no direction to draw
-      const int i = int(p % uint32_t(d[0])), j = int(p / uint32_t(d[0]) % uint32_t(d[1])),
-                k = int(p / (uint32_t(d[0]) * uint32_t(d[1])));
-      const glm::dvec3 c = grid.position(i, j, k);
-      if (!cam.to_window(c).in_front) return;
+      const glm::dvec3 c = sp.position;
+      if (!cam.in_front(c)) return;
       glm::dvec3 us, vs;
       splat_basis(cam, c, us, vs);
       const glm::dvec3 normal = glm::cross(us, vs);
@@ -96,7 +92,7 @@ size_t emit_textured_splats(DrawList& dl, const Grid& grid, const Field& vectors
       const int row = int(std::lround(in_plane / std::sqrt(in_plane * in_plane + pn * pn) * (spec.foreshortening - 1)));
       double speed = prm.phase_speed;
       if (prm.per_splat_speed) speed = std::clamp(prm.phase_speed * prm.speed_scale * mag / vref, 0.0, 0.25);
-      const int phase = icon_phase(Octree::point_id(i, j, k), frame, speed, spec.phases, prm.loop_length, prm.seed);
+      const int phase = icon_phase(sp.node_id, frame, speed, spec.phases, prm.loop_length, prm.seed);
 
       // Colours.
       float cp[4] = {1, 1, 1, 1};
@@ -132,7 +128,7 @@ size_t emit_textured_splats(DrawList& dl, const Grid& grid, const Field& vectors
     });
   });
   size_t drawn = 0;
-  dl.reserve_more(4 * order.size(), 0);
+  dl.reserve_more(4 * points.size(), 0);
   for (const SplatRecord& r : rec) {
     if (!r.drawn) continue;
     PipelineState st = base;
@@ -143,6 +139,40 @@ size_t emit_textured_splats(DrawList& dl, const Grid& grid, const Field& vectors
     ++drawn;
   }
   return drawn;
+}
+
+TexturedSplatTechnique TexturedSplatTechnique::prepare(const TechniqueInputs& in, Selection& selection) {
+  const Scene& s = in.scene;
+  TexturedSplatTechnique t;
+  t.vectors_ = &scene_vector_field(in);
+  selection.require(*t.vectors_);
+  t.params_ = s.textured;
+  t.params_.seed = s.seed;
+  t.params_.opacity_scale = s.opacity_scale;
+  IconTableParams icons = s.icons;
+  icons.seed = s.seed;
+  t.icons_ = std::make_shared<const IconTable>(in.kernel, icons,
+                                               s.textured.technique == TexturedTechnique::Vectors
+                                                   ? IconTextureKind::IconsOnly
+                                                   : IconTextureKind::IconsAndFootprint);
+  t.coloring_.scalar = &in.scalar;
+  t.coloring_.tf = &in.tf;
+  if (!s.icon_color_by.empty()) {
+    t.coloring_.icon_scalar = &in.volume.field(s.icon_color_by);
+    const auto r = value_range(*t.coloring_.icon_scalar);
+    if (!r) throw std::invalid_argument("'" + s.icon_color_by + "' has no values");
+    t.icon_tf_ = std::make_shared<const TransferFunction>(ColorMap::named(s.icon_colormap), r->first, r->second);
+    t.coloring_.icon_tf = t.icon_tf_.get();
+  }
+  return t;
+}
+
+size_t TexturedSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
+  // The table's textures are shared with the DrawList, not copied.
+  std::vector<uint32_t> ids;
+  for (int r = 0; r < icons_->spec().foreshortening; ++r)
+    for (int p = 0; p < icons_->spec().phases; ++p) ids.push_back(dl.upload_texture(icons_->shared_texture(r, p)));
+  return emit_textured_splats(dl, f.points, *vectors_, f.camera, params_, coloring_, *icons_, ids, f.frame, f.threads);
 }
 
 }  // namespace refsplat

@@ -9,37 +9,21 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "raster/drawlist.h"
+#include "splat/technique.h"
+#include "scene/technique_params.h"
 #include "splat/vector_icons.h"
 #include "volume/camera.h"
 #include "volume/colormap.h"
 #include "volume/field.h"
+#include "volume/splat_points.h"
 
 namespace refsplat {
-
-enum class TexturedTechnique {
-  Vectors,   // vectors only: icons in the splat's colour (MODULATE, icons-only textures), optional stretch (6.7)
-  VecCloud,  // a volume of |v| with icons of one colour (SoSplatVecCloud)
-  VandS,     // any scalar volume-rendered, icons coloured from a third variable (SoSplatVandS)
-};
-
-struct TexturedSplatParams {
-  TexturedTechnique technique = TexturedTechnique::VandS;
-  double splat_size = 1.0;       // grid units; the textured square spans +-extent * size
-  double phase_speed = 1.0 / 16;  // cycles of the phase table per frame
-  bool per_splat_speed = false;  // speed scaled by |v| / vec_reference, clamped to [0, 1/4]
-  double speed_scale = 4.0;      // the factor for per-splat speeds
-  int loop_length = 16;          // frames after which the animation closes (a multiple of 16)
-  glm::vec3 icon_color{1, 1, 1};  // VecCloud's icons, and VandS's without a colour variable
-  bool stretch = false;          // Vectors: stretch along the projected vector by |v|
-  double stretch_scale = 1.0;
-  float opacity_scale = 1.0f;
-  uint64_t seed = 1;
-};
 
 struct TexturedColoring {
   const Field* scalar = nullptr;  // the volume-rendered scalar (VandS) or |v| (VecCloud, Vectors)
@@ -54,9 +38,24 @@ int icon_phase(uint64_t node_id, int frame, double speed, int phases, int loop_l
 
 // Appends one state change (texture and env colour) and one quad per splat.
 // texture_ids are the DrawList ids of the table's textures, row-major.
-size_t emit_textured_splats(DrawList& dl, const Grid& grid, const Field& vectors, const std::vector<uint32_t>& order,
-                            const Camera& camera, const TexturedSplatParams& params, const TexturedColoring& coloring,
+size_t emit_textured_splats(DrawList& dl, const SplatPoints& points, const Field& vectors, const Camera& camera,
+                            const TexturedSplatParams& params, const TexturedColoring& coloring,
                             const IconTable& table, const std::vector<uint32_t>& texture_ids, int frame,
                             int threads = 0);
+
+// The technique (splat/technique.h): the icon table is made once per scene
+// and its textures are shared by every frame's DrawList.
+class TexturedSplatTechnique {
+ public:
+  static TexturedSplatTechnique prepare(const TechniqueInputs& in, Selection& selection);
+  size_t emit(DrawList& dl, const FrameInputs& frame) const;
+
+ private:
+  const Field* vectors_ = nullptr;
+  TexturedSplatParams params_;
+  TexturedColoring coloring_;
+  std::shared_ptr<const IconTable> icons_;
+  std::shared_ptr<const TransferFunction> icon_tf_;
+};
 
 }  // namespace refsplat

@@ -32,7 +32,7 @@ double smooth_window(double v, double band) {
 
 }  // namespace
 
-IconTable::IconTable(const Kernel& kernel, const IconTableSpec& spec, IconTextureKind kind) : spec_(spec) {
+IconTable::IconTable(const Kernel& kernel, const IconTableParams& spec, IconTextureKind kind) : spec_(spec) {
   const int n = spec.resolution, rows = spec.foreshortening, phases = spec.phases;
   if (n < 4 || n > 1024) throw std::invalid_argument("icon texture size must be in 4..1024");
   if (rows < 1 || rows > 256 || phases < 1 || phases > 256) throw std::invalid_argument("icon table needs 1..256 rows and phases");
@@ -88,11 +88,11 @@ IconTable::IconTable(const Kernel& kernel, const IconTableSpec& spec, IconTextur
       }
       const size_t idx = size_t(r) * phases + p;
       if (spec.type == TexelType::F32) {
-        textures_[idx] = Texture::from_f32(TexFormat::LuminanceAlpha, n, n, la);
+        textures_[idx] = std::make_shared<const Texture>(Texture::from_f32(TexFormat::LuminanceAlpha, n, n, la));
       } else {
         std::vector<uint8_t> b(la.size());
         for (size_t t = 0; t < la.size(); ++t) b[t] = uint8_t(std::lround(la[t] * 255.0));
-        textures_[idx] = Texture::from_u8(TexFormat::LuminanceAlpha, n, n, std::move(b));
+        textures_[idx] = std::make_shared<const Texture>(Texture::from_u8(TexFormat::LuminanceAlpha, n, n, std::move(b)));
       }
       intensity_[idx] = std::move(I);
       opacity_[idx] = std::move(A);
@@ -100,7 +100,7 @@ IconTable::IconTable(const Kernel& kernel, const IconTableSpec& spec, IconTextur
   }
 }
 
-const Texture& IconTable::texture(int row, int phase) const {
+const std::shared_ptr<const Texture>& IconTable::shared_texture(int row, int phase) const {
   const int phases = spec_.phases;
   row = std::clamp(row, 0, spec_.foreshortening - 1);
   phase = ((phase % phases) + phases) % phases;

@@ -7,25 +7,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "raster/texture.h"
+#include "scene/technique_params.h"
 #include "splat/kernels.h"
 
 namespace refsplat {
 
-struct IconTableSpec {
-  int resolution = 32;          // texels per side
-  double extent = 2.1;          // half-width of the texture in grid units (the footprint ends at 1.56)
-  int foreshortening = 10;      // rows: icon lengths from short (vector towards the eye) to full
-  int phases = 16;              // columns: cyclic shifts along u; resolution must be a multiple
-  int icons = 7;                // icons per texture
-  double head_radius = 0.035;   // in texture units (u, v in [0, 1])
-  double min_length = 0.05, max_length = 0.3;  // tail length of the shortest and longest icons
-  double window = 0.2;          // the fade-out band at the v edges
-  TexelType type = TexelType::U8;
-  uint64_t seed = 1;
-};
 
 enum class IconTextureKind {
   IconsAndFootprint,  // opacity = max(footprint, icons), intensity = icons (VandS, VecCloud; BLEND env)
@@ -34,10 +24,12 @@ enum class IconTextureKind {
 
 class IconTable {
  public:
-  IconTable(const Kernel& kernel, const IconTableSpec& spec, IconTextureKind kind);
-  const IconTableSpec& spec() const { return spec_; }
+  IconTable(const Kernel& kernel, const IconTableParams& spec, IconTextureKind kind);
+  const IconTableParams& spec() const { return spec_; }
   // The texture of (foreshortening row, phase); phase is taken mod phases.
-  const Texture& texture(int row, int phase) const;
+  const Texture& texture(int row, int phase) const { return *shared_texture(row, phase); }
+  // The same texture as DrawLists share it (uploaded by pointer, every frame).
+  const std::shared_ptr<const Texture>& shared_texture(int row, int phase) const;
   // Float images of the two channels before quantisation, for tests.
   const std::vector<float>& intensity(int row, int phase) const;
   const std::vector<float>& opacity(int row, int phase) const;
@@ -45,8 +37,8 @@ class IconTable {
   const std::vector<float>& footprint() const { return footprint_; }
 
  private:
-  IconTableSpec spec_;
-  std::vector<Texture> textures_;  // row-major: row * phases + phase
+  IconTableParams spec_;
+  std::vector<std::shared_ptr<const Texture>> textures_;  // row-major: row * phases + phase
   std::vector<std::vector<float>> intensity_, opacity_;
   std::vector<float> footprint_;
 };

@@ -151,6 +151,11 @@ WindowPoint Camera::to_window(const glm::dvec3& world) const {
   return p;
 }
 
+bool Camera::in_front(const glm::dvec3& world) const {
+  // w of to_window(): -vz = dot(world - eye, forward) (negation is exact).
+  return projection_ == Projection::Orthographic || glm::dot(world - eye_, forward_) > 0;
+}
+
 glm::dvec3 Camera::to_view_vector(const glm::dvec3& v) const {
   return {glm::dot(v, right_), glm::dot(v, true_up_), -glm::dot(v, forward_)};
 }

@@ -52,6 +52,8 @@ class Camera {
   glm::dmat4 view_matrix() const;
   glm::dmat4 projection_matrix() const;
   WindowPoint to_window(const glm::dvec3& world) const;
+  // to_window(world).in_front without the projection, for culling.
+  bool in_front(const glm::dvec3& world) const;
   // A world-space vector in view space (x right, y up, z towards the
   // viewer): the rotation part of the view transform only.
   glm::dvec3 to_view_vector(const glm::dvec3& v) const;

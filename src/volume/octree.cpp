@@ -1,5 +1,7 @@
 #include "volume/octree.h"
 
+#include "util/threads.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -46,7 +48,7 @@ Octree::Octree(const Grid& grid, std::vector<const Field*> range_fields, int thr
   }
   fields_ = std::move(range_fields);
   ranges_.resize(fields_.size());
-  const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int nthreads = resolve_threads(threads);
   tbb::task_arena arena(nthreads);
   constexpr float inf = std::numeric_limits<float>::infinity();
   for (size_t s = 0; s < fields_.size(); ++s) {

@@ -99,4 +99,12 @@ Volume sines_volume(int n, const SinesParams& params) {
   return vol;
 }
 
+Volume procedural_volume(const std::string& name, int n, double time) {
+  if (n < 2 || n > 1024) throw std::invalid_argument("data.size must be in 2..1024");
+  if (name == "tornado") return tornado_volume(n, time);
+  if (name == "gravity") return gravity_volume(n);
+  if (name == "sines") return sines_volume(n);
+  throw std::invalid_argument("unknown procedural field '" + name + "' (known: tornado, gravity, sines)");
+}
+
 }  // namespace refsplat

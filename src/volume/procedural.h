@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -46,5 +47,10 @@ struct SinesParams {
 // "sines" (scalar, sum a sin(2 pi f.p + phase)) and "sines_gradient" (its
 // analytic gradient) on an n^3 grid spanning the unit cube.
 Volume sines_volume(int n, const SinesParams& params = {});
+
+// A procedural volume by name ("tornado", "gravity", "sines") with default
+// parameters, n points per axis (2..1024); time is the tornado's. Throws
+// std::invalid_argument for an unknown name or size.
+Volume procedural_volume(const std::string& name, int n, double time = 0.0);
 
 }  // namespace refsplat

@@ -1,5 +1,7 @@
 #include "volume/traversal.h"
 
+#include "util/threads.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
@@ -103,7 +105,7 @@ void back_to_front(const Octree& octree, const Camera& camera, const Selection& 
   out.clear();
   const Walker w(octree, camera, selection);
   const int top = octree.top_level();
-  const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int nthreads = resolve_threads(threads);
   tbb::task_arena arena(nthreads);
   if (top == 0) {
     if (selection.accepts(g, 0, 0, 0, 0)) out.push_back(0);

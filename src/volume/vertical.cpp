@@ -39,4 +39,19 @@ Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale) {
   return Grid::rectilinear(std::move(x), std::move(y), std::move(z));
 }
 
+Volume drawn_volume(Volume v, VerticalAxis axis, double scale) {
+  std::vector<float> h(v.grid().point_count());
+  const auto& d = v.grid().dims();
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) h[v.grid().index(i, j, k)] = float(v.grid().coord(2, k));
+  if (axis != VerticalAxis::Coordinate || scale != 1) {
+    Volume drawn(remap_vertical(v.grid(), axis, scale));
+    for (const Field& f : v.fields()) drawn.add(f);
+    v = std::move(drawn);
+  }
+  v.add_scalar("height", std::move(h));
+  return v;
+}
+
 }  // namespace refsplat

@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "volume/field.h"
 #include "volume/grid.h"
 
 namespace refsplat {
@@ -25,5 +26,10 @@ VerticalAxis parse_vertical_axis(const std::string& s);
 // `scale` (> 0); x and y are kept. Regular where the result is. Throws
 // std::invalid_argument for Log on a coordinate <= 0 or a scale <= 0.
 Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale);
+
+// The volume as drawn: the data's z coordinate kept as the scalar field
+// "height" (the altitude of thesis figure 6-6), then the z axis remapped by
+// `axis` and `scale` (no copy of the grid when they change nothing).
+Volume drawn_volume(Volume data, VerticalAxis axis, double scale);
 
 }  // namespace refsplat

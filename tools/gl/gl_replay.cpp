@@ -147,7 +147,7 @@ std::vector<uint8_t> GlReplayer::replay(const DrawList& dl) {
         apply(dl.states()[c.index]);
         break;
       case Op::UploadTexture: {
-        const Texture& t = dl.textures()[c.index];
+        const Texture& t = dl.texture(c.index);
         GLuint id;
         gl.GenTextures(1, &id);
         impl_->textures[c.index] = id;

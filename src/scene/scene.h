@@ -1,6 +1,7 @@
 // A scene: what to draw and how, as the scene file (docs/scene-file.md)
-// describes it. Plain data with defaults; src/io/scene_file.cpp reads and
-// validates it from JSON, src/splat/frame.cpp draws it.
+// describes it. Plain data with defaults: src/io/scene_file.cpp reads and
+// validates it from JSON, src/io/scene_volume.cpp loads the volume it names,
+// and the frame driver (src/splat/frame.h) draws it.
 #pragma once
 
 #include <cstdint>
@@ -13,43 +14,22 @@
 
 #include "raster/framebuffer.h"
 #include "raster/texture.h"
-#include "splat/kernels.h"
-#include "splat/line_bundles.h"
-#include "splat/textured_splats.h"
+#include "scene/technique_params.h"
 #include "volume/camera.h"
 #include "volume/traversal.h"
 #include "volume/vertical.h"
 
 namespace refsplat {
 
-// The base splat kinds of the thesis (6.8).
-enum class SplatKind {
-  Constant,      // constant-coloured squares (SoSplatConstant)
-  Polygon,       // a regular polygon fanned from the centre, linear fall-off (SoSplatLinear)
-  GaussianMesh,  // Laur-Hanrahan's Gaussian triangle mesh (SoSplatGaussian)
-  Texture,       // texture-mapped squares with the footprint texture (SoSplatTexture)
-};
 
-// Optical models as blend choices (thesis 3.1).
-enum class OpticalModel {
-  Over,        // absorption and emission: SRC_ALPHA, ONE_MINUS_SRC_ALPHA
-  Emission,    // emission only, additive: ONE, ONE
-  Absorption,  // absorption only, X-ray like: ZERO, ONE_MINUS_SRC_ALPHA
-};
-
-SplatKind splat_kind_from_string(const std::string& s);
-OpticalModel optical_model_from_string(const std::string& s);
-const char* to_string(SplatKind k);
-const char* to_string(OpticalModel m);
-
-struct PlaneSpec {
+struct PlaneParams {
   glm::dvec3 center{0.5, 0.5, 0.0};
   glm::dvec3 normal{0, 0, 1};
   double size = 1.0;  // side length, world units
   glm::vec3 color{0.6f, 0.6f, 0.6f};
 };
 
-struct IsosurfaceSpec {
+struct IsosurfaceParams {
   std::string field;
   float value = 0;
   glm::vec3 color{0.9f, 0.85f, 0.7f};
@@ -84,7 +64,7 @@ struct Scene {
   LineBundleParams line_bundles;
   bool color_by_scalar = false;  // line bundles: base colour from the scalar's transfer function
   TexturedSplatParams textured;
-  IconTableSpec icons;
+  IconTableParams icons;
   std::string icon_color_by;       // VandS: the icons' colour variable ("" = textured.icon_color)
   std::string icon_colormap = "hot-to-cold";
 
@@ -98,7 +78,7 @@ struct Scene {
   double splat_size = 1.0;   // in grid units
   int texture_size = 32;
   TexelType texture_type = TexelType::U8;
-  double texture_extent = crawfis_max::t;
+  double texture_extent = kCrawfisMaxSupport;
   OpticalModel model = OpticalModel::Over;
   DrawOrder order = DrawOrder::Octree;
 
@@ -114,16 +94,12 @@ struct Scene {
   ColorFormat framebuffer = ColorFormat::Float32;
 
   // Opaque geometry, drawn first with depth writes.
-  std::vector<PlaneSpec> planes;
-  std::optional<IsosurfaceSpec> isosurface;
+  std::vector<PlaneParams> planes;
+  std::optional<IsosurfaceParams> isosurface;
 
   uint64_t seed = 1;
   int threads = 0;
 };
 
-// The built-in example scenes: "tornado" (texture splats, over) and
-// "tornado-line-bundles" (colour-coded line bundles).
-Scene example_scene(const std::string& name);
-std::vector<std::string> example_names();
 
 }  // namespace refsplat

@@ -1,49 +1,8 @@
-#include "splat/scene.h"
+#include "scene/examples.h"
 
 #include <stdexcept>
 
 namespace refsplat {
-
-SplatKind splat_kind_from_string(const std::string& s) {
-  if (s == "constant") return SplatKind::Constant;
-  if (s == "polygon") return SplatKind::Polygon;
-  if (s == "gaussian-mesh") return SplatKind::GaussianMesh;
-  if (s == "texture") return SplatKind::Texture;
-  throw std::invalid_argument("unknown splat kind '" + s + "' (known: constant, polygon, gaussian-mesh, texture)");
-}
-
-OpticalModel optical_model_from_string(const std::string& s) {
-  if (s == "over") return OpticalModel::Over;
-  if (s == "emission") return OpticalModel::Emission;
-  if (s == "absorption") return OpticalModel::Absorption;
-  throw std::invalid_argument("unknown optical model '" + s + "' (known: over, emission, absorption)");
-}
-
-const char* to_string(SplatKind k) {
-  switch (k) {
-    case SplatKind::Constant:
-      return "constant";
-    case SplatKind::Polygon:
-      return "polygon";
-    case SplatKind::GaussianMesh:
-      return "gaussian-mesh";
-    case SplatKind::Texture:
-      return "texture";
-  }
-  return "?";
-}
-
-const char* to_string(OpticalModel m) {
-  switch (m) {
-    case OpticalModel::Over:
-      return "over";
-    case OpticalModel::Emission:
-      return "emission";
-    case OpticalModel::Absorption:
-      return "absorption";
-  }
-  return "?";
-}
 
 std::vector<std::string> example_names() { return {"tornado", "tornado-line-bundles", "tornado-vands"}; }
 
@@ -92,7 +51,7 @@ Scene example_scene(const std::string& name) {
   s.up = {0, 0, 1};
   s.width = s.height = 512;
   s.background = {0.02f, 0.02f, 0.04f, 1.0f};
-  PlaneSpec floor;
+  PlaneParams floor;
   floor.center = {0.5, 0.5, -0.02};
   floor.normal = {0, 0, 1};
   floor.size = 1.6;

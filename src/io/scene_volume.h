@@ -1,0 +1,21 @@
+// The volume a scene's data section names, loaded: the chosen time step of
+// its data file, or its procedural field; then drawn as the scene says
+// (volume/vertical.h: the vertical axis, z scale and the "height" field).
+// The frame driver is given this volume; it reads no files itself.
+#pragma once
+
+#include "scene/scene.h"
+#include "volume/field.h"
+
+namespace refsplat {
+
+// Throws std::runtime_error (file errors, naming the file) or
+// std::invalid_argument (a bad procedural name or size).
+Volume load_scene_volume(const Scene& scene);
+
+// The whole time series of the scene's data file, read once (for a
+// time-series animation); each step goes through scene_volume_of_step().
+TimeSeries load_scene_time_series(const Scene& scene);
+Volume scene_volume_of_step(const Scene& scene, const TimeSeries& series, size_t step);
+
+}  // namespace refsplat

@@ -1,0 +1,96 @@
+// The parameters of each technique as a scene states them: plain data with
+// the thesis's defaults, read by src/io/scene_file.cpp and consumed by the
+// generators in src/splat. Names follow the thesis's Inventor fields where
+// it has them (nLines, VecScale, ...).
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "raster/texture.h"
+
+namespace refsplat {
+
+enum class KernelKind {
+  CrawfisMax,    // the optimal piecewise cubic of Crawfis and Max (support 1.5562)
+  Gaussian,      // Westover / Laur-Hanrahan: a Gaussian truncated at the same support
+  MaxQuadratic,  // Max's optimal 2D quadratic filter, used as the footprint directly
+};
+
+// The support of the Crawfis-Max kernel (DESIGN.md), the default extent of
+// footprint textures; splat/kernels.cpp checks it against the kernel.
+constexpr double kCrawfisMaxSupport = 1.556227804798694;
+
+// The base splat kinds of the thesis (6.8).
+enum class SplatKind {
+  Constant,      // constant-coloured squares (SoSplatConstant)
+  Polygon,       // a regular polygon fanned from the centre, linear fall-off (SoSplatLinear)
+  GaussianMesh,  // Laur-Hanrahan's Gaussian triangle mesh (SoSplatGaussian)
+  Texture,       // texture-mapped squares with the footprint texture (SoSplatTexture)
+};
+
+// Optical models as blend choices (thesis 3.1).
+enum class OpticalModel {
+  Over,        // absorption and emission: SRC_ALPHA, ONE_MINUS_SRC_ALPHA
+  Emission,    // emission only, additive: ONE, ONE
+  Absorption,  // absorption only, X-ray like: ZERO, ONE_MINUS_SRC_ALPHA
+};
+
+struct LineBundleParams {
+  int lines = 25;                 // nLines: segments per bundle
+  bool smooth = true;             // smoothLines: anti-aliased lines
+  float line_width = 1.0f;
+  double splat_size = 1.0;        // the bundle's cube edge, in grid units
+  double vec_scale = 1.0;         // VecScale: line length = splat_size * vec_scale * |v| / vec_reference
+  double vec_reference = 0;       // the magnitude that gives full length; 0 = the data's largest
+  double min_vec_length = 0;      // MinVecLength: bundles only where min <= |v| <= max
+  double max_vec_length = 1e30;   // MaxVecLength
+  glm::dvec3 vec_jitter{0.15, 0.15, 0.15};  // VecJitter: bundle translation jitter per axis, grid units
+  glm::vec3 hsv_jitter{0.03f, 0.1f, 0.15f}; // HSVJitter: per-line jitter of hue, saturation, value
+  glm::vec3 base_color{0.85f, 0.6f, 0.25f}; // BaseColor (homogeneous bundles)
+  float opacity = 0.5f;           // BaseTrans as an opacity: alpha at the middle of a line
+  double trans_scale = 0;         // TransScale: when > 0, alpha *= min(1, trans_scale |v| / vec_reference)
+  bool head_and_tail = true;      // three vertices per line: tail alpha 0, head fades and desaturates
+  float head_alpha = 0.7f;        // head alpha, as a fraction of the middle's
+  float head_desaturation = 0.3f; // head saturation *= 1 - this
+  bool lighting = false;          // ambient + diffuse from the line tangent (thesis 5.5)
+  float ambient = 0.4f, diffuse = 0.9f;
+  int table_size = 0;             // > 0: prebuilt bundles for this many quantised base colours
+  uint64_t seed = 1;
+};
+
+struct IconTableParams {
+  int resolution = 32;          // texels per side
+  double extent = 2.1;          // half-width of the texture in grid units (the footprint ends at 1.56)
+  int foreshortening = 10;      // rows: icon lengths from short (vector towards the eye) to full
+  int phases = 16;              // columns: cyclic shifts along u; resolution must be a multiple
+  int icons = 7;                // icons per texture
+  double head_radius = 0.035;   // in texture units (u, v in [0, 1])
+  double min_length = 0.05, max_length = 0.3;  // tail length of the shortest and longest icons
+  double window = 0.2;          // the fade-out band at the v edges
+  TexelType type = TexelType::U8;
+  uint64_t seed = 1;
+};
+
+enum class TexturedTechnique {
+  Vectors,   // vectors only: icons in the splat's colour (MODULATE, icons-only textures), optional stretch (6.7)
+  VecCloud,  // a volume of |v| with icons of one colour (SoSplatVecCloud)
+  VandS,     // any scalar volume-rendered, icons coloured from a third variable (SoSplatVandS)
+};
+
+struct TexturedSplatParams {
+  TexturedTechnique technique = TexturedTechnique::VandS;
+  double splat_size = 1.0;       // grid units; the textured square spans +-extent * size
+  double phase_speed = 1.0 / 16;  // cycles of the phase table per frame
+  bool per_splat_speed = false;  // speed scaled by |v| / vec_reference, clamped to [0, 1/4]
+  double speed_scale = 4.0;      // the factor for per-splat speeds
+  int loop_length = 16;          // frames after which the animation closes (a multiple of 16)
+  glm::vec3 icon_color{1, 1, 1};  // VecCloud's icons, and VandS's without a colour variable
+  bool stretch = false;          // Vectors: stretch along the projected vector by |v|
+  double stretch_scale = 1.0;
+  float opacity_scale = 1.0f;
+  uint64_t seed = 1;
+};
+
+}  // namespace refsplat

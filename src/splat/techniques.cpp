@@ -1,0 +1,26 @@
+#include "splat/techniques.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace refsplat {
+
+const Field& scene_vector_field(const TechniqueInputs& in) {
+  const Field& f = in.volume.field(in.scene.vector);
+  if (f.kind != FieldKind::Vector) throw std::invalid_argument("'" + in.scene.vector + "' is not a vector field");
+  return f;
+}
+
+AnyTechnique prepare_technique(const TechniqueInputs& in, Selection& selection) {
+  switch (in.scene.technique) {
+    case Technique::Scalar:
+      return ScalarSplatTechnique::prepare(in, selection);
+    case Technique::LineBundles:
+      return LineBundleTechnique::prepare(in, selection);
+    case Technique::TexturedSplats:
+      return TexturedSplatTechnique::prepare(in, selection);
+  }
+  throw std::invalid_argument("unknown technique");
+}
+
+}  // namespace refsplat
