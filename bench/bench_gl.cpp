@@ -10,7 +10,7 @@
 #include <map>
 #include <memory>
 
-#include "gl_replay.h"
+#include "glreplay/gl_replay.h"
 #include "raster/renderer.h"
 #include "io/scene_volume.h"
 #include "scene/examples.h"

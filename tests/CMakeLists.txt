@@ -48,3 +48,8 @@ if(CLANGXX)
   add_test(NAME fuzz_readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --ci WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1800)
 endif()
+
+# Source rules the compiler does not check: the module layering and the
+# determinism contract's pinned transcendental functions.
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh)
+add_test(NAME pinned_math COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_pinned_math.sh)

@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-#include "gl_replay.h"
+#include "glreplay/gl_replay.h"
 #include "test_util.h"
 
 using namespace refsplat;

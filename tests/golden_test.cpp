@@ -15,7 +15,9 @@ std::string hash_of(const DrawList& dl, ColorFormat f) { return hex64(hash_frame
 
 TEST(Golden, DemoScene) {
   const DrawList dl = make_demo_drawlist(256, 256);
-  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "22f6fab6b9c3686c");
+  // 50ef8fcc: the spiral's ends through pm::cos / pm::sin (libm's cosf and sinf,
+  // which no pinning covers, gave 22f6fab6); the 8-bit image is unchanged.
+  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "50ef8fcc97d52069");
   EXPECT_EQ(hash_of(dl, ColorFormat::Unorm8), "89f1d5daa21674b1");
 }
 

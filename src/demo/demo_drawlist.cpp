@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "splat/splat_common.h"
+#include "util/pinned_math.h"
 
 namespace refsplat {
 
@@ -85,8 +86,8 @@ DrawList make_demo_drawlist(int width, int height) {
     const float t0 = i * 0.05f, t1 = t0 + 0.05f;
     const float r0 = 4 + t0 * W / 50, r1 = 4 + t1 * W / 50;
     const float c = float(i) / 400;
-    dl.line({cx + r0 * std::cos(t0), cy + r0 * std::sin(t0), 0, 1, c, 1 - c, 0.25f},
-            {cx + r1 * std::cos(t1), cy + r1 * std::sin(t1), 0, 1, 1, 1 - c, 1});
+    dl.line({cx + r0 * pm::cos(t0), cy + r0 * pm::sin(t0), 0, 1, c, 1 - c, 0.25f},
+            {cx + r1 * pm::cos(t1), cy + r1 * pm::sin(t1), 0, 1, 1, 1 - c, 1});
   }
 
   // Aliased lines (width 1 and 3) and points along the bottom edge.

@@ -26,7 +26,7 @@ namespace {
 //      + A3 (z R^3 / 4 + 3 r^2 z R / 8 + 3 r^4 ln((z + R) / r) / 8).
 double poly_integral(const double A[4], double r, double z) {
   const double R = std::sqrt(r * r + z * z);
-  const double lg = r > 0 ? std::log((z + R) / r) : 0.0;  // r^2 ln(...) -> 0 as r -> 0
+  const double lg = r > 0 ? pm::logd((z + R) / r) : 0.0;  // r^2 ln(...) -> 0 as r -> 0
   return A[0] * z + A[1] * 0.5 * (z * R + r * r * lg) + A[2] * (r * r * z + z * z * z / 3) +
          A[3] * (z * R * R * R / 4 + 3 * r * r * z * R / 8 + 3 * r * r * r * r * lg / 8);
 }
@@ -74,7 +74,7 @@ double Kernel::h(double R) const {
     case KernelKind::CrawfisMax:
       return crawfis_max::h(R);
     case KernelKind::Gaussian:
-      return R < support_ ? std::exp(-R * R / (2 * sigma_ * sigma_)) : 0.0;
+      return R < support_ ? pm::expd(-R * R / (2 * sigma_ * sigma_)) : 0.0;
     case KernelKind::MaxQuadratic: {
       constexpr double s = 0.4848, t = 1.3778;
       if (R <= s) return 1 - R * R / (s * t);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "splat/splat_rng.h"
+#include "util/pinned_math.h"
 
 namespace refsplat {
 
@@ -13,12 +14,12 @@ namespace {
 // One icon at relative position (du, dv) from its head, texture units:
 // a Gaussian head and a tail behind it (towards -u) that narrows and fades.
 double icon(double du, double dv, double head, double length) {
-  const double h = std::exp(-(du * du + dv * dv) / (2 * head * head));
+  const double h = pm::expd(-(du * du + dv * dv) / (2 * head * head));
   double t = 0;
   if (du < 0 && du > -length) {
     const double s = -du / length;  // 0 at the head, 1 at the tail's end
     const double w = head * (1 - 0.8 * s);
-    t = (1 - s) * std::exp(-dv * dv / (2 * w * w));
+    t = (1 - s) * pm::expd(-dv * dv / (2 * w * w));
   }
   return std::max(h, t);
 }

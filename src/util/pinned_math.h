@@ -26,6 +26,11 @@ inline double sind(double x) { return std::sin(x); }
 inline double cosd(double x) { return std::cos(x); }
 inline double tand(double x) { return std::tan(x); }
 inline double atan2d(double y, double x) { return std::atan2(y, x); }
+inline double acosd(double x) { return std::acos(x); }
+inline double expd(double x) { return std::exp(x); }
+inline double logd(double x) { return std::log(x); }
+inline double powd(double x, double y) { return std::pow(x, y); }
+inline double cbrtd(double x) { return std::cbrt(x); }
 
 constexpr double kPi = 3.14159265358979323846;
 

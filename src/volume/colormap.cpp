@@ -18,8 +18,8 @@ struct Msh {
   double m, s, h;
 };
 
-double to_linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-double to_srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; }
+double to_linear(double c) { return c <= 0.04045 ? c / 12.92 : pm::powd((c + 0.055) / 1.055, 2.4); }
+double to_srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * pm::powd(c, 1 / 2.4) - 0.055; }
 constexpr double kWhite[3] = {0.95047, 1.0, 1.08883};
 
 Msh rgb_to_msh(glm::vec3 rgb) {
@@ -29,15 +29,15 @@ Msh rgb_to_msh(glm::vec3 rgb) {
   double f[3];
   for (int i = 0; i < 3; ++i) {
     const double t = xyz[i] / kWhite[i];
-    f[i] = t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0;
+    f[i] = t > 0.008856 ? pm::cbrtd(t) : 7.787 * t + 16.0 / 116.0;
   }
   const double L = 116 * f[1] - 16, A = 500 * (f[0] - f[1]), B = 200 * (f[1] - f[2]);
   const double M = std::sqrt(L * L + A * A + B * B);
-  return {M, M > 0 ? std::acos(L / M) : 0.0, std::atan2(B, A)};
+  return {M, M > 0 ? pm::acosd(L / M) : 0.0, pm::atan2d(B, A)};
 }
 
 glm::vec3 msh_to_rgb(Msh c) {
-  const double L = c.m * std::cos(c.s), A = c.m * std::sin(c.s) * std::cos(c.h), B = c.m * std::sin(c.s) * std::sin(c.h);
+  const double L = c.m * pm::cosd(c.s), A = c.m * pm::sind(c.s) * pm::cosd(c.h), B = c.m * pm::sind(c.s) * pm::sind(c.h);
   const double fy = (L + 16) / 116, fx = fy + A / 500, fz = fy - B / 200;
   auto inv = [](double f) { return f * f * f > 0.008856 ? f * f * f : (f - 16.0 / 116.0) / 7.787; };
   const double X = inv(fx) * kWhite[0], Y = inv(fy) * kWhite[1], Z = inv(fz) * kWhite[2];
@@ -49,7 +49,7 @@ glm::vec3 msh_to_rgb(Msh c) {
 
 double adjust_hue(Msh c, double m_unsat) {
   if (c.m >= m_unsat) return c.h;
-  const double spin = c.s * std::sqrt(m_unsat * m_unsat - c.m * c.m) / (c.m * std::sin(c.s));
+  const double spin = c.s * std::sqrt(m_unsat * m_unsat - c.m * c.m) / (c.m * pm::sind(c.s));
   return c.h > -pm::kPi / 3 ? c.h + spin : c.h - spin;
 }
 

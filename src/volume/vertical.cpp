@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <vector>
+#include "util/pinned_math.h"
 
 namespace refsplat {
 
@@ -22,7 +23,7 @@ Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale) {
     if (axis == VerticalAxis::Log && !(c > 0))
       throw std::invalid_argument("a log vertical axis needs z coordinates > 0; level " + std::to_string(k) + " is " +
                                   std::to_string(c));
-    z[size_t(k)] = (axis == VerticalAxis::Coordinate ? c : axis == VerticalAxis::Index ? double(k) : -std::log(c)) * scale;
+    z[size_t(k)] = (axis == VerticalAxis::Coordinate ? c : axis == VerticalAxis::Index ? double(k) : -pm::logd(c)) * scale;
   }
   // Regular stays regular where z is still evenly spaced (index always is;
   // a scaled regular coordinate is too).

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "gl_replay.h"
+#include "glreplay/gl_replay.h"
 #include "io/drawlist_file.h"
 #include "io/image_hash.h"
 #include "io/image_io.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "gl_context.h"
+#include "glreplay/gl_context.h"
 #include "raster/drawlist.h"
 
 namespace refsplat {

@@ -1,4 +1,4 @@
-#include "gl_replay.h"
+#include "glreplay/gl_replay.h"
 
 #include <stdexcept>
 #include <string>
