@@ -76,7 +76,7 @@ using detail::TriangleSetup;
 // A primitive of the current batch before setup.
 struct PendingPrim {
   PrimKind kind;
-  uint8_t sub;      // quads: which half (0: v0 v1 v2, 1: v0 v2 v3)
+  uint8_t sub;      // 0: a triangle; a quad's halves: 1: v0 v1 v2, 2: v0 v2 v3 (both flat-shaded from v3)
   uint32_t vertex;  // first vertex of the primitive in its vertex table
   uint32_t state;
 };
