@@ -178,6 +178,58 @@ TEST(VolumeFiles, NetcdfCfPackingAndMissingValues) {
 // Found by fuzzing: a classic file's record count is not bounded by its size
 // when the records hold little or nothing; the reader must refuse a huge one
 // before allocating per step (it once allocated 13 GB for the time axis).
+// A classic-format file cut short must be refused, naming the variable whose
+// data is missing, never read as fill values or as another variable's bytes.
+TEST(VolumeFiles, NetcdfTruncatedClassicFilesAreRefused) {
+  const fs::path d = temp_dir("refsplat_nc_cut");
+  for (int format : {NC_CLOBBER, NC_CLOBBER | NC_64BIT_OFFSET}) {
+    const std::string path = (d / "full.nc").string();
+    int nc, dt, dz, dy, dx, a, u, v;
+    ASSERT_EQ(nc_create(path.c_str(), format, &nc), NC_NOERR);
+    nc_def_dim(nc, "time", NC_UNLIMITED, &dt);
+    nc_def_dim(nc, "z", 3, &dz);
+    nc_def_dim(nc, "y", 4, &dy);
+    nc_def_dim(nc, "x", 5, &dx);
+    const int fixed[3] = {dz, dy, dx}, rec[4] = {dt, dz, dy, dx};
+    nc_def_var(nc, "a", NC_FLOAT, 3, fixed, &a);
+    nc_def_var(nc, "u", NC_FLOAT, 4, rec, &u);
+    nc_def_var(nc, "v", NC_SHORT, 4, rec, &v);
+    nc_enddef(nc);
+    std::vector<float> fa(60), fu(180);
+    std::vector<short> sv(180);
+    for (size_t i = 0; i < fu.size(); ++i) fu[i] = float(i), sv[i] = short(i);
+    for (size_t i = 0; i < fa.size(); ++i) fa[i] = -float(i);
+    nc_put_var_float(nc, a, fa.data());
+    const size_t start[4] = {0, 0, 0, 0}, count[4] = {3, 3, 4, 5};
+    nc_put_vara_float(nc, u, start, count, fu.data());
+    nc_put_vara_short(nc, v, start, count, sv.data());
+    nc_close(nc);
+    VolumeReadOptions all;
+    all.variables = {"u", "v"};  // a (no time axis) is checked by its extent, not read
+    ASSERT_EQ(read_volume_file(path, all).steps.size(), 3u);
+    std::string bytes;
+    {
+      std::ifstream in(path, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    // One byte short (the last record's v), half the file, and just past the header (a's data).
+    const std::pair<size_t, const char*> cuts[] = {
+        {bytes.size() - 1, "'v'"}, {bytes.size() / 2 + 40, "'u'"}, {bytes.size() - 180 * 2 - 180 * 4 - 200, "'a'"}};
+    for (const auto& [size, var] : cuts) {
+      const std::string cut = (d / "cut.nc").string();
+      std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(size));
+      try {
+        read_volume_file(cut, all);
+        ADD_FAILURE() << "a file cut to " << size << " of " << bytes.size() << " bytes was read";
+      } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("truncated: variable " + std::string(var)), std::string::npos)
+            << size << " of " << bytes.size() << ": " << e.what();
+      }
+    }
+  }
+  fs::remove_all(d);
+}
+
 TEST(VolumeFiles, NetcdfHugeRecordCountIsRefusedBeforeAllocating) {
   const fs::path d = temp_dir("refsplat_nc_records");
   const std::string path = (d / "rec.nc").string();
@@ -207,13 +259,15 @@ TEST(VolumeFiles, NetcdfHugeRecordCountIsRefusedBeforeAllocating) {
     read_volume_file(path);
     ADD_FAILURE() << "a file claiming 2^31 records was read";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+    // The records it claims lie beyond its end: refused from the header,
+    // before anything is allocated from the count.
+    EXPECT_NE(std::string(e.what()).find("truncated: variable 'p'"), std::string::npos) << e.what();
   }
-  // The last step alone reads, and its time is the file's (fill value) time.
+  // Its last step alone is refused too: those bytes are not in the file
+  // (libnetcdf would return fill values for them).
   VolumeReadOptions o;
   o.time_begin = 0x7ffffff0 - 1;
-  const TimeSeries last = read_volume_file(path, o);
-  ASSERT_EQ(last.steps.size(), 1u);
+  EXPECT_THROW(read_volume_file(path, o), std::runtime_error);
   fs::remove_all(d);
 }
 

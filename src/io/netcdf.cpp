@@ -323,6 +323,7 @@ HeaderCheck check_classic_header(const uint8_t* d, size_t avail, uint64_t total,
   const char* reason = nullptr;  // a specific complaint, where there is one
   // libnetcdf copies names into the caller's NC_MAX_NAME + 1 buffers
   // unchecked (a stack overflow found by fuzzing).
+  std::string last_name;  // the name name() read last
   auto name = [&]() {
     uint64_t len;
     if (!count(len)) return false;
@@ -330,6 +331,8 @@ HeaderCheck check_classic_header(const uint8_t* d, size_t avail, uint64_t total,
       reason = "a name is longer than NC_MAX_NAME (256 bytes)";
       return false;
     }
+    if (!have(len)) return false;
+    last_name.assign(reinterpret_cast<const char*>(d + at), size_t(len));
     return skip(len);
   };
   auto list = [&](uint64_t min_entry, uint64_t& entries) {
@@ -359,9 +362,11 @@ HeaderCheck check_classic_header(const uint8_t* d, size_t avail, uint64_t total,
   if (!list(8, ndims)) return bad("the dimension count does not fit the file");
   // Length 0 marks the record (unlimited) dimension; the format allows one.
   uint64_t record_dim = ~uint64_t(0);
+  std::vector<uint64_t> dim_len;
   for (uint64_t i = 0; i < ndims; ++i) {
     uint64_t len;
     if (!name() || !count(len)) return bad("truncated dimension list");
+    dim_len.push_back(len);
     if (len == 0) {
       if (record_dim != ~uint64_t(0)) return bad("more than one unlimited dimension");
       record_dim = i;
@@ -369,19 +374,69 @@ HeaderCheck check_classic_header(const uint8_t* d, size_t avail, uint64_t total,
   }
   if (!attributes()) return bad("the global attributes do not fit the file");
   if (!list(16, nvars)) return bad("the variable count does not fit the file");
+  // Where each variable's data lies (NetCDF classic format specification):
+  // a fixed-size variable at [begin, begin + slab); a record variable's
+  // slab once per record, records recsize apart.
+  struct Extent {
+    std::string name;
+    bool record;
+    uint64_t begin, slab;  // slab: bytes per record (record) or in all (fixed); ~0 when it overflows
+  };
+  std::vector<Extent> extents;
   for (uint64_t v = 0; v < nvars; ++v) {
     uint64_t nd;
     if (!name() || !count(nd) || nd > 1024 || nd > (total - at) / 4) return bad("a variable does not fit the file");
+    Extent e{last_name, false, 0, 1};
     for (uint64_t k = 0; k < nd; ++k) {
       uint64_t id;
       if (!count(id) || id >= ndims) return bad("a variable names a dimension that does not exist");
       // The format allows the record dimension first only.
       if (id == record_dim && k != 0) return bad("the unlimited dimension is not a variable's first");
+      if (id == record_dim) {
+        e.record = true;
+      } else if (e.slab != ~uint64_t(0)) {
+        const uint64_t n = dim_len[size_t(id)];
+        e.slab = n != 0 && e.slab > ~uint64_t(0) / n ? ~uint64_t(0) : e.slab * n;
+      }
     }
     uint64_t type, vsize, begin;
     if (!attributes() || !u32(type) || !count(vsize) || !(d[3] == 1 ? u32(begin) : u64(begin)))
       return bad("a variable does not fit the file");
     if (type < 1 || type > (cdf5 ? 11u : 6u)) return bad("a variable has an unknown type");
+    const uint64_t size = type == 1 || type == 2 || type == 7 ? 1 : type == 3 || type == 8 ? 2 : type == 10 || type == 11 || type == 6 ? 8 : 4;
+    e.slab = e.slab > ~uint64_t(0) / size ? ~uint64_t(0) : e.slab * size;
+    e.begin = begin;
+    extents.push_back(std::move(e));
+  }
+  // A file cut short is read by libnetcdf as fill values or as the next
+  // variable's bytes without a word: refuse it, naming the variable.
+  auto truncated = [&](const Extent& e, uint64_t end) {
+    why = "truncated: variable '" + e.name + "' needs bytes " + std::to_string(e.begin) + ".." +
+          (end == ~uint64_t(0) ? std::string("(beyond 2^64)") : std::to_string(end)) + " of the file, which has " +
+          std::to_string(total) + " bytes";
+    return HeaderCheck::kBad;
+  };
+  uint64_t recsize = 0, record_vars = 0;
+  for (const Extent& e : extents) record_vars += e.record ? 1 : 0;
+  for (const Extent& e : extents) {
+    if (!e.record) continue;
+    // Each record variable's slab is padded to 4 bytes, unless it is the only one.
+    const uint64_t padded = record_vars == 1 || e.slab > ~uint64_t(0) - 3 ? e.slab : (e.slab + 3) & ~uint64_t(3);
+    recsize = recsize > ~uint64_t(0) - padded ? ~uint64_t(0) : recsize + padded;
+  }
+  const bool streaming = numrecs == (cdf5 ? ~uint64_t(0) : uint64_t(0xffffffffu));  // count left to the file size
+  for (const Extent& e : extents) {
+    if (e.slab == 0) continue;  // no data, wherever begin points
+    uint64_t end;
+    if (!e.record) {
+      end = e.slab > ~uint64_t(0) - e.begin ? ~uint64_t(0) : e.begin + e.slab;
+    } else {
+      if (streaming || numrecs == 0) continue;
+      const uint64_t before = recsize != 0 && numrecs - 1 > ~uint64_t(0) / recsize ? ~uint64_t(0) : (numrecs - 1) * recsize;
+      end = before > ~uint64_t(0) - e.begin - e.slab || e.slab > ~uint64_t(0) - e.begin ? ~uint64_t(0)
+                                                                                       : e.begin + before + e.slab;
+    }
+    if (end > total) return truncated(e, end);
   }
   return HeaderCheck::kOk;
 }
