@@ -53,3 +53,4 @@ endif()
 # determinism contract's pinned transcendental functions.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh)
 add_test(NAME pinned_math COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_pinned_math.sh)
+add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_test.sh $<TARGET_FILE:refsplat_cli>)

@@ -328,9 +328,10 @@ int main(int argc, char** argv) {
       Scene scene = load_scene(anim_scene, anim_example);
       if (anim_flags.threads) scene.threads = anim_flags.threads;
       scene.framebuffer = anim_flags.color_format(scene.framebuffer);
-      frame_path(anim_out, 0);  // check the pattern and the directory before any work
-      if (const auto dir = std::filesystem::path(frame_path(anim_out, 0)).parent_path(); !dir.empty() && !std::filesystem::is_directory(dir))
-        throw std::runtime_error("directory " + dir.string() + " does not exist");
+      // Check the pattern and every output directory before any work.
+      for (const std::string& out : {frame_path(anim_out, 0), anim_gif})
+        if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty() && !std::filesystem::is_directory(dir))
+          throw std::runtime_error("cannot write " + out + ": directory " + dir.string() + " does not exist");
       if (anim_time_series) {
         // One frame per time step, the colour range fixed over all of them.
         if (scene.file.empty()) throw std::runtime_error("--time-series needs a scene with a data file");
@@ -343,13 +344,19 @@ int main(int argc, char** argv) {
           scene.range = std::make_pair(lo, hi);
         }
         anim_frames = int(ts.steps.size());
+        std::vector<Framebuffer> steps;  // kept for the GIF only
         for (int f = 0; f < anim_frames; ++f) {
           Scene step = scene;
           step.time_step = f;
           const SceneRenderer sr(step, scene_volume_of_step(step, ts, size_t(f)));
-          const Framebuffer fb = sr.render(0, anim_flags.options());
+          Framebuffer fb = sr.render(0, anim_flags.options());
           write_image(fb, frame_path(anim_out, f), anim_flags.alpha);
           fmt::print("{}: time {:g}, hash {}\n", frame_path(anim_out, f), ts.times[size_t(f)], hex64(hash_framebuffer(fb)));
+          if (!anim_gif.empty()) steps.push_back(std::move(fb));
+        }
+        if (!anim_gif.empty()) {
+          write_gif(steps, anim_fps, anim_gif);
+          fmt::print("{}: {} frames\n", anim_gif, anim_frames);
         }
         return 0;
       }

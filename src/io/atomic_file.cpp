@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -43,12 +44,28 @@ void write_atomically(const std::string& path, const std::function<void(const st
 
 void write_bytes_atomically(const std::string& path, const std::vector<uint8_t>& bytes) {
   write_atomically(path, [&](const std::string& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
-    const size_t n = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), f);
-    const bool ok = n == bytes.size() && std::fflush(f) == 0;
-    const int err = errno;
-    if (std::fclose(f) != 0 || !ok) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err)));
+    auto fail = [&](int err) { throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err))); };
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) fail(errno);
+    // Every write, the flush to the disk and the close are checked: a full
+    // disk shows as a short write, ENOSPC or EDQUOT at any of them.
+    size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int err = n < 0 ? errno : ENOSPC;
+        ::close(fd);
+        fail(err);
+      }
+      done += size_t(n);
+    }
+    if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) {  // EINVAL: a file that cannot be synced (a pipe)
+      const int err = errno;
+      ::close(fd);
+      fail(err);
+    }
+    if (::close(fd) != 0) fail(errno);
   });
 }
 

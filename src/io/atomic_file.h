@@ -17,6 +17,9 @@ std::string temporary_path_for(const std::string& path);
 // write throws. Throws std::runtime_error when the rename fails.
 void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
+// Writes, syncs and closes the bytes, checking each step; on any failure
+// (a full disk: "No space left on device") the temporary file is removed
+// and std::runtime_error names the file and the reason.
 void write_bytes_atomically(const std::string& path, const std::vector<uint8_t>& bytes);
 std::vector<uint8_t> read_file_bytes(const std::string& path);
 

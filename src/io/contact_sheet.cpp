@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "io/atomic_file.h"
+#include "io/encoded_image_p.h"
 #include "io/image_io.h"
 
 namespace refsplat {
@@ -39,8 +39,9 @@ void write_contact_sheet(const std::vector<Panel>& panels, int columns, const st
       OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + 15, panels[n].label, 13, "DejaVuSans", white);
     }
   }
-  write_atomically(path, [&](const std::string& tmp) {
-    if (!sheet.write(tmp)) throw std::runtime_error("cannot write " + path + ": " + sheet.geterror());
+  detail::write_encoded_image(path, [&](OIIO::ImageOutput& out) {
+    if (!out.open(path, sheet.spec()) || !sheet.write(&out) || !out.close())
+      throw std::runtime_error("cannot write " + path + ": " + (sheet.has_error() ? sheet.geterror() : out.geterror()));
   });
 }
 

@@ -1,5 +1,6 @@
 #include "io/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/encoded_image_p.h"
 
 namespace refsplat {
 
@@ -24,24 +26,34 @@ void write_pixels(const std::string& path, int width, int height, OIIO::TypeDesc
   const std::string ext = lower_extension(path);
   if (ext != ".png" && ext != ".exr" && ext != ".tif" && ext != ".tiff")
     throw std::runtime_error("cannot write " + path + ": unsupported image extension (use .png, .exr or .tif)");
-  write_atomically(path, [&](const std::string& tmp) {
-    auto out = OIIO::ImageOutput::create(tmp);
-    if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
+  detail::write_encoded_image(path, [&](OIIO::ImageOutput& out) {
     OIIO::ImageSpec spec(width, height, alpha ? 4 : 3, type);
     spec.attribute("Software", "refsplat");
     // The framebuffer holds GL colours with straight (unassociated) alpha;
     // without this OpenImageIO would un-premultiply them on the way to PNG.
     spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (!out->open(tmp, spec)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    if (!out.open(path, spec)) throw std::runtime_error("cannot write " + path + ": " + out.geterror());
     // Strides of the RGBA source let the writer skip alpha for RGB files.
     const OIIO::stride_t px = OIIO::stride_t(4 * type.size());
-    if (!out->write_image(type, top_down, px, px * width))
-      throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-    if (!out->close()) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    if (!out.write_image(type, top_down, px, px * width))
+      throw std::runtime_error("cannot write " + path + ": " + out.geterror());
+    if (!out.close()) throw std::runtime_error("cannot write " + path + ": " + out.geterror());
   });
 }
 
 }  // namespace
+
+void detail::write_encoded_image(const std::string& path, const std::function<void(OIIO::ImageOutput& out)>& encode) {
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
+  if (!out->supports("ioproxy")) throw std::runtime_error("cannot write " + path + ": this OpenImageIO cannot encode it in memory");
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput proxy(encoded);
+  if (!out->set_ioproxy(&proxy)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+  encode(*out);
+  out.reset();
+  write_bytes_atomically(path, std::vector<uint8_t>(encoded.begin(), encoded.end()));
+}
 
 std::vector<uint8_t> to_rgba8_top_down(const Framebuffer& fb) {
   const int w = fb.width(), h = fb.height();

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The command line's outputs as a user meets them: a write that fails (here a
+# file-size limit, as a full disk does) exits non-zero with the reason and
+# leaves neither the image nor a temporary file; animate --time-series writes
+# its GIF. Usage: cli_output_test.sh REFSPLAT
+set -uo pipefail
+refsplat=$1
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# 1. A write that runs out of room (RLIMIT_FSIZE: EFBIG, like ENOSPC).
+( trap '' XFSZ; ulimit -f 16; "$refsplat" render --example tornado -o "$d/x.png" ) >"$d/out" 2>"$d/err"
+status=$?
+[ $status -ne 0 ] || fail "render into a full disk exited 0"
+grep -q "cannot write $d/x.png: File too large" "$d/err" || fail "no reason given: $(cat "$d/err")"
+[ -z "$(ls -A "$d" | grep -v '^out$\|^err$')" ] || fail "left files behind: $(ls -A "$d")"
+( trap '' XFSZ; ulimit -f 16; "$refsplat" animate --example tornado --frames 2 -o "$d/f_%02d.png" ) >"$d/out" 2>"$d/err"
+[ $? -ne 0 ] || fail "animate into a full disk exited 0"
+ls "$d" | grep -q '\.tmp' && fail "animate left temporary files: $(ls -A "$d")"
+
+# 2. animate --time-series --gif: one frame per step, and the GIF.
+if command -v ncgen >/dev/null; then
+  cat >"$d/ts.cdl" <<'CDL'
+netcdf ts {
+dimensions: time = UNLIMITED ; z = 3 ; y = 3 ; x = 3 ;
+variables: double time(time) ; float density(time, z, y, x) ;
+data:
+ time = 0, 1, 2 ;
+ density = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26,
+   1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27,
+   2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28 ;
+}
+CDL
+  ncgen -o "$d/ts.nc" "$d/ts.cdl" || fail "ncgen"
+  echo '{"data": {"file": "ts.nc"}, "scalar": "density", "image": {"width": 32, "height": 32}}' >"$d/ts.json"
+  "$refsplat" animate "$d/ts.json" --time-series -o "$d/t_%02d.png" --gif "$d/ts.gif" >"$d/out" 2>"$d/err" ||
+    fail "animate --time-series: $(cat "$d/err")"
+  [ -s "$d/ts.gif" ] || fail "animate --time-series --gif wrote no GIF"
+  [ -s "$d/t_02.png" ] || fail "animate --time-series wrote no frame per step"
+fi
+echo "cli outputs: ok"
