@@ -2,10 +2,16 @@
 // and a failed write leaves no file behind.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 
 #include "demo/demo_drawlist.h"
+#include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "test_util.h"
 
@@ -54,6 +60,33 @@ TEST(ImageIo, FailedWritesLeaveNothing) {
   fs::create_directories(dir);
   EXPECT_THROW(write_image(fb, (dir / "x.bmpx").string()), std::runtime_error);
   EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+// Ctrl-C in the middle of a write: the temporary file goes, the target never
+// appears, the status says interrupted. Run in a child, which the handler exits.
+TEST(ImageIo, InterruptedWriteLeavesNothing) {
+  const fs::path dir = fs::temp_directory_path() / "refsplat_interrupt";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string target = (dir / "x.png").string();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    remove_temporaries_on_interrupt();
+    write_atomically(target, [](const std::string& tmp) {
+      std::FILE* f = std::fopen(tmp.c_str(), "wb");
+      std::fputs("half an image", f);
+      std::fclose(f);
+      std::raise(SIGINT);  // as if the user pressed Ctrl-C now
+    });
+    _exit(0);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  EXPECT_TRUE(fs::is_empty(dir)) << "left " << fs::directory_iterator(dir)->path();
   fs::remove_all(dir);
 }
 

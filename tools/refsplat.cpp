@@ -19,6 +19,7 @@
 #include "demo/demo_drawlist.h"
 #include "gallery.h"
 #include "io/animation.h"
+#include "io/atomic_file.h"
 #include "io/drawlist_file.h"
 #include "io/image_compare.h"
 #include "io/image_hash.h"
@@ -263,6 +264,7 @@ int main(int argc, char** argv) {
   replay->add_option("-o,--output", replay_out, "output image (.png, .exr, .tif)")->required();
   replay_flags.add_to(replay);
 
+  remove_temporaries_on_interrupt();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +15,47 @@
 #include <stdexcept>
 
 namespace refsplat {
+
+namespace {
+
+// The temporary files being written, for the interrupt handler: a fixed
+// table of atomic pointers, because a signal handler may neither lock nor
+// allocate. A write that finds the table full is simply not registered.
+constexpr int kInFlightSlots = 256;
+std::atomic<const char*> g_in_flight[kInFlightSlots];
+
+class InFlight {
+ public:
+  explicit InFlight(const std::string& path) {
+    for (int i = 0; i < kInFlightSlots && slot_ < 0; ++i) {
+      const char* empty = nullptr;
+      if (g_in_flight[i].compare_exchange_strong(empty, path.c_str())) slot_ = i;
+    }
+  }
+  ~InFlight() {
+    if (slot_ >= 0) g_in_flight[slot_].store(nullptr);
+  }
+  InFlight(const InFlight&) = delete;
+  InFlight& operator=(const InFlight&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+extern "C" void remove_temporaries_and_exit(int sig) {
+  for (auto& slot : g_in_flight)
+    if (const char* p = slot.load()) ::unlink(p);  // async-signal-safe
+  static const char msg[] = "refsplat: interrupted; unfinished output files removed\n";
+  [[maybe_unused]] const ssize_t n = ::write(2, msg, sizeof msg - 1);
+  ::_exit(128 + sig);
+}
+
+}  // namespace
+
+void remove_temporaries_on_interrupt() {
+  std::signal(SIGINT, remove_temporaries_and_exit);
+  std::signal(SIGTERM, remove_temporaries_and_exit);
+}
 
 std::string temporary_path_for(const std::string& path) {
   static std::atomic<unsigned> counter{0};
@@ -29,6 +71,7 @@ void write_atomically(const std::string& path, const std::function<void(const st
   if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
     throw std::runtime_error(fmt::format("cannot write {}: directory {} does not exist", path, dir.string()));
   const std::string tmp = temporary_path_for(path);
+  const InFlight registered(tmp);
   try {
     write(tmp);
   } catch (...) {

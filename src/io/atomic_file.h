@@ -21,6 +21,11 @@ void write_atomically(const std::string& path, const std::function<void(const st
 // (a full disk: "No space left on device") the temporary file is removed
 // and std::runtime_error names the file and the reason.
 void write_bytes_atomically(const std::string& path, const std::vector<uint8_t>& bytes);
+
+// For programs: on SIGINT or SIGTERM, remove the temporary files of the
+// writes in flight, say so on stderr and exit with 128 + the signal, so an
+// interrupted run leaves no partial file (finished files stay). Call once.
+void remove_temporaries_on_interrupt();
 std::vector<uint8_t> read_file_bytes(const std::string& path);
 
 }  // namespace refsplat

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "glreplay/gl_replay.h"
+#include "io/atomic_file.h"
 #include "io/drawlist_file.h"
 #include "io/image_hash.h"
 #include "io/image_io.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  remove_temporaries_on_interrupt();
   try {
     const DrawList dl = read_drawlist_file(in);
     GlReplayer gl(dl.width(), dl.height(), parse_gl_context_kind(context));
