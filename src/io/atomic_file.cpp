@@ -85,7 +85,7 @@ void write_atomically(const std::string& path, const std::function<void(const st
   }
 }
 
-void write_bytes_atomically(const std::string& path, const std::vector<uint8_t>& bytes) {
+void write_bytes_atomically(const std::string& path, std::span<const uint8_t> bytes) {
   write_atomically(path, [&](const std::string& tmp) {
     auto fail = [&](int err) { throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err))); };
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);

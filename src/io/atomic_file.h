@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,7 @@ void write_atomically(const std::string& path, const std::function<void(const st
 // Writes, syncs and closes the bytes, checking each step; on any failure
 // (a full disk: "No space left on device") the temporary file is removed
 // and std::runtime_error names the file and the reason.
-void write_bytes_atomically(const std::string& path, const std::vector<uint8_t>& bytes);
+void write_bytes_atomically(const std::string& path, std::span<const uint8_t> bytes);
 
 // For programs: on SIGINT or SIGTERM, remove the temporary files of the
 // writes in flight, say so on stderr and exit with 128 + the signal, so an

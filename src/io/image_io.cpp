@@ -52,7 +52,7 @@ void detail::write_encoded_image(const std::string& path, const std::function<vo
   if (!out->set_ioproxy(&proxy)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
   encode(*out);
   out.reset();
-  write_bytes_atomically(path, std::vector<uint8_t>(encoded.begin(), encoded.end()));
+  write_bytes_atomically(path, encoded);
 }
 
 std::vector<uint8_t> to_rgba8_top_down(const Framebuffer& fb) {

@@ -109,7 +109,7 @@ void write_raw_json(const Volume& v, const std::string& field, const std::string
   j["components"] = f.components();
   j["name"] = f.name;
   const std::string s = j.dump(2) + "\n";
-  write_bytes_atomically(path, std::vector<uint8_t>(s.begin(), s.end()));
+  write_bytes_atomically(path, {reinterpret_cast<const uint8_t*>(s.data()), s.size()});
 }
 
 }  // namespace refsplat

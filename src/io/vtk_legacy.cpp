@@ -234,7 +234,7 @@ void write_vtk(const Volume& v, const std::string& path, bool binary) {
     if (binary) o << '\n';
   }
   const std::string s = o.str();
-  write_bytes_atomically(path, std::vector<uint8_t>(s.begin(), s.end()));
+  write_bytes_atomically(path, {reinterpret_cast<const uint8_t*>(s.data()), s.size()});
 }
 
 }  // namespace refsplat

@@ -16,12 +16,8 @@
 #include <tbb/task_arena.h>
 
 #include <cstdlib>
-#include <map>
-#include <memory>
 #include <stdexcept>
-#include <tuple>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "raster/fast_paths_p.h"

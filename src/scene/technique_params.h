@@ -87,6 +87,7 @@ struct TexturedSplatParams {
   double speed_scale = 4.0;      // the factor for per-splat speeds
   int loop_length = 16;          // frames after which the animation closes (a multiple of 16)
   glm::vec3 icon_color{1, 1, 1};  // VecCloud's icons, and VandS's without a colour variable
+  double vec_reference = 0;      // |v| of full speed and stretch; 0 = the data's largest
   bool stretch = false;          // Vectors: stretch along the projected vector by |v|
   double stretch_scale = 1.0;
   float opacity_scale = 1.0f;

@@ -181,6 +181,8 @@ LineBundleTechnique LineBundleTechnique::prepare(const TechniqueInputs& in, Sele
   selection.require(*t.vectors_);
   t.params_ = in.scene.line_bundles;
   t.params_.seed = in.scene.seed;
+  // A scan of the whole field: once per scene, not per frame.
+  if (!(t.params_.vec_reference > 0)) t.params_.vec_reference = std::max(largest_magnitude(*t.vectors_), 1e-30);
   if (in.scene.color_by_scalar) {
     t.coloring_.scalar = &in.scalar;
     t.coloring_.tf = &in.tf;

@@ -87,90 +87,90 @@ size_t emit_scalar_splats(DrawList& dl, const SplatPoints& points, const Field& 
                            : cfg.kind == SplatKind::GaussianMesh ? 3 * (kMeshRing1 + 3 * kMeshRing1)
                                                                   : 4;
   auto fill = [&](size_t begin, size_t end, VertexTable& out) {
-      size_t drawn = 0;
-      out.reserve((end - begin) * per_splat);
-      for (size_t n = begin; n < end; ++n) {
-        const SplatPoint sp = points[n];
-        const uint32_t p = sp.index;
-        const glm::dvec3 c = sp.position;
-        if (!cam.in_front(c)) continue;
-        const glm::vec4 rgba = tf(scalar.data[p]);
-        const float alpha = std::clamp(rgba.a * cfg.opacity_scale, 0.0f, 1.0f);
-        float col[4] = {0, 0, 0, 0};
-        switch (cfg.model) {
-          case OpticalModel::Over:
-            col[0] = rgba.r, col[1] = rgba.g, col[2] = rgba.b, col[3] = alpha;
-            break;
-          case OpticalModel::Emission: {
-            const float e = float(alpha * emission_peak);
-            col[0] = rgba.r * e, col[1] = rgba.g * e, col[2] = rgba.b * e, col[3] = e;
-            break;
-          }
-          case OpticalModel::Absorption:
-            col[0] = col[1] = col[2] = 0.0f, col[3] = alpha;
-            break;
+    size_t drawn = 0;
+    out.reserve((end - begin) * per_splat);
+    for (size_t n = begin; n < end; ++n) {
+      const SplatPoint sp = points[n];
+      const uint32_t p = sp.index;
+      const glm::dvec3 c = sp.position;
+      if (!cam.in_front(c)) continue;
+      const glm::vec4 rgba = tf(scalar.data[p]);
+      const float alpha = std::clamp(rgba.a * cfg.opacity_scale, 0.0f, 1.0f);
+      float col[4] = {0, 0, 0, 0};
+      switch (cfg.model) {
+        case OpticalModel::Over:
+          col[0] = rgba.r, col[1] = rgba.g, col[2] = rgba.b, col[3] = alpha;
+          break;
+        case OpticalModel::Emission: {
+          const float e = float(alpha * emission_peak);
+          col[0] = rgba.r * e, col[1] = rgba.g * e, col[2] = rgba.b * e, col[3] = e;
+          break;
         }
-        glm::dvec3 u, v;
-        splat_basis(cam, c, u, v);
-        auto scaled = [&](float f) {  // the colour at a vertex whose footprint is f of the peak
-          return std::array<float, 4>{cfg.model == OpticalModel::Over ? col[0] : col[0] * f,
-                                      cfg.model == OpticalModel::Over ? col[1] : col[1] * f,
-                                      cfg.model == OpticalModel::Over ? col[2] : col[2] * f, col[3] * f};
-        };
-        switch (cfg.kind) {
-          case SplatKind::Texture:
-          case SplatKind::Constant: {
-            // A square facing the viewer; the texture coordinates only matter
-            // for the textured kind.
-            const double h = cfg.kind == SplatKind::Texture ? cfg.texture_extent * size * unit : 0.5 * size * unit;
-            out.push_back(window_vertex(cam, c - h * u - h * v, col, 0, 0));
-            out.push_back(window_vertex(cam, c + h * u - h * v, col, 1, 0));
-            out.push_back(window_vertex(cam, c + h * u + h * v, col, 1, 1));
-            out.push_back(window_vertex(cam, c - h * u + h * v, col, 0, 1));
-            break;
-          }
-          case SplatKind::Polygon: {
-            const double R = support * unit;
-            const auto rim = scaled(0.0f);
-            const Vertex centre = window_vertex(cam.to_window(c), col, 0, 0);
-            for (int s = 0; s < kPolygonSides; ++s) {
-              const double a0 = 2 * pm::kPi * s / kPolygonSides, a1 = 2 * pm::kPi * (s + 1) / kPolygonSides;
-              out.push_back(centre);
-              out.push_back(window_vertex(cam, c + R * (pm::cosd(a0) * u + pm::sind(a0) * v), rim.data(), 0, 0));
-              out.push_back(window_vertex(cam, c + R * (pm::cosd(a1) * u + pm::sind(a1) * v), rim.data(), 0, 0));
-            }
-            break;
-          }
-          case SplatKind::GaussianMesh: {
-            // Colour and opacity only at the mesh vertices (Laur-Hanrahan):
-            // the centre, a ring at half the support and one at the support.
-            const double R = support * unit;
-            const float f1 = float(k.footprint(0.5 * k.support()) / k.footprint(0));
-            const auto ring1 = scaled(f1), ring2 = scaled(0.0f);
-            const Vertex centre = window_vertex(cam.to_window(c), col, 0, 0);
-            auto ring = [&](int count, double radius, int s, const std::array<float, 4>& cc) {
-              const double a = 2 * pm::kPi * s / count;
-              return window_vertex(cam, c + radius * (pm::cosd(a) * u + pm::sind(a) * v), cc.data(), 0, 0);
-            };
-            for (int s = 0; s < kMeshRing1; ++s) {
-              out.push_back(centre);
-              out.push_back(ring(kMeshRing1, 0.5 * R, s, ring1));
-              out.push_back(ring(kMeshRing1, 0.5 * R, s + 1, ring1));
-            }
-            // The band between the rings: each inner edge faces two outer
-            // vertices, each outer edge one inner vertex.
-            for (int s = 0; s < kMeshRing1; ++s) {
-              const Vertex a = ring(kMeshRing1, 0.5 * R, s, ring1), b = ring(kMeshRing1, 0.5 * R, s + 1, ring1);
-              const Vertex o0 = ring(kMeshRing2, R, 2 * s, ring2), o1 = ring(kMeshRing2, R, 2 * s + 1, ring2),
-                           o2 = ring(kMeshRing2, R, 2 * s + 2, ring2);
-              out.insert(out.end(), {a, o0, o1, a, o1, b, b, o1, o2});
-            }
-            break;
-          }
-        }
-        ++drawn;
+        case OpticalModel::Absorption:
+          col[0] = col[1] = col[2] = 0.0f, col[3] = alpha;
+          break;
       }
-      return drawn;
+      glm::dvec3 u, v;
+      splat_basis(cam, c, u, v);
+      auto scaled = [&](float f) {  // the colour at a vertex whose footprint is f of the peak
+        return std::array<float, 4>{cfg.model == OpticalModel::Over ? col[0] : col[0] * f,
+                                    cfg.model == OpticalModel::Over ? col[1] : col[1] * f,
+                                    cfg.model == OpticalModel::Over ? col[2] : col[2] * f, col[3] * f};
+      };
+      switch (cfg.kind) {
+        case SplatKind::Texture:
+        case SplatKind::Constant: {
+          // A square facing the viewer; the texture coordinates only matter
+          // for the textured kind.
+          const double h = cfg.kind == SplatKind::Texture ? cfg.texture_extent * size * unit : 0.5 * size * unit;
+          out.push_back(window_vertex(cam, c - h * u - h * v, col, 0, 0));
+          out.push_back(window_vertex(cam, c + h * u - h * v, col, 1, 0));
+          out.push_back(window_vertex(cam, c + h * u + h * v, col, 1, 1));
+          out.push_back(window_vertex(cam, c - h * u + h * v, col, 0, 1));
+          break;
+        }
+        case SplatKind::Polygon: {
+          const double R = support * unit;
+          const auto rim = scaled(0.0f);
+          const Vertex centre = window_vertex(cam.to_window(c), col, 0, 0);
+          for (int s = 0; s < kPolygonSides; ++s) {
+            const double a0 = 2 * pm::kPi * s / kPolygonSides, a1 = 2 * pm::kPi * (s + 1) / kPolygonSides;
+            out.push_back(centre);
+            out.push_back(window_vertex(cam, c + R * (pm::cosd(a0) * u + pm::sind(a0) * v), rim.data(), 0, 0));
+            out.push_back(window_vertex(cam, c + R * (pm::cosd(a1) * u + pm::sind(a1) * v), rim.data(), 0, 0));
+          }
+          break;
+        }
+        case SplatKind::GaussianMesh: {
+          // Colour and opacity only at the mesh vertices (Laur-Hanrahan):
+          // the centre, a ring at half the support and one at the support.
+          const double R = support * unit;
+          const float f1 = float(k.footprint(0.5 * k.support()) / k.footprint(0));
+          const auto ring1 = scaled(f1), ring2 = scaled(0.0f);
+          const Vertex centre = window_vertex(cam.to_window(c), col, 0, 0);
+          auto ring = [&](int count, double radius, int s, const std::array<float, 4>& cc) {
+            const double a = 2 * pm::kPi * s / count;
+            return window_vertex(cam, c + radius * (pm::cosd(a) * u + pm::sind(a) * v), cc.data(), 0, 0);
+          };
+          for (int s = 0; s < kMeshRing1; ++s) {
+            out.push_back(centre);
+            out.push_back(ring(kMeshRing1, 0.5 * R, s, ring1));
+            out.push_back(ring(kMeshRing1, 0.5 * R, s + 1, ring1));
+          }
+          // The band between the rings: each inner edge faces two outer
+          // vertices, each outer edge one inner vertex.
+          for (int s = 0; s < kMeshRing1; ++s) {
+            const Vertex a = ring(kMeshRing1, 0.5 * R, s, ring1), b = ring(kMeshRing1, 0.5 * R, s + 1, ring1);
+            const Vertex o0 = ring(kMeshRing2, R, 2 * s, ring2), o1 = ring(kMeshRing2, R, 2 * s + 1, ring2),
+                         o2 = ring(kMeshRing2, R, 2 * s + 2, ring2);
+            out.insert(out.end(), {a, o0, o1, a, o1, b, b, o1, o2});
+          }
+          break;
+        }
+      }
+      ++drawn;
+    }
+    return drawn;
   };
   return detail::build_in_chunks<VertexTable>(points.size(), threads, fill, [&](size_t n) {
     return triangles ? dl.append_triangles(n) : dl.append_quads(n);

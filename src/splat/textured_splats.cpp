@@ -46,7 +46,7 @@ size_t emit_textured_splats(DrawList& dl, const SplatPoints& points, const Field
     throw std::invalid_argument("textured splats need the ids of every table texture");
   if (prm.loop_length < 1 || prm.loop_length % 16 != 0) throw std::invalid_argument("the loop length must be a multiple of 16");
   if (!(prm.splat_size > 0)) throw std::invalid_argument("splat size must be positive");
-  const double vref = std::max(largest_magnitude(vectors), 1e-30);
+  const double vref = prm.vec_reference > 0 ? prm.vec_reference : std::max(largest_magnitude(vectors), 1e-30);
   const double unit = points.grid().min_spacing();
   PipelineState base = translucent_state();
   base.texture_enable = true;
@@ -149,6 +149,8 @@ TexturedSplatTechnique TexturedSplatTechnique::prepare(const TechniqueInputs& in
   t.params_ = s.textured;
   t.params_.seed = s.seed;
   t.params_.opacity_scale = s.opacity_scale;
+  // A scan of the whole field: once per scene, not per frame.
+  if (!(t.params_.vec_reference > 0)) t.params_.vec_reference = std::max(largest_magnitude(*t.vectors_), 1e-30);
   IconTableParams icons = s.icons;
   icons.seed = s.seed;
   t.icons_ = std::make_shared<const IconTable>(in.kernel, icons,

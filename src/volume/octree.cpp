@@ -1,14 +1,13 @@
 #include "volume/octree.h"
 
-#include "util/threads.h"
-
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
-#include <thread>
+
+#include "util/threads.h"
 
 namespace refsplat {
 

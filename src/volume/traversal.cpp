@@ -1,15 +1,14 @@
 #include "volume/traversal.h"
 
-#include "util/threads.h"
-
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <thread>
 
 #include <glm/geometric.hpp>
+
+#include "util/threads.h"
 
 namespace refsplat {
 
