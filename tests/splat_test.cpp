@@ -15,6 +15,7 @@
 #include "scene/examples.h"
 #include "splat/frame.h"
 #include "test_util.h"
+#include "volume/vertical.h"
 
 using namespace refsplat;
 
@@ -204,6 +205,59 @@ TEST(Splat, GoldenHashes) {
     s.width = s.height = 128;
     const Framebuffer fb = SceneRenderer(s, load_scene_volume(s)).render(0, RasterOptions{});
     EXPECT_EQ(hex64(hash_framebuffer(fb)), c.hash) << to_string(c.kind) << (c.proj == Projection::Orthographic ? " ortho" : " persp");
+  }
+}
+
+// Seams (issue: faint lines every 8 grid points in the default view): a
+// smooth ramp viewed along each axis in the octree order shows no jump at
+// subtree edges beyond the interior's variation, and equals the depth order.
+double worst_second_difference(const Framebuffer& fb, int axis_row) {
+  // Luminance along the middle row (or column), interior only.
+  const int n = axis_row == 0 ? fb.width() : fb.height();
+  std::vector<double> l(static_cast<size_t>(n));
+  for (int q = 0; q < n; ++q) {
+    const Rgba c = axis_row == 0 ? fb.color(q, fb.height() / 2) : fb.color(fb.width() / 2, q);
+    l[size_t(q)] = double(c[0]) + c[1] + c[2];
+  }
+  // Second differences one lattice period (4 pixels) apart: the footprint
+  // ripple repeats with the period and cancels; the ramp is nearly linear.
+  double worst = 0;
+  // The volume covers about the middle 55 % of the image (framing fits its
+  // bounding sphere): stay well inside it, away from its edges.
+  for (int q = n / 2 - n / 5; q <= n / 2 + n / 5; ++q)
+    worst = std::max(worst, std::fabs(l[size_t(q - 4)] - 2 * l[size_t(q)] + l[size_t(q + 4)]));
+  return worst;
+}
+
+TEST(Splat, AxisAlignedViewsHaveNoSeamsAtSubtreeEdges) {
+  const int n = 33;
+  Volume v(Grid::regular({n, n, n}, {0, 0, 0}, {1.0 / (n - 1), 1.0 / (n - 1), 1.0 / (n - 1)}));
+  std::vector<float> ramp(size_t(n) * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) ramp[v.grid().index(i, j, k)] = float(i + j + k) / float(3 * (n - 1));
+  v.add_scalar("ramp", ramp);
+  const glm::dvec3 axes[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const glm::dvec3& axis : axes) {
+    Scene s;
+    s.scalar = "ramp";
+    s.colormap = "grey";  // linear: the ramp stays a ramp on screen
+    s.opacity = {{0.0f, 0.05f}, {1.0f, 0.05f}};
+    s.width = s.height = 132;  // four pixels a grid point
+    s.eye = glm::dvec3(0.5) + 3.0 * axis;
+    s.up = axis.y == 0 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1);
+    s.order = DrawOrder::Octree;
+    const Framebuffer octree = SceneRenderer(s, drawn_volume(v, s.vertical, s.z_scale)).render(0, RasterOptions{});
+    s.order = DrawOrder::DepthSorted;
+    const Framebuffer sorted = SceneRenderer(s, drawn_volume(v, s.vertical, s.z_scale)).render(0, RasterOptions{});
+    SCOPED_TRACE("view along " + std::to_string(axis.x) + " " + std::to_string(axis.y) + " " + std::to_string(axis.z));
+    for (int dir : {0, 1}) {
+      // The ramp's own curvature on screen is nil; the footprint ripple is
+      // what the depth order shows. A seam is a spike well above it.
+      const double seam = worst_second_difference(octree, dir), ripple = worst_second_difference(sorted, dir);
+      EXPECT_LE(seam, 1.5 * ripple + 1e-4) << (dir == 0 ? "along rows" : "along columns");
+    }
+    EXPECT_TRUE(test::same_pixels(octree, sorted)) << test::first_difference(octree, sorted);
   }
 }
 

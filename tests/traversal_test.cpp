@@ -249,7 +249,15 @@ TEST(Traversal, OverlappingPairsDrawnNearerFirst) {
                   eye.x, eye.y, eye.z, proj == Projection::Orthographic ? "ortho" : "persp", overlapping,
                   100.0 * double(inverted[0]) / double(overlapping), 100.0 * double(inverted[1]) / double(overlapping));
       EXPECT_EQ(inverted[1], 0u);  // sorted by centre depth: never
-      EXPECT_GT(inverted[0], 0u);  // the cell order cannot avoid it
+      // An axis-aligned orthographic view ties the octree's children on two
+      // axes; the walk then orders their columns, so it too never does (the
+      // seam fix; it was 14 % here before). Elsewhere the cell order cannot
+      // avoid it.
+      const bool axis_aligned = proj == Projection::Orthographic && eye.y == 0.5 && eye.z == 0.5;
+      if (axis_aligned)
+        EXPECT_EQ(inverted[0], 0u);
+      else
+        EXPECT_GT(inverted[0], 0u);
     }
   }
 }

@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -89,6 +90,62 @@ class Walker {
   bool ortho_high_near_[3];
 };
 
+// An orthographic view direction with no component along an axis ties the
+// octree's children on that axis: they lie at the same depth, and the walk
+// draws one whole subtree, then its twin beside it, so near splats of the
+// first come before far splats of the second where their footprints
+// overlap, a faint line every subtree edge. Below this, a component counts
+// as none (an orbit's 90-degree frames have cosines of 6e-17).
+constexpr double kTiedAxis = 1e-12;
+
+// The seam-free octree order for an orthographic view with tied axes: the
+// octree's order of the columns along the tied axes (the same walk with the
+// tied axes collapsed), and within a column, whose points lie at one depth,
+// grid index order, which is the same everywhere (no jumps at subtree edges).
+// Both orders are valid visibility orders for the cells.
+void order_tied_columns(const Octree& octree, const Camera& camera, std::vector<uint32_t>& out,
+                        tbb::task_arena& arena) {
+  const Grid& g = octree.grid();
+  bool tied[3], high_near[3];
+  for (int a = 0; a < 3; ++a) {
+    tied[a] = std::fabs(camera.direction()[a]) < kTiedAxis;
+    high_near[a] = camera.direction()[a] * (g.increasing(a) ? 1.0 : -1.0) < 0;  // as Walker
+  }
+  struct Key {
+    uint64_t column;  // the walk's rank of the point's column, larger first
+    uint32_t index;
+  };
+  thread_local std::vector<Key> kept_keys;
+  std::vector<Key>& keys = kept_keys;
+  keys.resize(out.size());
+  const auto& d = g.dims();
+  const int top = octree.top_level();
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), out.size(), [&](size_t n) {
+      const uint32_t p = out[n];
+      const uint32_t xyz[3] = {p % uint32_t(d[0]), p / uint32_t(d[0]) % uint32_t(d[1]), p / (uint32_t(d[0]) * uint32_t(d[1]))};
+      // The walk visits children in decreasing (child bits ^ near bits),
+      // z the most significant bit, level by level from the root.
+      uint64_t code = 0;
+      for (int level = top - 1; level >= 0; --level)
+        for (int a = 2; a >= 0; --a)
+          if (!tied[a]) code = (code << 1) | (((xyz[a] >> level) & 1u) ^ uint32_t(high_near[a]));
+      keys[n] = {code, p};
+    });
+    tbb::parallel_sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return a.column > b.column || (a.column == b.column && a.index < b.index);
+    });
+  });
+  for (size_t n = 0; n < keys.size(); ++n) out[n] = keys[n].index;
+}
+
+bool has_tied_axis(const Camera& camera) {
+  if (camera.projection() != Projection::Orthographic) return false;
+  for (int a = 0; a < 3; ++a)
+    if (std::fabs(camera.direction()[a]) < kTiedAxis) return true;
+  return false;
+}
+
 }  // namespace
 
 std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, const Selection& selection,
@@ -144,6 +201,7 @@ void back_to_front(const Octree& octree, const Camera& camera, const Selection& 
                         [&](size_t n) { std::copy(parts[n].begin(), parts[n].end(), out.begin() + start[n]); });
     });
   }
+  if (order == DrawOrder::Octree && has_tied_axis(camera)) order_tied_columns(octree, camera, out, arena);
   if (order == DrawOrder::DepthSorted) {
     struct Key {
       double depth;

@@ -3,8 +3,11 @@
 // DrawOrder::Octree is the thesis's order (5.2): at every node the children
 // are visited farthest first, which is a valid visibility order for the
 // cells (the box of one grid spacing around each point) in orthographic and
-// perspective views, eye inside or outside the volume. Ties cannot occur:
-// the order is a function of the camera alone.
+// perspective views, eye inside or outside the volume. In orthographic views
+// with no view component along an axis, children tied in depth on that axis
+// are not walked one after the other (a seam where footprints overlap):
+// the walk orders the columns along the tied axes, and a column's points,
+// at one depth, go in grid-index order (docs/volume.md).
 //
 // DrawOrder::DepthSorted sorts the points by the depth of their centres
 // (distance along the view direction; distance from the eye in perspective),
