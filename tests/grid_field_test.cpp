@@ -43,12 +43,12 @@ TEST(Grid, BadGridsAreRejected) {
 // Pressure levels drawn as they are, evenly spaced, or as log-pressure.
 TEST(Grid, VerticalAxisRemapping) {
   const Grid p = Grid::rectilinear({0, 2.5, 5}, {-1, 1}, {1000, 500, 100, 10});
-  const Grid idx = remap_vertical(p, VerticalAxis::Index, 3);
+  const Grid idx = remap_vertical(p, VerticalAxis::Index, 3, /*positive_down=*/true);
   EXPECT_FALSE(idx.is_regular());  // x and y were rectilinear input
   for (int k = 0; k < 4; ++k) EXPECT_EQ(idx.coord(2, k), 3.0 * k);
   EXPECT_EQ(idx.coord(0, 1), 2.5);
   EXPECT_EQ(idx.coord(1, 0), -1.0);
-  const Grid lg = remap_vertical(p, VerticalAxis::Log, 2);
+  const Grid lg = remap_vertical(p, VerticalAxis::Log, 2, /*positive_down=*/true);
   EXPECT_TRUE(lg.increasing(2));  // pressure falls with height: -ln p rises
   EXPECT_DOUBLE_EQ(lg.coord(2, 3) - lg.coord(2, 0), 2 * std::log(100.0));
   const Grid same = remap_vertical(p, VerticalAxis::Coordinate, 0.5);
@@ -66,6 +66,30 @@ TEST(Grid, VerticalAxisRemapping) {
   EXPECT_THROW(remap_vertical(Grid::regular({2, 2, 3}, {0, 0, -1}), VerticalAxis::Log, 1), std::invalid_argument);
   EXPECT_THROW(remap_vertical(p, VerticalAxis::Index, 0), std::invalid_argument);
   EXPECT_THROW(parse_vertical_axis("pressure"), std::invalid_argument);
+}
+
+// CF 4.3: up is drawn up in every mode, whichever way the data's z grows and
+// whichever order its levels are stored in. The top level (the lowest
+// pressure, or the greatest height) is drawn highest.
+TEST(Grid, VerticalAxisIsUprightInEveryMode) {
+  struct Axis {
+    std::vector<double> z;
+    bool positive_down;
+    int top;  // the level that is highest in the world
+  };
+  const Axis axes[] = {
+      {{1000, 850, 500, 200}, true, 3},  // pressure, surface first (nc4uvt.nc)
+      {{200, 500, 850, 1000}, true, 0},  // pressure, top first (GFS)
+      {{0, 1000, 3000, 9000}, false, 3}, // height, ground first
+      {{9000, 3000, 1000, 0}, false, 0}, // height, top first
+  };
+  for (const Axis& a : axes)
+    for (VerticalAxis mode : {VerticalAxis::Coordinate, VerticalAxis::Index, VerticalAxis::Log}) {
+      if (mode == VerticalAxis::Log && (!a.positive_down || a.z[0] == 0 || a.z[3] == 0)) continue;  // log-pressure only
+      const Grid g = remap_vertical(Grid::rectilinear({0, 1}, {0, 1}, a.z), mode, 1.0, a.positive_down);
+      for (int k = 0; k < 4; ++k)
+        if (k != a.top) EXPECT_GT(g.coord(2, a.top), g.coord(2, k)) << "mode " << int(mode) << " z0 " << a.z[0];
+    }
 }
 
 TEST(Field, LengthsNamesAndMissingData) {

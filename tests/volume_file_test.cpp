@@ -4,6 +4,7 @@
 #include <netcdf.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <tuple>
@@ -230,6 +231,45 @@ TEST(VolumeFiles, NetcdfTruncatedClassicFilesAreRefused) {
   fs::remove_all(d);
 }
 
+// CF 4.3: which way a vertical coordinate grows, from positive or its units.
+TEST(VolumeFiles, NetcdfVerticalDirectionFromCf) {
+  const fs::path d = temp_dir("refsplat_nc_positive");
+  struct Case {
+    const char* positive;
+    const char* units;
+    bool down;
+  };
+  const Case cases[] = {{nullptr, "hPa", true}, {nullptr, "Pa", true},  {nullptr, "millibar", true},
+                        {nullptr, "m", false},  {"down", "m", true},    {"up", "hPa", false},
+                        {nullptr, nullptr, false}};
+  for (const Case& c : cases) {
+    const std::string path = (d / "z.nc").string();
+    int nc, dz, dx, vz, v;
+    ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+    nc_def_dim(nc, "z", 2, &dz);
+    nc_def_dim(nc, "x", 2, &dx);
+    nc_def_var(nc, "z", NC_DOUBLE, 1, &dz, &vz);
+    if (c.positive) nc_put_att_text(nc, vz, "positive", std::strlen(c.positive), c.positive);
+    if (c.units) nc_put_att_text(nc, vz, "units", std::strlen(c.units), c.units);
+    const int dims[3] = {dz, dx, dx};
+    nc_def_var(nc, "q", NC_FLOAT, 3, dims, &v);
+    nc_enddef(nc);
+    const double z[2] = {1000, 500};
+    const float q[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+    nc_put_var_double(nc, vz, z);
+    nc_put_var_float(nc, v, q);
+    nc_close(nc);
+    EXPECT_EQ(read_volume_file(path).z_positive_down, c.down) << (c.positive ? c.positive : "-") << " "
+                                                              << (c.units ? c.units : "-");
+  }
+  // The writer records the direction.
+  TimeSeries ts = read_volume_file((d / "z.nc").string());
+  ts.z_positive_down = true;
+  write_netcdf(ts, (d / "w.nc").string());
+  EXPECT_TRUE(read_volume_file((d / "w.nc").string()).z_positive_down);
+  fs::remove_all(d);
+}
+
 TEST(VolumeFiles, NetcdfHugeRecordCountIsRefusedBeforeAllocating) {
   const fs::path d = temp_dir("refsplat_nc_records");
   const std::string path = (d / "rec.nc").string();
@@ -283,6 +323,21 @@ TEST(VolumeFiles, RealWindDataFromNcarGraphics) {
   EXPECT_EQ(g.dims(), (std::array<int, 3>{128, 64, 14}));
   EXPECT_FALSE(g.increasing(2));  // pressure levels: 1000 hPa down to 10
   EXPECT_EQ(g.coord(2, 0), 1000.0);
+  EXPECT_TRUE(ts.z_positive_down);  // lev: units "hPa"
+  {
+    // Drawn upright in every mode: 10 hPa (the last level) highest.
+    Scene up;
+    up.file = path;
+    for (VerticalAxis mode : {VerticalAxis::Coordinate, VerticalAxis::Index, VerticalAxis::Log}) {
+      up.vertical = mode;
+      const Volume drawn = scene_volume_of_step(up, ts, 0);
+      EXPECT_GT(drawn.grid().coord(2, 13), drawn.grid().coord(2, 0)) << int(mode);
+    }
+    up.z_positive_down = false;  // the scene may overrule the file
+    up.vertical = VerticalAxis::Coordinate;
+    const Volume as_is = scene_volume_of_step(up, ts, 0);
+    EXPECT_LT(as_is.grid().coord(2, 13), as_is.grid().coord(2, 0));
+  }
   const auto t = value_range(ts.steps[0].field("T"));
   ASSERT_TRUE(t);
   EXPECT_GT(t->first, 150.0f);  // kelvin

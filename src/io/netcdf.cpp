@@ -37,6 +37,20 @@ std::string lower(std::string s) {
   return s;
 }
 
+std::string text_attribute(int ncid, int var, const char* att);
+
+// CF 4.3: a vertical coordinate grows downward when its positive attribute
+// says "down" or, without one, when its units are pressure units.
+bool cf_positive_down(int ncid, int var) {
+  const std::string positive = lower(text_attribute(ncid, var, "positive"));
+  if (positive == "down") return true;
+  if (positive == "up") return false;
+  const std::string u = lower(text_attribute(ncid, var, "units"));
+  for (const char* p : {"pa", "hpa", "kpa", "mbar", "millibar", "millibars", "bar", "atm", "mb", "decibar", "dbar"})
+    if (u == p) return true;
+  return false;
+}
+
 std::string text_attribute(int ncid, int var, const char* att) {
   nc_type t;
   size_t len;
@@ -142,6 +156,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   // Coordinates per axis (x = last dimension).
   const int nsp = int(spatial.size());
   std::array<std::vector<double>, 3> coords;
+  bool z_positive_down = false;
   for (int a = 0; a < 3; ++a) {
     if (a >= nsp) {
       coords[size_t(a)] = {0.0};
@@ -156,6 +171,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
     if (it != by_name.end() && vars[size_t(it->second)].dims.size() == 1 && vars[size_t(it->second)].dims[0] == d &&
         numeric(vars[size_t(it->second)].type)) {
       check(name, nc_get_var_double(ncid, vars[size_t(it->second)].id, c.data()), "cannot read coordinate " + dim_names[size_t(d)]);
+      if (a == 2) z_positive_down = cf_positive_down(ncid, vars[size_t(it->second)].id);
     } else {
       for (size_t i = 0; i < n; ++i) c[i] = double(i);
     }
@@ -211,6 +227,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
 
   TimeSeries ts;
   ts.grid = grid;
+  ts.z_positive_down = z_positive_down;
   const size_t n = grid->point_count();
   for (size_t t = t0; t < t1; ++t) {
     Volume vol(grid);
@@ -508,6 +525,8 @@ void write_netcdf(const TimeSeries& ts, const std::string& path) {
   int vt, vz, vy, vx;
   ck(nc_def_var(ncid, "time", NC_DOUBLE, 1, &dt, &vt));
   ck(nc_def_var(ncid, "z", NC_DOUBLE, 1, &dz, &vz));
+  const char* positive = ts.z_positive_down ? "down" : "up";
+  ck(nc_put_att_text(ncid, vz, "positive", std::strlen(positive), positive));
   ck(nc_def_var(ncid, "y", NC_DOUBLE, 1, &dy, &vy));
   ck(nc_def_var(ncid, "x", NC_DOUBLE, 1, &dx, &vx));
   const int dims[4] = {dt, dz, dy, dx};

@@ -227,7 +227,7 @@ Scene parse(const json& root) {
   }
   if (top.has("data")) {
     const Obj d = top.object("data");
-    d.only({"procedural", "size", "time", "file", "variables", "vector", "time_step", "vertical", "z_scale"});
+    d.only({"procedural", "size", "time", "file", "variables", "vector", "time_step", "vertical", "z_scale", "z_positive"});
     s.file = d.text("file", "");
     auto names = [&](const char* key) {
       std::vector<std::string> out;
@@ -251,6 +251,8 @@ Scene parse(const json& root) {
     s.time = d.number("time", -1e9, 1e9, s.time);
     s.vertical = parse_vertical_axis(d.choice("vertical", {"coordinate", "index", "log"}, "coordinate"));
     s.z_scale = d.number("z_scale", 0, 1e6, s.z_scale, true);
+    const std::string positive = d.choice("z_positive", {"auto", "up", "down"}, "auto");
+    if (positive != "auto") s.z_positive_down = positive == "down";
   }
   s.scalar = top.text("scalar", !s.file_variables.empty()      ? s.file_variables[0]
                                 : s.procedural == "tornado" ? "magnitude"

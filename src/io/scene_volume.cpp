@@ -20,7 +20,9 @@ VolumeReadOptions read_options(const Scene& s) {
 }  // namespace
 
 Volume load_scene_volume(const Scene& s) {
-  if (s.file.empty()) return drawn_volume(procedural_volume(s.procedural, s.size, s.time), s.vertical, s.z_scale);
+  if (s.file.empty())
+    return drawn_volume(procedural_volume(s.procedural, s.size, s.time), s.vertical, s.z_scale,
+                        s.z_positive_down.value_or(false));
   VolumeReadOptions o = read_options(s);
   o.time_begin = s.time_step;
   o.time_end = s.time_step + 1;
@@ -35,7 +37,7 @@ TimeSeries load_scene_time_series(const Scene& s) {
 Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t step) {
   Volume v(series.grid);
   for (const Field& f : series.steps.at(step).fields()) v.add(f);
-  return drawn_volume(std::move(v), s.vertical, s.z_scale);
+  return drawn_volume(std::move(v), s.vertical, s.z_scale, s.z_positive_down.value_or(series.z_positive_down));
 }
 
 }  // namespace refsplat

@@ -51,6 +51,9 @@ struct Scene {
   // data's own z coordinate.
   VerticalAxis vertical = VerticalAxis::Coordinate;
   double z_scale = 1;
+  // Whether z grows downward (pressure, depth); unset: as the data file says
+  // (CF positive / pressure units), else up.
+  std::optional<bool> z_positive_down;
 
   // What is splatted and its transfer function.
   std::string scalar = "magnitude";

@@ -63,6 +63,9 @@ class Volume {
 // A sequence of time steps on one grid.
 struct TimeSeries {
   std::shared_ptr<const Grid> grid;
+  // The z coordinate grows downward (CF: positive = "down", or pressure
+  // units): pressure levels, ocean depth. volume/vertical.h draws it upright.
+  bool z_positive_down = false;
   std::vector<double> times;
   std::vector<Volume> steps;
 };

@@ -14,16 +14,21 @@ VerticalAxis parse_vertical_axis(const std::string& s) {
   throw std::invalid_argument("unknown vertical axis '" + s + "' (coordinate, index or log)");
 }
 
-Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale) {
+Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale, bool positive_down) {
   if (!(scale > 0) || !std::isfinite(scale)) throw std::invalid_argument("the z scale must be a finite number > 0");
   const int nz = g.dim(2);
+  // Index: k rises with the level when the coordinate moves upward with k.
+  const double index_sign = g.increasing(2) != positive_down ? 1.0 : -1.0;
   std::vector<double> z(static_cast<size_t>(nz));
   for (int k = 0; k < nz; ++k) {
     const double c = g.coord(2, k);
     if (axis == VerticalAxis::Log && !(c > 0))
       throw std::invalid_argument("a log vertical axis needs z coordinates > 0; level " + std::to_string(k) + " is " +
                                   std::to_string(c));
-    z[size_t(k)] = (axis == VerticalAxis::Coordinate ? c : axis == VerticalAxis::Index ? double(k) : -pm::logd(c)) * scale;
+    const double drawn = axis == VerticalAxis::Coordinate ? (positive_down ? -c : c)
+                         : axis == VerticalAxis::Index    ? index_sign * double(k)
+                                                          : -pm::logd(c);
+    z[size_t(k)] = drawn * scale;
   }
   // Regular stays regular where z is still evenly spaced (index always is;
   // a scaled regular coordinate is too).
@@ -40,14 +45,14 @@ Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale) {
   return Grid::rectilinear(std::move(x), std::move(y), std::move(z));
 }
 
-Volume drawn_volume(Volume v, VerticalAxis axis, double scale) {
+Volume drawn_volume(Volume v, VerticalAxis axis, double scale, bool positive_down) {
   std::vector<float> h(v.grid().point_count());
   const auto& d = v.grid().dims();
   for (int k = 0; k < d[2]; ++k)
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i) h[v.grid().index(i, j, k)] = float(v.grid().coord(2, k));
-  if (axis != VerticalAxis::Coordinate || scale != 1) {
-    Volume drawn(remap_vertical(v.grid(), axis, scale));
+  if (axis != VerticalAxis::Coordinate || scale != 1 || positive_down) {
+    Volume drawn(remap_vertical(v.grid(), axis, scale, positive_down));
     for (const Field& f : v.fields()) drawn.add(f);
     v = std::move(drawn);
   }

@@ -13,10 +13,12 @@
 
 namespace refsplat {
 
+// Each mode draws up as up (CF 4.3): for an axis whose values grow downward
+// (pressure, depth: `positive_down`), larger values are drawn lower.
 enum class VerticalAxis {
-  Coordinate,  // z as it is
-  Index,       // z = k: levels evenly spaced
-  Log,         // z = -ln(z): needs every coordinate > 0
+  Coordinate,  // z as it is; -z for a downward axis
+  Index,       // the levels evenly spaced, one unit apart, the topmost highest
+  Log,         // -ln(z), log-pressure: needs every coordinate > 0; upright for pressure
 };
 
 // "coordinate", "index", "log"; throws std::invalid_argument otherwise.
@@ -25,11 +27,11 @@ VerticalAxis parse_vertical_axis(const std::string& s);
 // The grid with its z coordinates mapped by `axis` and then multiplied by
 // `scale` (> 0); x and y are kept. Regular where the result is. Throws
 // std::invalid_argument for Log on a coordinate <= 0 or a scale <= 0.
-Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale);
+Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale, bool positive_down = false);
 
 // The volume as drawn: the data's z coordinate kept as the scalar field
 // "height" (the altitude of thesis figure 6-6), then the z axis remapped by
 // `axis` and `scale` (no copy of the grid when they change nothing).
-Volume drawn_volume(Volume data, VerticalAxis axis, double scale);
+Volume drawn_volume(Volume data, VerticalAxis axis, double scale, bool positive_down = false);
 
 }  // namespace refsplat
