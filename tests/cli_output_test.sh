@@ -19,7 +19,14 @@ grep -q "cannot write $d/x.png: File too large" "$d/err" || fail "no reason give
 [ $? -ne 0 ] || fail "animate into a full disk exited 0"
 ls "$d" | grep -q '\.tmp' && fail "animate left temporary files: $(ls -A "$d")"
 
-# 2. animate --time-series --gif: one frame per step, and the GIF.
+# 2. A camera that misses most of the volume is pointed out.
+echo '{"data": {"procedural": "tornado", "size": 12}, "camera": {"projection": "perspective", "eye": [0.5, 0.5, 0.6], "target": [0.5, 0.5, 0]}, "image": {"width": 64, "height": 64}}' >"$d/near.json"
+"$refsplat" render "$d/near.json" -o "$d/near.png" >"$d/out" 2>"$d/err" || fail "render near.json: $(cat "$d/err")"
+grep -q "warning: .* primitives (.*%) were culled" "$d/err" || fail "no warning for a mostly culled frame: $(cat "$d/err")"
+"$refsplat" render --example tornado -o "$d/ok.png" >"$d/out" 2>"$d/err"
+grep -q "warning" "$d/err" && fail "a warning for a framed scene: $(cat "$d/err")"
+
+# 3. animate --time-series --gif: one frame per step, and the GIF.
 if command -v ncgen >/dev/null; then
   cat >"$d/ts.cdl" <<'CDL'
 netcdf ts {

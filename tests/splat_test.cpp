@@ -261,4 +261,21 @@ TEST(Splat, AxisAlignedViewsHaveNoSeamsAtSubtreeEdges) {
   }
 }
 
+// A stretched z axis carries the scene's eye and target along (they are in
+// the data's coordinates), so the view still frames the volume.
+TEST(Splat, ZScaleKeepsTheCameraOnTheVolume) {
+  Scene s = example_scene("tornado");
+  s.size = 16;
+  s.width = s.height = 96;
+  s.planes.clear();
+  for (double z_scale : {1.0, 10.0, 0.1}) {
+    s.z_scale = z_scale;
+    const SceneRenderer r(s, load_scene_volume(s));
+    EXPECT_NEAR(r.drawn_point(*s.eye).z, s.eye->z * z_scale, 1e-6 * z_scale);
+    FrameInfo fi;
+    r.render(0, RasterOptions{}, &fi);
+    EXPECT_LT(double(fi.culled), 0.05 * double(fi.primitives)) << "z_scale " << z_scale;
+  }
+}
+
 }  // namespace

@@ -100,6 +100,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Most primitives outside the image is a camera that misses the volume
+// (an eye inside a stretched volume, a far target): say so.
+void warn_if_culled(uint64_t culled, uint64_t primitives) {
+  if (primitives > 0 && double(culled) > 0.05 * double(primitives))
+    std::fprintf(stderr,
+                 "refsplat: warning: %llu of %llu primitives (%.0f%%) were culled (outside the image or degenerate); "
+                 "the camera may not frame the volume (camera.eye, camera.target, data.z_scale)\n",
+                 static_cast<unsigned long long>(culled), static_cast<unsigned long long>(primitives),
+                 100.0 * double(culled) / double(primitives));
+}
+
 void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat format, const std::string& out) {
   Framebuffer fb(dl.width(), dl.height(), format);
   const auto t0 = std::chrono::steady_clock::now();
@@ -111,6 +122,7 @@ void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat f
   write_image(fb, out, flags.alpha);
   fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", out, dl.width(), dl.height(),
              st.primitives, st.culled, st.fragments, secs, hex64(hash_framebuffer(fb)));
+  warn_if_culled(st.culled, st.primitives);
 }
 
 // Primitives of dl whose window-space bounds hold pixel (x, y) (bottom-up),
@@ -351,7 +363,9 @@ int main(int argc, char** argv) {
           Scene step = scene;
           step.time_step = f;
           const SceneRenderer sr(step, scene_volume_of_step(step, ts, size_t(f)));
-          Framebuffer fb = sr.render(0, anim_flags.options());
+          FrameInfo fi;
+          Framebuffer fb = sr.render(0, anim_flags.options(), &fi);
+          warn_if_culled(fi.culled, fi.primitives);
           write_image(fb, frame_path(anim_out, f), anim_flags.alpha);
           fmt::print("{}: time {:g}, hash {}\n", frame_path(anim_out, f), ts.times[size_t(f)], hex64(hash_framebuffer(fb)));
           if (!anim_gif.empty()) steps.push_back(std::move(fb));
@@ -366,18 +380,26 @@ int main(int argc, char** argv) {
       std::vector<Framebuffer> frames;
       frames.reserve(size_t(anim_frames));
       for (int f = 0; f < anim_frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);
+      std::vector<std::pair<uint64_t, uint64_t>> culled(static_cast<size_t>(anim_frames));  // (culled, primitives) per frame
       Progress bar("frames");
       std::atomic<int> done{0};
       const auto t0 = std::chrono::steady_clock::now();
       tbb::task_arena arena(anim_jobs);
       arena.execute([&] {
         tbb::parallel_for(0, anim_frames, [&](int f) {
-          frames[size_t(f)] = sr.render(f, anim_flags.options());
+          FrameInfo fi;
+          frames[size_t(f)] = sr.render(f, anim_flags.options(), &fi);
+          culled[size_t(f)] = {fi.culled, fi.primitives};
           write_image(frames[size_t(f)], frame_path(anim_out, f), anim_flags.alpha);
           ++done;
         });
       });
       bar(1, 1);
+      for (const auto& [c, p] : culled)
+        if (double(c) > 0.05 * double(p)) {
+          warn_if_culled(c, p);  // once, for the first such frame
+          break;
+        }
       for (int f = 0; f < anim_frames; ++f)
         fmt::print("{}: hash {}\n", frame_path(anim_out, f), hex64(hash_framebuffer(frames[size_t(f)])));
       if (!anim_gif.empty()) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "splat/opaque.h"
+#include "util/pinned_math.h"
 
 namespace refsplat {
 
@@ -26,23 +27,53 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
   if (scene_.select_range) selection_.value_range(*scalar_, scene_.select_range->first, scene_.select_range->second);
   selection_.stride(scene_.stride);
   if (scene_.isosurface) mesh_ = isosurface(volume_->grid(), volume_->field(scene_.isosurface->field), scene_.isosurface->value);
+  // The drawn z as an affine function of the data's z, through the first
+  // and last levels ("height" keeps the data's z: volume/vertical.h).
+  const bool remapped = scene_.vertical != VerticalAxis::Coordinate || scene_.z_scale != 1 || scene_.z_positive_down.value_or(false);
+  const Grid& g = volume_->grid();
+  if (remapped && volume_->has("height")) {
+    const Field& h = volume_->field("height");
+    const int top = g.dim(2) - 1;
+    const double h0 = h.data[g.index(0, 0, 0)], h1 = h.data[g.index(0, 0, top)];
+    const double a = top > 0 && h1 != h0 ? (g.coord(2, top) - g.coord(2, 0)) / (h1 - h0) : scene_.z_scale;
+    z_map_ = std::make_pair(a, g.coord(2, 0) - a * h0);
+  }
+}
+
+glm::dvec3 SceneRenderer::drawn_point(glm::dvec3 p) const {
+  if (!z_map_) return p;
+  p.z = z_map_->first * p.z + z_map_->second;
+  return p;
 }
 
 Camera SceneRenderer::camera(int frame) const {
   const Grid& g = volume_->grid();
   const glm::dvec3 lo = g.lower(), hi = g.upper();
   const glm::dvec3 centre = 0.5 * (lo + hi);
-  const glm::dvec3 target = scene_.target.value_or(centre);
+  // The scene's eye and target are in the data's coordinates: a remapped
+  // z axis carries them along, so a z_scale keeps the view it scales.
+  const glm::dvec3 target = scene_.target ? drawn_point(*scene_.target) : centre;
   const double radius = 0.5 * glm::length(hi - lo);
-  const glm::dvec3 eye = scene_.eye.value_or(target + glm::dvec3(0, 0, 3 * radius));
+  glm::dvec3 eye = scene_.eye ? drawn_point(*scene_.eye) : target + glm::dvec3(0, 0, 3 * radius);
+  if (z_map_ && scene_.projection == Projection::Perspective && eye != target) {
+    // Stretched, the volume may not fit the field of view from the carried
+    // eye (no similarity maps the view): back off along the line of sight
+    // until its bounding sphere does.
+    const double aspect = double(scene_.width) / double(scene_.height);
+    const double half_v = 0.5 * scene_.fovy * pm::kPi / 180;
+    const double half = std::min(half_v, pm::atan2d(pm::tand(half_v) * aspect, 1.0));
+    const double need = (glm::length(centre - target) + 1.05 * radius) / pm::sind(half);
+    const double have = glm::length(eye - target);
+    if (have < need) eye = target + (eye - target) * (need / have);
+  }
   Camera cam(eye, target, scene_.up, scene_.projection, scene_.width, scene_.height);
   if (scene_.projection == Projection::Perspective) cam.set_fovy_degrees(scene_.fovy);
   if (scene_.orbit_frames > 0) cam = cam.orbited(frame, scene_.orbit_frames);
   // Frame the volume (and the opaque planes) so that nothing is clipped.
   glm::dvec3 blo = lo, bhi = hi;
   for (const PlaneParams& p : scene_.planes) {
-    blo = glm::min(blo, p.center - glm::dvec3(p.size));
-    bhi = glm::max(bhi, p.center + glm::dvec3(p.size));
+    blo = glm::min(blo, drawn_point(p.center) - glm::dvec3(p.size));
+    bhi = glm::max(bhi, drawn_point(p.center) + glm::dvec3(p.size));
   }
   cam.frame_box(blo, bhi);
   if (scene_.projection == Projection::Orthographic) {
@@ -56,7 +87,10 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
   const Camera cam = camera(frame);
   DrawList dl(scene_.width, scene_.height);
   dl.clear({scene_.background, 1.0f, true, true});
-  for (const PlaneParams& p : scene_.planes) emit_plane(dl, cam, p);
+  for (PlaneParams p : scene_.planes) {
+    p.center = drawn_point(p.center);  // in the data's coordinates, as the camera
+    emit_plane(dl, cam, p);
+  }
   if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, scene_.isosurface->color);
   const std::vector<uint32_t> order = back_to_front(*octree_, cam, selection_, scene_.order, scene_.threads);
   const SplatPoints points(volume_->grid(), order);
@@ -76,7 +110,8 @@ Framebuffer SceneRenderer::render(int frame, const RasterOptions& options, Frame
   Framebuffer fb(scene_.width, scene_.height, scene_.framebuffer);
   RasterOptions opt = options;
   if (opt.threads == 0) opt.threads = scene_.threads;
-  rasterize(dl, fb, opt);
+  const RasterStats stats = rasterize(dl, fb, opt);
+  if (info) info->culled = stats.culled;
   return fb;
 }
 

@@ -25,6 +25,7 @@ struct FrameInfo {
   size_t splats = 0;    // splats (or bundles) drawn
   size_t opaque_triangles = 0;
   uint64_t primitives = 0;  // DrawList::primitive_count(): triangles (a quad is two), lines, points
+  uint64_t culled = 0;      // render() only: primitives the raster dropped (RasterStats::culled)
 };
 
 class SceneRenderer {
@@ -36,6 +37,9 @@ class SceneRenderer {
   const Scene& scene() const { return scene_; }
   const Volume& volume() const { return *volume_; }
   Camera camera(int frame) const;
+  // A point of the data's coordinates where the drawn volume has it (the
+  // z axis remapped as volume/vertical.h draws it).
+  glm::dvec3 drawn_point(glm::dvec3 data_point) const;
   DrawList draw_list(int frame, FrameInfo* info = nullptr) const;
   Framebuffer render(int frame, const RasterOptions& options, FrameInfo* info = nullptr) const;
   // Bytes held by the prepared scene (fields, octree, mesh).
@@ -51,6 +55,7 @@ class SceneRenderer {
   Selection selection_;
   TriangleMesh mesh_;
   std::optional<AnyTechnique> technique_;
+  std::optional<std::pair<double, double>> z_map_;  // drawn z = first * data z + second
 };
 
 }  // namespace refsplat
