@@ -6,6 +6,7 @@
 #include "test_util.h"
 #include "volume/derived.h"
 #include "volume/field.h"
+#include "volume/isosurface.h"
 #include "volume/vertical.h"
 
 using namespace refsplat;
@@ -87,9 +88,38 @@ TEST(Grid, VerticalAxisIsUprightInEveryMode) {
     for (VerticalAxis mode : {VerticalAxis::Coordinate, VerticalAxis::Index, VerticalAxis::Log}) {
       if (mode == VerticalAxis::Log && (!a.positive_down || a.z[0] == 0 || a.z[3] == 0)) continue;  // log-pressure only
       const Grid g = remap_vertical(Grid::rectilinear({0, 1}, {0, 1}, a.z), mode, 1.0, a.positive_down);
-      for (int k = 0; k < 4; ++k)
-        if (k != a.top) EXPECT_GT(g.coord(2, a.top), g.coord(2, k)) << "mode " << int(mode) << " z0 " << a.z[0];
+      for (int k = 0; k < 4; ++k) {
+        if (k == a.top) continue;
+        EXPECT_GT(g.coord(2, a.top), g.coord(2, k)) << "mode " << int(mode) << " z0 " << a.z[0];
+      }
     }
+}
+
+// A global longitude (0 .. 357.5 by 2.5) is periodic: gradients at its ends
+// are central across the seam, and an isosurface closes across it.
+TEST(Grid, PeriodicLongitudeWrapsGradientsAndIsosurfaces) {
+  const int nx = 144;
+  Grid g = Grid::regular({nx, 2, 3}, {0, 0, 0}, {2.5, 1, 1});
+  EXPECT_THROW(Grid(g).set_period(0, 350.0), std::invalid_argument);  // the steps go round 360
+  EXPECT_THROW(Grid(g).set_period(1, 2.0), std::invalid_argument);    // too few nodes
+  g.set_period(0, 360.0);
+  EXPECT_EQ(g.coord_after(0, nx - 1), 360.0);
+  EXPECT_EQ(g.coord_before(0, 0), -2.5);
+  EXPECT_EQ(g.coord_after(0, 3), g.coord(0, 4));
+  const double k = 2 * M_PI / 360, h = 2.5;
+  std::vector<float> s(g.point_count());
+  for (size_t p = 0; p < s.size(); ++p) s[p] = float(std::cos(k * g.coord(0, int(p % nx))));
+  Volume v(g);
+  const Field grad = gradient(g, v.add_scalar("s", s));
+  // Central differences give -sin(k x) sin(k h) / h everywhere, seam
+  // included: 0 at x = 0, where a one-sided difference gives -k^2 h / 2.
+  EXPECT_NEAR(grad.data[0], 0.0, 1e-7);
+  EXPECT_NEAR(grad.data[3 * size_t(nx - 1)], -std::sin(k * 357.5) * std::sin(k * h) / h, 1e-7);
+  // cos(k x) = 0.5 crosses the seam: the cells across it are cut too.
+  const TriangleMesh m = isosurface(g, v.field("s"), 0.99999f);
+  bool across = false;
+  for (const glm::vec3& q : m.positions) across = across || q.x > 357.5f;
+  EXPECT_TRUE(across) << "no triangle between 357.5 and 360";
 }
 
 TEST(Field, LengthsNamesAndMissingData) {

@@ -270,6 +270,39 @@ TEST(VolumeFiles, NetcdfVerticalDirectionFromCf) {
   fs::remove_all(d);
 }
 
+// CF 4.2: a longitude whose uniform steps go once round is periodic.
+TEST(VolumeFiles, NetcdfGlobalLongitudeIsPeriodic) {
+  const fs::path d = temp_dir("refsplat_nc_lon");
+  struct Case {
+    int n;
+    double step;
+    const char* units;
+    bool periodic;
+  };
+  const Case cases[] = {{144, 2.5, "degrees_east", true}, {143, 2.5, "degrees_east", false}, {144, 2.5, "m", false},
+                        {36, 10, "degree_east", true}};
+  for (const Case& c : cases) {
+    const std::string path = (d / "lon.nc").string();
+    int nc, dy, dx, vx, v;
+    ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+    nc_def_dim(nc, "y", 2, &dy);
+    nc_def_dim(nc, "x", size_t(c.n), &dx);
+    nc_def_var(nc, "x", NC_DOUBLE, 1, &dx, &vx);
+    nc_put_att_text(nc, vx, "units", std::strlen(c.units), c.units);
+    const int dims[2] = {dy, dx};
+    nc_def_var(nc, "q", NC_FLOAT, 2, dims, &v);
+    nc_enddef(nc);
+    std::vector<double> x(size_t(c.n));
+    for (int i = 0; i < c.n; ++i) x[size_t(i)] = i * c.step;
+    std::vector<float> q(2 * size_t(c.n), 1.0f);
+    nc_put_var_double(nc, vx, x.data());
+    nc_put_var_float(nc, v, q.data());
+    nc_close(nc);
+    EXPECT_EQ(read_volume_file(path).grid->period(0) == 360.0, c.periodic) << c.n << " x " << c.step << " " << c.units;
+  }
+  fs::remove_all(d);
+}
+
 TEST(VolumeFiles, NetcdfHugeRecordCountIsRefusedBeforeAllocating) {
   const fs::path d = temp_dir("refsplat_nc_records");
   const std::string path = (d / "rec.nc").string();

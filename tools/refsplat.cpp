@@ -318,8 +318,9 @@ int main(int argc, char** argv) {
       fmt::print("{}: {}x{}x{} points ({}), {} time step{}\n", info_scene, g.dim(0), g.dim(1), g.dim(2),
                  g.is_regular() ? "regular" : "rectilinear", ts.steps.size(), ts.steps.size() == 1 ? "" : "s");
       for (int a = 0; a < 3; ++a)
-        fmt::print("  {}: {:g} .. {:g}{}\n", "xyz"[a], g.coord(a, 0), g.coord(a, g.dim(a) - 1),
-                   g.increasing(a) ? "" : " (decreasing)");
+        fmt::print("  {}: {:g} .. {:g}{}{}\n", "xyz"[a], g.coord(a, 0), g.coord(a, g.dim(a) - 1),
+                   g.increasing(a) ? "" : " (decreasing)",
+                   g.period(a) > 0 ? fmt::format(" (periodic, {:g})", g.period(a)) : std::string());
       print_fields(ts.steps[0]);
     } else if (*info) {
       need_one(info_scene, info_example);

@@ -51,6 +51,14 @@ bool cf_positive_down(int ncid, int var) {
   return false;
 }
 
+// CF 4.2: a longitude coordinate, by its units or standard name.
+bool cf_longitude(int ncid, int var) {
+  const std::string u = lower(text_attribute(ncid, var, "units"));
+  for (const char* l : {"degrees_east", "degree_east", "degree_e", "degrees_e", "degreee", "degreese"})
+    if (u == l) return true;
+  return lower(text_attribute(ncid, var, "standard_name")) == "longitude";
+}
+
 std::string text_attribute(int ncid, int var, const char* att) {
   nc_type t;
   size_t len;
@@ -157,6 +165,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   const int nsp = int(spatial.size());
   std::array<std::vector<double>, 3> coords;
   bool z_positive_down = false;
+  bool x_longitude = false;  // CF 4.2: units degrees_east (or standard_name longitude)
   for (int a = 0; a < 3; ++a) {
     if (a >= nsp) {
       coords[size_t(a)] = {0.0};
@@ -172,6 +181,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
         numeric(vars[size_t(it->second)].type)) {
       check(name, nc_get_var_double(ncid, vars[size_t(it->second)].id, c.data()), "cannot read coordinate " + dim_names[size_t(d)]);
       if (a == 2) z_positive_down = cf_positive_down(ncid, vars[size_t(it->second)].id);
+      if (a == 0) x_longitude = cf_longitude(ncid, vars[size_t(it->second)].id);
     } else {
       for (size_t i = 0; i < n; ++i) c[i] = double(i);
     }
@@ -189,6 +199,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   }
   std::shared_ptr<const Grid> grid;
   try {
+    Grid grid_value;
     if (regular) {
       glm::dvec3 o, s;
       std::array<int, 3> dims;
@@ -198,10 +209,24 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
         o[a] = c[0];
         s[a] = c.size() > 1 ? c[1] - c[0] : 1.0;
       }
-      grid = std::make_shared<const Grid>(Grid::regular(dims, o, s));
+      grid_value = Grid::regular(dims, o, s);
     } else {
-      grid = std::make_shared<const Grid>(Grid::rectilinear(coords[0], coords[1], coords[2]));
+      grid_value = Grid::rectilinear(coords[0], coords[1], coords[2]);
     }
+    // A longitude whose uniform steps go once round (0 .. 357.5 by 2.5) is
+    // periodic: its last node's neighbour is its first.
+    const auto& lon = coords[0];
+    if (x_longitude && lon.size() >= 3) {
+      const double h = std::fabs(lon[1] - lon[0]);
+      if (std::fabs(h * double(lon.size()) - 360.0) < 1e-6 * 360.0) {
+        try {
+          grid_value.set_period(0, 360.0);
+        } catch (const std::invalid_argument&) {
+          // steps not uniform: not periodic
+        }
+      }
+    }
+    grid = std::make_shared<const Grid>(std::move(grid_value));
   } catch (const std::invalid_argument& e) {
     fail(name, e.what());
   }

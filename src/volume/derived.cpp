@@ -58,16 +58,20 @@ Field gradient(const Grid& g, const Field& f, std::string name) {
         bool known = true;
         for (int a = 0; a < 3; ++a) {
           const int n = idx[a], m = d[a];
-          const bool has_lo = n > 0 && !std::isnan(f.data[p - stride[a]]);
-          const bool has_hi = n < m - 1 && !std::isnan(f.data[p + stride[a]]);
+          // Neighbours; a periodic axis wraps (a global longitude's seam).
+          const bool wraps = g.period(a) > 0;
+          const size_t lo = n > 0 ? p - stride[a] : p + size_t(m - 1) * stride[a];
+          const size_t hi = n < m - 1 ? p + stride[a] : p - size_t(m - 1) * stride[a];
+          const bool has_lo = (n > 0 || wraps) && !std::isnan(f.data[lo]);
+          const bool has_hi = (n < m - 1 || wraps) && !std::isnan(f.data[hi]);
           const double v = f.data[p];
           double grad = 0;
           if (has_lo && has_hi)
-            grad = (double(f.data[p + stride[a]]) - double(f.data[p - stride[a]])) / (g.coord(a, n + 1) - g.coord(a, n - 1));
+            grad = (double(f.data[hi]) - double(f.data[lo])) / (g.coord_after(a, n) - g.coord_before(a, n));
           else if (has_hi)
-            grad = (double(f.data[p + stride[a]]) - v) / (g.coord(a, n + 1) - g.coord(a, n));
+            grad = (double(f.data[hi]) - v) / (g.coord_after(a, n) - g.coord(a, n));
           else if (has_lo)
-            grad = (v - double(f.data[p - stride[a]])) / (g.coord(a, n) - g.coord(a, n - 1));
+            grad = (v - double(f.data[lo])) / (g.coord(a, n) - g.coord_before(a, n));
           else if (m > 1)
             known = false;  // both neighbours missing: the derivative is unknown
           o[a] = float(grad);

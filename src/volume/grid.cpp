@@ -100,4 +100,29 @@ double Grid::min_spacing() const {
   return m < 1e300 ? m : 1.0;
 }
 
+Grid& Grid::set_period(int axis, double period) {
+  const int m = dims_[axis];
+  const auto& c = coords_[axis];
+  if (!(period > 0) || !std::isfinite(period) || m < 3)
+    throw std::invalid_argument("a periodic axis needs a period > 0 and at least 3 nodes");
+  const double h = c[1] - c[0];
+  for (int n = 2; n < m; ++n)
+    if (std::fabs((c[size_t(n)] - c[size_t(n - 1)]) - h) > 1e-6 * std::fabs(h))
+      throw std::invalid_argument("a periodic axis needs uniform steps");
+  if (std::fabs(std::fabs(h) * m - period) > 1e-6 * period)
+    throw std::invalid_argument("a periodic axis's steps must add up to its period");
+  period_[axis] = period;
+  return *this;
+}
+
+double Grid::coord_after(int axis, int n) const {
+  if (n + 1 < dims_[axis] || period_[axis] == 0) return coord(axis, n + 1);
+  return coord(axis, 0) + (increasing_[axis] ? period_[axis] : -period_[axis]);
+}
+
+double Grid::coord_before(int axis, int n) const {
+  if (n > 0 || period_[axis] == 0) return coord(axis, n - 1);
+  return coord(axis, dims_[axis] - 1) - (increasing_[axis] ? period_[axis] : -period_[axis]);
+}
+
 }  // namespace refsplat

@@ -51,11 +51,24 @@ class Grid {
   // The smallest node spacing over the axes (a "grid unit" for sizes).
   double min_spacing() const;
 
+  // A periodic axis (a global longitude: CF degrees_east spanning 360): the
+  // node after the last is the first again, `period` further along. 0 when
+  // the axis is not periodic. Derived fields and isosurfaces wrap across it.
+  double period(int axis) const { return period_[axis]; }
+  // Throws std::invalid_argument unless the axis has at least 3 nodes,
+  // uniform steps, and steps * nodes equal to the period (to 1e-6).
+  Grid& set_period(int axis, double period);
+  // The coordinate of node n + 1 as seen from node n, and of n - 1: across
+  // the seam of a periodic axis, one period beyond.
+  double coord_after(int axis, int n) const;
+  double coord_before(int axis, int n) const;
+
  private:
   std::array<int, 3> dims_{0, 0, 0};
   std::array<std::vector<double>, 3> coords_;
   std::array<bool, 3> increasing_{true, true, true};
   bool regular_ = true;
+  std::array<double, 3> period_{0, 0, 0};
 };
 
 }  // namespace refsplat

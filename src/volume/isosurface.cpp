@@ -23,26 +23,39 @@ TriangleMesh isosurface(const Grid& g, const Field& f, float iso) {
     const int idx[3] = {i, j, k};
     for (int a = 0; a < 3; ++a) {
       int lo[3] = {i, j, k}, hi[3] = {i, j, k};
-      lo[a] = std::max(0, idx[a] - 1);
-      hi[a] = std::min(d[a] - 1, idx[a] + 1);
+      const bool wraps = g.period(a) > 0;
+      lo[a] = idx[a] > 0 ? idx[a] - 1 : wraps ? d[a] - 1 : 0;
+      hi[a] = idx[a] < d[a] - 1 ? idx[a] + 1 : wraps ? 0 : d[a] - 1;
       const float fl = value(lo[0], lo[1], lo[2]), fh = value(hi[0], hi[1], hi[2]);
-      const double dx = g.coord(a, hi[a]) - g.coord(a, lo[a]);
+      const double xl = lo[a] == idx[a] ? g.coord(a, idx[a]) : g.coord_before(a, idx[a]);
+      const double xh = hi[a] == idx[a] ? g.coord(a, idx[a]) : g.coord_after(a, idx[a]);
+      const double dx = xh - xl;
       r[a] = (std::isnan(fl) || std::isnan(fh) || dx == 0) ? 0.0f : float((fh - fl) / dx);
     }
     return r;
   };
-  for (int k = 0; k + 1 < d[2]; ++k)
-    for (int j = 0; j + 1 < d[1]; ++j)
-      for (int i = 0; i + 1 < d[0]; ++i) {
+  // Cells per axis; a periodic axis has one more, across its seam.
+  int cells[3];
+  for (int a = 0; a < 3; ++a) cells[a] = g.period(a) > 0 ? d[a] : d[a] - 1;
+  for (int k = 0; k < cells[2]; ++k)
+    for (int j = 0; j < cells[1]; ++j)
+      for (int i = 0; i < cells[0]; ++i) {
         glm::vec3 p[8], n[8];
         float v[8];
         bool skip = false;
         for (int c = 0; c < 8; ++c) {
-          const int ci = i + (c & 1), cj = j + ((c >> 1) & 1), ck = k + (c >> 2);
-          v[c] = value(ci, cj, ck);
+          const int at[3] = {i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2)};
+          int idx[3];
+          glm::dvec3 pos;
+          for (int a = 0; a < 3; ++a) {
+            const bool across = at[a] == d[a];  // the seam: the first node, one period on
+            idx[a] = across ? 0 : at[a];
+            pos[a] = across ? g.coord_after(a, d[a] - 1) : g.coord(a, at[a]);
+          }
+          v[c] = value(idx[0], idx[1], idx[2]);
           if (std::isnan(v[c])) skip = true;
-          p[c] = glm::vec3(g.position(ci, cj, ck));
-          n[c] = grad(ci, cj, ck);
+          p[c] = glm::vec3(pos);
+          n[c] = grad(idx[0], idx[1], idx[2]);
         }
         if (skip) continue;
         for (const auto& t : tets) {

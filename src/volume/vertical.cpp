@@ -14,6 +14,17 @@ VerticalAxis parse_vertical_axis(const std::string& s) {
   throw std::invalid_argument("unknown vertical axis '" + s + "' (coordinate, index or log)");
 }
 
+namespace {
+
+// x and y are kept as they are, periodic ones too.
+Grid keep_periods(const Grid& from, Grid to) {
+  for (int a = 0; a < 2; ++a)
+    if (from.period(a) > 0) to.set_period(a, from.period(a));
+  return to;
+}
+
+}  // namespace
+
 Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale, bool positive_down) {
   if (!(scale > 0) || !std::isfinite(scale)) throw std::invalid_argument("the z scale must be a finite number > 0");
   const int nz = g.dim(2);
@@ -37,12 +48,12 @@ Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale, bool positiv
     const glm::dvec3 origin{g.coord(0, 0), g.coord(1, 0), z[0]};
     const glm::dvec3 spacing{g.dim(0) > 1 ? g.coord(0, 1) - g.coord(0, 0) : 1.0,
                              g.dim(1) > 1 ? g.coord(1, 1) - g.coord(1, 0) : 1.0, nz > 1 ? z[1] - z[0] : scale};
-    return Grid::regular(g.dims(), origin, spacing);
+    return keep_periods(g, Grid::regular(g.dims(), origin, spacing));
   }
   std::vector<double> x(size_t(g.dim(0))), y(size_t(g.dim(1)));
   for (int i = 0; i < g.dim(0); ++i) x[size_t(i)] = g.coord(0, i);
   for (int j = 0; j < g.dim(1); ++j) y[size_t(j)] = g.coord(1, j);
-  return Grid::rectilinear(std::move(x), std::move(y), std::move(z));
+  return keep_periods(g, Grid::rectilinear(std::move(x), std::move(y), std::move(z)));
 }
 
 Volume drawn_volume(Volume v, VerticalAxis axis, double scale, bool positive_down) {
