@@ -278,4 +278,46 @@ TEST(Splat, ZScaleKeepsTheCameraOnTheVolume) {
   }
 }
 
+// Derived fields of any vector or scalar, by the names refsplat info lists.
+TEST(Splat, DerivedFieldsByName) {
+  Scene s;
+  s.size = 10;
+  s.width = s.height = 48;
+  for (const char* name : {"velocity_magnitude", "velocity_x", "velocity_z", "magnitude_gradient_magnitude"}) {
+    s.scalar = name;
+    const SceneRenderer r(s, load_scene_volume(s));
+    EXPECT_TRUE(r.volume().has(name)) << name;
+    EXPECT_GT(r.draw_list(0).primitive_count(), 0u) << name;
+  }
+  // The derived magnitude is the procedural one, to float rounding.
+  s.scalar = "velocity_magnitude";
+  const SceneRenderer r(s, load_scene_volume(s));
+  const auto& derived = r.volume().field("velocity_magnitude").data;
+  const auto& analytic = r.volume().field("magnitude").data;  // from the double velocity
+  ASSERT_EQ(derived.size(), analytic.size());
+  for (size_t p = 0; p < derived.size(); ++p) EXPECT_NEAR(derived[p], analytic[p], 1e-6f * (1 + analytic[p]));
+  // Line bundles along a derived vector.
+  s.technique = Technique::LineBundles;
+  s.scalar = "magnitude";
+  s.vector = "magnitude_gradient";
+  EXPECT_GT(SceneRenderer(s, load_scene_volume(s)).draw_list(0).primitive_count(), 0u);
+  // A vector named as the scalar says what to use instead.
+  s.technique = Technique::Scalar;
+  s.scalar = "velocity";
+  try {
+    SceneRenderer(s, load_scene_volume(s));
+    ADD_FAILURE() << "a vector was taken as the scalar";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("use velocity_magnitude, or a component: velocity_x"), std::string::npos)
+        << e.what();
+  }
+  s.scalar = "speed";
+  try {
+    SceneRenderer(s, load_scene_volume(s));
+    ADD_FAILURE() << "an unknown field was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("velocity_magnitude"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace

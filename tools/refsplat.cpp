@@ -27,6 +27,7 @@
 #include "io/scene_file.h"
 #include "io/volume_file.h"
 #include "raster/renderer.h"
+#include "volume/derived.h"
 #include "io/scene_volume.h"
 #include "scene/examples.h"
 #include "splat/frame.h"
@@ -166,12 +167,13 @@ std::vector<std::string> primitives_covering(const DrawList& dl, int x, int y, s
 // One line per field: kind, value range, missing points.
 void print_fields(const Volume& v) {
   for (const Field& f : v.fields()) {
+    const std::string derived = fmt::format("{}", fmt::join(derivable_names(f), ", "));
     if (f.kind == FieldKind::Scalar) {
       const auto r = value_range(f);
-      fmt::print("  {} (scalar): range {}, {} missing\n", f.name,
-                 r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing);
+      fmt::print("  {} (scalar): range {}, {} missing; derives {}\n", f.name,
+                 r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing, derived);
     } else {
-      fmt::print("  {} (vector): {} missing\n", f.name, f.missing);
+      fmt::print("  {} (vector): {} missing; derives {}\n", f.name, f.missing, derived);
     }
   }
 }

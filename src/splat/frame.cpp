@@ -3,14 +3,24 @@
 #include <stdexcept>
 
 #include "splat/opaque.h"
+#include "volume/derived.h"
 #include "util/pinned_math.h"
 
 namespace refsplat {
 
 SceneRenderer::SceneRenderer(Scene scene, Volume volume)
     : scene_(std::move(scene)), volume_(std::make_unique<Volume>(std::move(volume))) {
+  // Derived fields the scene names (wind_magnitude, T_gradient, ...) are made
+  // now, before anything holds a reference into the volume's field list.
+  for (const std::string* name : {&scene_.scalar, &scene_.vector, &scene_.icon_color_by})
+    if (!name->empty() && (name != &scene_.vector || scene_.technique != Technique::Scalar)) field_or_derived(*volume_, *name);
+  if (scene_.isosurface) field_or_derived(*volume_, scene_.isosurface->field);
   scalar_ = &volume_->field(scene_.scalar);
-  if (scalar_->kind != FieldKind::Scalar) throw std::invalid_argument("'" + scene_.scalar + "' is not a scalar field");
+  if (scalar_->kind != FieldKind::Scalar) {
+    const std::vector<std::string> d = derivable_names(*scalar_);
+    throw std::invalid_argument("'" + scene_.scalar + "' is a vector field, not a scalar; use " + d[0] +
+                                ", or a component: " + d[1] + ", " + d[2] + ", " + d[3]);
+  }
   octree_ = std::make_unique<Octree>(volume_->grid(), std::vector<const Field*>{scalar_}, scene_.threads);
   kernel_ = std::make_unique<Kernel>(scene_.kernel);
   std::pair<float, float> range;

@@ -101,4 +101,34 @@ Field unit_vectors(const Field& v, std::string name) {
   return out;
 }
 
+std::vector<std::string> derivable_names(const Field& f) {
+  if (f.kind == FieldKind::Vector) return {f.name + "_magnitude", f.name + "_x", f.name + "_y", f.name + "_z"};
+  return {f.name + "_gradient", f.name + "_gradient_magnitude"};
+}
+
+const Field& field_or_derived(Volume& v, const std::string& name) {
+  if (v.has(name)) return v.field(name);
+  auto from = [&](const std::string& suffix) -> const Field* {
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) return nullptr;
+    const std::string base = name.substr(0, name.size() - suffix.size());
+    return v.has(base) ? &v.field(base) : nullptr;
+  };
+  // Longest suffix first: S_gradient_magnitude is not (S_gradient)_magnitude
+  // unless S_gradient exists already.
+  if (const Field* s = from("_gradient_magnitude"); s && s->kind == FieldKind::Scalar)
+    return v.add(magnitude(gradient(v.grid(), *s), name));
+  if (const Field* s = from("_gradient"); s && s->kind == FieldKind::Scalar) return v.add(gradient(v.grid(), *s, name));
+  if (const Field* f = from("_magnitude"); f && f->kind == FieldKind::Vector) return v.add(magnitude(*f, name));
+  for (int c = 0; c < 3; ++c)
+    if (const Field* f = from(std::string("_") + "xyz"[c]); f && f->kind == FieldKind::Vector)
+      return v.add(component(*f, c, name));
+  std::string names, derived;
+  for (const Field& f : v.fields()) {
+    names += (names.empty() ? "" : ", ") + f.name;
+    for (const std::string& d : derivable_names(f)) derived += (derived.empty() ? "" : ", ") + d;
+  }
+  throw std::invalid_argument("no field '" + name + "' (the volume has: " + (names.empty() ? "none" : names) +
+                              "); it derives: " + (derived.empty() ? "none" : derived));
+}
+
 }  // namespace refsplat

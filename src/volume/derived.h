@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "volume/field.h"
 
@@ -17,5 +18,15 @@ Field component(const Field& vec, int c, std::string name = "");
 Field gradient(const Grid& grid, const Field& scalar, std::string name = "");
 // v / |v|; a zero vector gives (0, 0, 0), never NaN.
 Field unit_vectors(const Field& vec, std::string name = "");
+
+// Fields any volume can derive, by name, made on demand: for a vector V,
+// V_magnitude and its components V_x, V_y, V_z; for a scalar S, S_gradient
+// (a vector) and S_gradient_magnitude.
+std::vector<std::string> derivable_names(const Field& f);
+
+// The field `name` of v; when v lacks it but one of its fields derives it
+// (above), the derived field is made and added to v first. Throws
+// std::invalid_argument naming the fields and the derivable names otherwise.
+const Field& field_or_derived(Volume& v, const std::string& name);
 
 }  // namespace refsplat
