@@ -303,6 +303,58 @@ TEST(VolumeFiles, NetcdfGlobalLongitudeIsPeriodic) {
   fs::remove_all(d);
 }
 
+// Grid-relative winds (CF x_wind, y_wind) make the wind when no
+// earth-relative ones do; the vector says which variables it is made of.
+TEST(VolumeFiles, NetcdfGridRelativeWind) {
+  const fs::path d = temp_dir("refsplat_nc_xwind");
+  const std::string path = (d / "w.nc").string();
+  int nc, dy, dx, vu, vv;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+  nc_def_dim(nc, "y", 2, &dy);
+  nc_def_dim(nc, "x", 3, &dx);
+  const int dims[2] = {dy, dx};
+  nc_def_var(nc, "ugrd", NC_FLOAT, 2, dims, &vu);
+  nc_def_var(nc, "vgrd", NC_FLOAT, 2, dims, &vv);
+  nc_put_att_text(nc, vu, "standard_name", 6, "x_wind");
+  nc_put_att_text(nc, vv, "standard_name", 6, "y_wind");
+  nc_enddef(nc);
+  const float u[6] = {1, 2, 3, 4, 5, 6}, v[6] = {-1, -2, -3, -4, -5, -6};
+  nc_put_var_float(nc, vu, u);
+  nc_put_var_float(nc, vv, v);
+  nc_close(nc);
+  const TimeSeries ts = read_volume_file(path);
+  const Field& wind = ts.steps[0].field("wind");
+  EXPECT_EQ(wind.vector(4), glm::vec3(5, -5, 0));
+  EXPECT_EQ(wind.origin, "components ugrd, vgrd, 0");
+  fs::remove_all(d);
+}
+
+// A vector technique takes the volume's only vector field when the scene
+// names none (a VTK file's "wind"), and asks when there are several.
+TEST(VolumeFiles, VectorTechniquesDefaultToTheOnlyVector) {
+  const fs::path d = temp_dir("refsplat_only_vector");
+  Volume v(Grid::regular({4, 4, 4}));
+  std::vector<float> w(3 * 64, 0.5f), s(64, 1.0f);
+  v.add_scalar("t", s);
+  v.add_vector("wind", w);
+  write_vtk(v, (d / "w.vtk").string(), false);
+  Scene sc;
+  sc.technique = Technique::LineBundles;
+  sc.file = (d / "w.vtk").string();
+  sc.scalar = "t";
+  sc.width = sc.height = 32;
+  EXPECT_GT(SceneRenderer(sc, load_scene_volume(sc)).draw_list(0).primitive_count(), 0u);
+  Volume two = load_scene_volume(sc);
+  two.add_vector("gust", w);
+  try {
+    SceneRenderer(sc, std::move(two));
+    ADD_FAILURE() << "two vectors, none named, were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("several vector fields (wind, gust)"), std::string::npos) << e.what();
+  }
+  fs::remove_all(d);
+}
+
 TEST(VolumeFiles, NetcdfHugeRecordCountIsRefusedBeforeAllocating) {
   const fs::path d = temp_dir("refsplat_nc_records");
   const std::string path = (d / "rec.nc").string();

@@ -170,10 +170,11 @@ void print_fields(const Volume& v) {
     const std::string derived = fmt::format("{}", fmt::join(derivable_names(f), ", "));
     if (f.kind == FieldKind::Scalar) {
       const auto r = value_range(f);
-      fmt::print("  {} (scalar): range {}, {} missing; derives {}\n", f.name,
+      fmt::print("  {} (scalar{}): range {}, {} missing; derives {}\n", f.name, f.origin.empty() ? "" : ", " + f.origin,
                  r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing, derived);
     } else {
-      fmt::print("  {} (vector): {} missing; derives {}\n", f.name, f.missing, derived);
+      fmt::print("  {} (vector{}): {} missing; derives {}\n", f.name, f.origin.empty() ? "" : ", " + f.origin, f.missing,
+                 derived);
     }
   }
 }

@@ -286,14 +286,20 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
     // The wind: chosen components, or CF standard names.
     std::vector<std::string> comp = opt.vector_components;
     if (comp.empty()) {
-      std::string e, nn, u;
+      // Earth-relative winds first, else grid-relative ones (x_wind, y_wind).
+      std::string e, nn, gx, gy, u;
       for (int vi : chosen) {
         const std::string sn = text_attribute(ncid, vars[size_t(vi)].id, "standard_name");
         if (sn == "eastward_wind") e = vars[size_t(vi)].name;
         if (sn == "northward_wind") nn = vars[size_t(vi)].name;
+        if (sn == "x_wind") gx = vars[size_t(vi)].name;
+        if (sn == "y_wind") gy = vars[size_t(vi)].name;
         if (sn == "upward_air_velocity") u = vars[size_t(vi)].name;
       }
-      if (!e.empty() && !nn.empty()) comp = {e, nn, u};
+      if (!e.empty() && !nn.empty())
+        comp = {e, nn, u};
+      else if (!gx.empty() && !gy.empty())
+        comp = {gx, gy, u};
     }
     if (!comp.empty()) {
       if (comp.size() < 2 || comp.size() > 3) fail(name, "a vector needs 2 or 3 component variables");
@@ -305,7 +311,9 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
         for (size_t i = 0; i < n; ++i) xyz[3 * i + c] = it->second[i];
       }
       try {
-        vol.add_vector(opt.vector_name, std::move(xyz));
+        std::string origin;
+        for (const std::string& c : comp) origin += (origin.empty() ? "" : ", ") + (c.empty() ? "0" : c);
+        vol.add_vector(opt.vector_name, std::move(xyz), {}, "components " + origin);
       } catch (const std::invalid_argument& e) {
         fail(name, e.what());
       }

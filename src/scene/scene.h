@@ -63,7 +63,7 @@ struct Scene {
   float opacity_scale = 1.0f;                     // multiplies the transfer function's alpha
 
   // Vector techniques.
-  std::string vector = "velocity";
+  std::string vector;  // empty: the volume's only vector field
   LineBundleParams line_bundles;
   bool color_by_scalar = false;  // line bundles: base colour from the scalar's transfer function
   TexturedSplatParams textured;

@@ -8,12 +8,30 @@
 
 namespace refsplat {
 
+namespace {
+
+// The vector techniques' default field: the volume's only vector.
+std::string only_vector_field(const Volume& v) {
+  std::vector<std::string> names;
+  for (const Field& f : v.fields())
+    if (f.kind == FieldKind::Vector) names.push_back(f.name);
+  if (names.size() == 1) return names[0];
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument(names.empty() ? "the technique needs a vector field and the volume has none (a data file's "
+                                              "data.vector names its components)"
+                                            : "the volume has several vector fields (" + list + "): name one as \"vector\"");
+}
+
+}  // namespace
+
 SceneRenderer::SceneRenderer(Scene scene, Volume volume)
     : scene_(std::move(scene)), volume_(std::make_unique<Volume>(std::move(volume))) {
   // Derived fields the scene names (wind_magnitude, T_gradient, ...) are made
   // now, before anything holds a reference into the volume's field list.
+  if (scene_.vector.empty() && scene_.technique != Technique::Scalar) scene_.vector = only_vector_field(*volume_);
   for (const std::string* name : {&scene_.scalar, &scene_.vector, &scene_.icon_color_by})
-    if (!name->empty() && (name != &scene_.vector || scene_.technique != Technique::Scalar)) field_or_derived(*volume_, *name);
+    if (!name->empty()) field_or_derived(*volume_, *name);
   if (scene_.isosurface) field_or_derived(*volume_, scene_.isosurface->field);
   scalar_ = &volume_->field(scene_.scalar);
   if (scalar_->kind != FieldKind::Scalar) {

@@ -26,6 +26,7 @@ struct Field {
   FieldKind kind = FieldKind::Scalar;
   std::vector<float> data;  // point_count values, or 3 * point_count (x, y, z interleaved)
   size_t missing = 0;       // points with missing data
+  std::string origin;       // where it came from, for refsplat info ("U, V, W" for a file's vector); may be empty
 
   int components() const { return kind == FieldKind::Scalar ? 1 : 3; }
   float scalar(size_t p) const { return data[p]; }
@@ -47,7 +48,8 @@ class Volume {
   // Throw std::invalid_argument when the length does not match the grid, the
   // name is empty or already used.
   const Field& add_scalar(std::string name, std::vector<float> data, std::optional<float> fill_value = {});
-  const Field& add_vector(std::string name, std::vector<float> xyz, std::optional<float> fill_value = {});
+  const Field& add_vector(std::string name, std::vector<float> xyz, std::optional<float> fill_value = {},
+                          std::string origin = {});
   const Field& add(Field f);
 
   bool has(const std::string& name) const;
