@@ -329,6 +329,46 @@ TEST(VolumeFiles, NetcdfGridRelativeWind) {
   fs::remove_all(d);
 }
 
+// Omega (Pa s-1) as the w of a wind in m s-1 is pointed out, and the scene
+// can scale or negate a component.
+TEST(VolumeFiles, WindComponentsInDifferentUnitsAreFlagged) {
+  const fs::path d = temp_dir("refsplat_nc_omega");
+  const std::string path = (d / "w.nc").string();
+  int nc, dy, dx, ids[3];
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+  nc_def_dim(nc, "y", 2, &dy);
+  nc_def_dim(nc, "x", 3, &dx);
+  const int dims[2] = {dy, dx};
+  const char* names[3] = {"u", "v", "omega"};
+  const char* units[3] = {"m s-1", "m s-1", "Pa s-1"};
+  for (int c = 0; c < 3; ++c) {
+    nc_def_var(nc, names[c], NC_FLOAT, 2, dims, &ids[c]);
+    nc_put_att_text(nc, ids[c], "units", std::strlen(units[c]), units[c]);
+  }
+  nc_enddef(nc);
+  const float val[6] = {1, 2, 3, 4, 5, 6};
+  for (int c = 0; c < 3; ++c) nc_put_var_float(nc, ids[c], val);
+  nc_close(nc);
+  VolumeReadOptions o;
+  o.vector_components = {"u", "v", "omega"};
+  const TimeSeries ts = read_volume_file(path, o);
+  ASSERT_EQ(ts.warnings.size(), 1u);
+  EXPECT_NE(ts.warnings[0].find("different units (u: m s-1, v: m s-1, omega: Pa s-1)"), std::string::npos)
+      << ts.warnings[0];
+  o.vector_components = {"u", "v"};
+  EXPECT_TRUE(read_volume_file(path, o).warnings.empty());
+  // data.vector_scale: omega negated and scaled.
+  Scene s;
+  s.file = path;
+  s.file_vector = {"u", "v", "omega"};
+  s.vector_scale = {1, 1, -0.1};
+  std::vector<std::string> warnings;
+  const Volume v = load_scene_volume(s, &warnings);
+  EXPECT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(v.field("wind").vector(2), glm::vec3(3, 3, -0.3f));
+  fs::remove_all(d);
+}
+
 // A vector technique takes the volume's only vector field when the scene
 // names none (a VTK file's "wind"), and asks when there are several.
 TEST(VolumeFiles, VectorTechniquesDefaultToTheOnlyVector) {

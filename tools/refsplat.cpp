@@ -179,6 +179,14 @@ void print_fields(const Volume& v) {
   }
 }
 
+// The scene's volume, with what its reader noticed shown as warnings.
+Volume scene_volume_warned(const Scene& scene) {
+  std::vector<std::string> warnings;
+  Volume v = load_scene_volume(scene, &warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "refsplat: warning: %s\n", w.c_str());
+  return v;
+}
+
 Scene load_scene(const std::string& file, const std::string& example) {
   if (!example.empty()) return example_scene(example);
   return read_scene_file(file);
@@ -296,7 +304,7 @@ int main(int argc, char** argv) {
       if (render_flags.threads) scene.threads = render_flags.threads;
       scene.framebuffer = render_flags.color_format(scene.framebuffer);
       const auto t0 = std::chrono::steady_clock::now();
-      const SceneRenderer sr(scene, load_scene_volume(scene));
+      const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(render_frame, &fi);
       const double t_build = seconds_since(t0);
@@ -306,7 +314,7 @@ int main(int argc, char** argv) {
     } else if (*record) {
       need_one(record_scene, record_example);
       const Scene scene = load_scene(record_scene, record_example);
-      const SceneRenderer sr(scene, load_scene_volume(scene));
+      const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(record_frame, &fi);
       write_drawlist_file(dl, record_out);
@@ -325,10 +333,11 @@ int main(int argc, char** argv) {
                    g.increasing(a) ? "" : " (decreasing)",
                    g.period(a) > 0 ? fmt::format(" (periodic, {:g})", g.period(a)) : std::string());
       print_fields(ts.steps[0]);
+      for (const std::string& w : ts.warnings) fmt::print("  warning: {}\n", w);
     } else if (*info) {
       need_one(info_scene, info_example);
       const Scene scene = load_scene(info_scene, info_example);
-      const SceneRenderer sr(scene, load_scene_volume(scene));
+      const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(0, &fi);
       const Grid& g = sr.volume().grid();
@@ -354,6 +363,7 @@ int main(int argc, char** argv) {
         // One frame per time step, the colour range fixed over all of them.
         if (scene.file.empty()) throw std::runtime_error("--time-series needs a scene with a data file");
         const TimeSeries ts = load_scene_time_series(scene);  // read once, drawn step by step
+        for (const std::string& w : ts.warnings) std::fprintf(stderr, "refsplat: warning: %s\n", w.c_str());
         if (!scene.range) {
           float lo = INFINITY, hi = -INFINITY;
           for (const Volume& v : ts.steps)
@@ -380,7 +390,7 @@ int main(int argc, char** argv) {
         }
         return 0;
       }
-      const SceneRenderer sr(scene, load_scene_volume(scene));
+      const SceneRenderer sr(scene, scene_volume_warned(scene));
       std::vector<Framebuffer> frames;
       frames.reserve(size_t(anim_frames));
       for (int f = 0; f < anim_frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);

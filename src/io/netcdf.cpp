@@ -303,6 +303,23 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
     }
     if (!comp.empty()) {
       if (comp.size() < 2 || comp.size() > 3) fail(name, "a vector needs 2 or 3 component variables");
+      if (t == t0) {
+        // Components in different units (omega in Pa s-1 beside u, v in
+        // m s-1) make a vector whose direction means nothing: say so.
+        std::string units, first;
+        bool differ = false;
+        for (const std::string& c : comp) {
+          if (c.empty()) continue;
+          const auto it = by_name.find(c);
+          const std::string u = it == by_name.end() ? "" : text_attribute(ncid, vars[size_t(it->second)].id, "units");
+          if (first.empty() && !u.empty()) first = u;
+          differ = differ || (!u.empty() && !first.empty() && lower(u) != lower(first));
+          units += (units.empty() ? "" : ", ") + c + ": " + (u.empty() ? "no units" : u);
+        }
+        if (differ)
+          ts.warnings.push_back(name + ": the components of '" + opt.vector_name + "' have different units (" + units +
+                                "); data.vector_scale can scale or negate one");
+      }
       std::vector<float> xyz(3 * n, 0.0f);
       for (size_t c = 0; c < comp.size(); ++c) {
         if (comp[c].empty()) continue;

@@ -227,7 +227,8 @@ Scene parse(const json& root) {
   }
   if (top.has("data")) {
     const Obj d = top.object("data");
-    d.only({"procedural", "size", "time", "file", "variables", "vector", "time_step", "vertical", "z_scale", "z_positive"});
+    d.only({"procedural", "size", "time", "file", "variables", "vector", "vector_scale", "time_step", "vertical", "z_scale",
+            "z_positive"});
     s.file = d.text("file", "");
     auto names = [&](const char* key) {
       std::vector<std::string> out;
@@ -245,6 +246,7 @@ Scene parse(const json& root) {
     if (!s.file_vector.empty() && (s.file_vector.size() < 2 || s.file_vector.size() > 3))
       Obj::fail(d.path("vector"), "needs 2 or 3 component variables");
     if (!s.file_vector.empty()) s.vector = "wind";
+    s.vector_scale = d.vec3("vector_scale", s.vector_scale);
     s.time_step = int(d.integer("time_step", 0, 1000000, 0));
     s.procedural = d.choice("procedural", {"tornado", "gravity", "sines"}, s.procedural);
     s.size = int(d.integer("size", 2, 1024, s.size));

@@ -4,6 +4,9 @@
 // The frame driver is given this volume; it reads no files itself.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "scene/scene.h"
 #include "volume/field.h"
 
@@ -11,10 +14,13 @@ namespace refsplat {
 
 // Throws std::runtime_error (file errors, naming the file) or
 // std::invalid_argument (a bad procedural name or size).
-Volume load_scene_volume(const Scene& scene);
+// The reader's warnings (components in different units, ...) are appended
+// to `warnings` when given.
+Volume load_scene_volume(const Scene& scene, std::vector<std::string>* warnings = nullptr);
 
 // The whole time series of the scene's data file, read once (for a
-// time-series animation); each step goes through scene_volume_of_step().
+// time-series animation; its warnings are in the series); each step goes
+// through scene_volume_of_step(), which also applies data.vector_scale.
 TimeSeries load_scene_time_series(const Scene& scene);
 Volume scene_volume_of_step(const Scene& scene, const TimeSeries& series, size_t step);
 

@@ -43,6 +43,7 @@ struct Scene {
   std::string file;                         // when set, read instead of `procedural`
   std::vector<std::string> file_variables;  // empty: all
   std::vector<std::string> file_vector;     // component variables of the vector field "wind"
+  glm::dvec3 vector_scale{1, 1, 1};         // multiplies the file's vector components (units, signs)
   int time_step = 0;
   std::string procedural = "tornado";  // tornado, gravity, sines
   int size = 32;                       // points per axis

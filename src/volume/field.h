@@ -68,6 +68,9 @@ struct TimeSeries {
   // The z coordinate grows downward (CF: positive = "down", or pressure
   // units): pressure levels, ocean depth. volume/vertical.h draws it upright.
   bool z_positive_down = false;
+  // What the reader noticed but did not refuse (components in different
+  // units, ...), one sentence each, for the caller to show.
+  std::vector<std::string> warnings;
   std::vector<double> times;
   std::vector<Volume> steps;
 };
