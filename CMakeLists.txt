@@ -119,6 +119,7 @@ add_library(refsplat_io STATIC
   src/io/nrrd.cpp
   src/io/raw_json.cpp
   src/io/netcdf.cpp
+  src/io/cf_time.cpp
 )
 target_link_libraries(refsplat_io PUBLIC refsplat_scene refsplat_raster refsplat_volume
                       PRIVATE PkgConfig::OIIO PkgConfig::NETCDF ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json)

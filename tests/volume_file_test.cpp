@@ -9,6 +9,7 @@
 #include <fstream>
 #include <tuple>
 
+#include "io/cf_time.h"
 #include "io/volume_file.h"
 #include "io/scene_volume.h"
 #include "scene/examples.h"
@@ -229,6 +230,19 @@ TEST(VolumeFiles, NetcdfTruncatedClassicFilesAreRefused) {
     }
   }
   fs::remove_all(d);
+}
+
+// CF time values as dates (checked against Python's datetime).
+TEST(VolumeFiles, CfTimesAsDates) {
+  EXPECT_EQ(cf_time_string(979800, "hours since 1900-01-01 00:00:0.0"), "2011-10-11 00:00");
+  EXPECT_EQ(cf_time_string(1.5e9, "seconds since 1970-01-01"), "2017-07-14 02:40");
+  EXPECT_EQ(cf_time_string(1.25, "days since 2000-02-28 12:00:00", "gregorian"), "2000-02-29 18:00");
+  EXPECT_EQ(cf_time_string(-1, "minutes since 1600-03-01", "proleptic_gregorian"), "1600-02-29 23:59");
+  EXPECT_EQ(cf_time_string(90, "seconds since 2020-01-01T00:00:30"), "2020-01-01 00:02");
+  // Others stay numbers, with their units.
+  EXPECT_EQ(cf_time_string(3, "Month"), "3 Month");
+  EXPECT_EQ(cf_time_string(10, "days since 2000-01-01", "noleap"), "10 days since 2000-01-01");
+  EXPECT_EQ(cf_time_string(5, ""), "5");
 }
 
 // CF 4.3: which way a vertical coordinate grows, from positive or its units.

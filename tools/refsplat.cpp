@@ -19,6 +19,7 @@
 #include "demo/demo_drawlist.h"
 #include "gallery.h"
 #include "io/animation.h"
+#include "io/cf_time.h"
 #include "io/atomic_file.h"
 #include "io/drawlist_file.h"
 #include "io/image_compare.h"
@@ -168,13 +169,19 @@ std::vector<std::string> primitives_covering(const DrawList& dl, int x, int y, s
 void print_fields(const Volume& v) {
   for (const Field& f : v.fields()) {
     const std::string derived = fmt::format("{}", fmt::join(derivable_names(f), ", "));
+    const std::string units = f.units.empty() ? "" : ", " + f.units;
     if (f.kind == FieldKind::Scalar) {
       const auto r = value_range(f);
-      fmt::print("  {} (scalar{}): range {}, {} missing; derives {}\n", f.name, f.origin.empty() ? "" : ", " + f.origin,
-                 r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none", f.missing, derived);
+      double sum = 0;
+      size_t n = 0;
+      for (float x : f.data)
+        if (x == x) sum += x, ++n;
+      fmt::print("  {} (scalar{}{}): range {}, mean {}, {} missing; derives {}\n", f.name, units,
+                 f.origin.empty() ? "" : ", " + f.origin, r ? fmt::format("[{:g}, {:g}]", r->first, r->second) : "none",
+                 n ? fmt::format("{:g}", sum / double(n)) : "none", f.missing, derived);
     } else {
-      fmt::print("  {} (vector{}): {} missing; derives {}\n", f.name, f.origin.empty() ? "" : ", " + f.origin, f.missing,
-                 derived);
+      fmt::print("  {} (vector{}{}): {} missing; derives {}\n", f.name, units, f.origin.empty() ? "" : ", " + f.origin,
+                 f.missing, derived);
     }
   }
 }
@@ -185,6 +192,26 @@ Volume scene_volume_warned(const Scene& scene) {
   Volume v = load_scene_volume(scene, &warnings);
   for (const std::string& w : warnings) std::fprintf(stderr, "refsplat: warning: %s\n", w.c_str());
   return v;
+}
+
+// What a frame draws, in the technique's own terms.
+std::string technique_summary(const Scene& s, const FrameInfo& fi) {
+  switch (s.technique) {
+    case Technique::LineBundles:
+      return fmt::format("{} line bundles of {} {} lines (width {:g})", fi.splats, s.line_bundles.lines,
+                         s.line_bundles.smooth ? "smooth" : "aliased", s.line_bundles.line_width);
+    case Technique::TexturedSplats: {
+      const char* kind = s.textured.technique == TexturedTechnique::Vectors    ? "Vectors"
+                         : s.textured.technique == TexturedTechnique::VecCloud ? "VecCloud"
+                                                                               : "VandS";
+      return fmt::format("{} textured splats ({}, icon table {}x{} of {}x{} texels)", fi.splats, kind,
+                         s.icons.foreshortening, s.icons.phases, s.icons.resolution, s.icons.resolution);
+    }
+    case Technique::Scalar:
+      break;
+  }
+  return fmt::format("{} scalar splats ({}, {} kernel, {})", fi.splats, to_string(s.kind), to_string(s.kernel),
+                     to_string(s.model));
 }
 
 Scene load_scene(const std::string& file, const std::string& example) {
@@ -332,6 +359,9 @@ int main(int argc, char** argv) {
         fmt::print("  {}: {:g} .. {:g}{}{}\n", "xyz"[a], g.coord(a, 0), g.coord(a, g.dim(a) - 1),
                    g.increasing(a) ? "" : " (decreasing)",
                    g.period(a) > 0 ? fmt::format(" (periodic, {:g})", g.period(a)) : std::string());
+      if (!ts.times.empty())
+        fmt::print("  time: {}{}\n", cf_time_string(ts.times.front(), ts.time_units, ts.calendar),
+                   ts.times.size() > 1 ? " .. " + cf_time_string(ts.times.back(), ts.time_units, ts.calendar) : "");
       print_fields(ts.steps[0]);
       for (const std::string& w : ts.warnings) fmt::print("  warning: {}\n", w);
     } else if (*info) {
@@ -341,15 +371,28 @@ int main(int argc, char** argv) {
       FrameInfo fi;
       const DrawList dl = sr.draw_list(0, &fi);
       const Grid& g = sr.volume().grid();
-      fmt::print("data: {} {}x{}x{} ({} points), bounds ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g})\n", scene.procedural,
-                 g.dim(0), g.dim(1), g.dim(2), g.point_count(), g.lower().x, g.lower().y, g.lower().z, g.upper().x,
-                 g.upper().y, g.upper().z);
+      if (scene.file.empty())
+        fmt::print("data: procedural {}, {} points a side{}\n", scene.procedural, scene.size,
+                   scene.procedural == "tornado" ? fmt::format(", time {:g}", scene.time) : std::string());
+      else
+        fmt::print("data: {}, time step {}\n", scene.file, scene.time_step);
+      fmt::print("grid: {}x{}x{} ({} points), bounds ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g}) as drawn\n", g.dim(0),
+                 g.dim(1), g.dim(2), g.point_count(), g.lower().x, g.lower().y, g.lower().z, g.upper().x, g.upper().y,
+                 g.upper().z);
       print_fields(sr.volume());
-      fmt::print("draws: {} splats ({}, {} kernel, {}) of {} selected points, {} opaque triangles\n", fi.splats,
-                 to_string(scene.kind), to_string(scene.kernel), to_string(scene.model), fi.selected,
+      fmt::print("draws: {}, of {} selected points; {} opaque triangles\n", technique_summary(scene, fi), fi.selected,
                  fi.opaque_triangles);
-      fmt::print("image: {}x{}, {} primitives; memory: scene {:.1f} MB, DrawList {:.1f} MB\n", scene.width, scene.height,
-                 dl.primitive_count(), sr.memory_bytes() / 1e6, encode_drawlist(dl).size() / 1e6);
+      const Framebuffer fb(scene.width, scene.height, scene.framebuffer);
+      const double scene_mb = double(sr.memory_bytes()) / 1e6, dl_mb = double(dl.memory_bytes()) / 1e6,
+                   fb_mb = double(fb.memory_bytes()) / 1e6;
+      fmt::print("image: {}x{} {}, {} primitives\n", scene.width, scene.height, to_string(scene.framebuffer),
+                 dl.primitive_count());
+      // The generators' parts are freed as they are copied into the DrawList,
+      // so the peak is about the sum (measured: 823 MB reported, 830 MB of
+      // resident memory above the program's own for a 2048^2 line-bundle frame).
+      fmt::print("memory: scene {:.1f} MB, DrawList {:.1f} MB ({:.1f} MB as a file), framebuffer {:.1f} MB; "
+                 "about {:.1f} MB in all, besides the program's own\n",
+                 scene_mb, dl_mb, encode_drawlist(dl).size() / 1e6, fb_mb, scene_mb + dl_mb + fb_mb);
     } else if (*animate) {
       need_one(anim_scene, anim_example);
       Scene scene = load_scene(anim_scene, anim_example);
@@ -381,7 +424,8 @@ int main(int argc, char** argv) {
           Framebuffer fb = sr.render(0, anim_flags.options(), &fi);
           warn_if_culled(fi.culled, fi.primitives);
           write_image(fb, frame_path(anim_out, f), anim_flags.alpha);
-          fmt::print("{}: time {:g}, hash {}\n", frame_path(anim_out, f), ts.times[size_t(f)], hex64(hash_framebuffer(fb)));
+          fmt::print("{}: time {}, hash {}\n", frame_path(anim_out, f),
+                     cf_time_string(ts.times[size_t(f)], ts.time_units, ts.calendar), hex64(hash_framebuffer(fb)));
           if (!anim_gif.empty()) steps.push_back(std::move(fb));
         }
         if (!anim_gif.empty()) {

@@ -239,6 +239,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   io_detail::check_dims(name, int64_t(coords[0].size()), int64_t(coords[1].size()), int64_t(coords[2].size()),
                         int64_t(std::min(double(chosen.size()) * double(t1 - t0) + 1.0, 1e18)));
   std::vector<double> times(t1 - t0);
+  std::string time_units, calendar;
   for (size_t i = 0; i < times.size(); ++i) times[i] = double(t0 + i);
   if (time_dim >= 0) {
     const auto it = by_name.find(dim_names[size_t(time_dim)]);
@@ -247,16 +248,21 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
       const size_t start = t0, count = t1 - t0;
       check(name, nc_get_vara_double(ncid, vars[size_t(it->second)].id, &start, &count, times.data()),
             "cannot read the time coordinate");
+      time_units = text_attribute(ncid, vars[size_t(it->second)].id, "units");
+      calendar = text_attribute(ncid, vars[size_t(it->second)].id, "calendar");
     }
   }
 
   TimeSeries ts;
   ts.grid = grid;
+  ts.time_units = time_units;
+  ts.calendar = calendar;
   ts.z_positive_down = z_positive_down;
   const size_t n = grid->point_count();
   for (size_t t = t0; t < t1; ++t) {
     Volume vol(grid);
     std::map<std::string, std::vector<float>> values;
+    std::map<std::string, std::string> units;
     for (int vi : chosen) {
       const VarInfo& v = vars[size_t(vi)];
       std::vector<size_t> start(v.dims.size(), 0), count(v.dims.size());
@@ -282,6 +288,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
         out[i] = missing ? NAN : float(r * scale + offset);
       }
       values[v.name] = std::move(out);
+      units[v.name] = text_attribute(ncid, v.id, "units");
     }
     // The wind: chosen components, or CF standard names.
     std::vector<std::string> comp = opt.vector_components;
@@ -330,7 +337,12 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
       try {
         std::string origin;
         for (const std::string& c : comp) origin += (origin.empty() ? "" : ", ") + (c.empty() ? "0" : c);
-        vol.add_vector(opt.vector_name, std::move(xyz), {}, "components " + origin);
+        vol.add_vector(opt.vector_name, std::move(xyz));
+        // The vector's units are its components' where they agree.
+        std::string vu = units[comp[0]];
+        for (const std::string& c : comp)
+          if (!c.empty() && units[c] != vu) vu.clear();
+        vol.describe(opt.vector_name, "components " + origin, vu);
       } catch (const std::invalid_argument& e) {
         fail(name, e.what());
       }
@@ -338,7 +350,10 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
     for (int vi : chosen) {
       const std::string& vn = vars[size_t(vi)].name;
       try {
-        if (!vol.has(vn)) vol.add_scalar(vn, std::move(values[vn]));
+        if (!vol.has(vn)) {
+          vol.add_scalar(vn, std::move(values[vn]));
+          vol.describe(vn, "", units[vn]);
+        }
       } catch (const std::invalid_argument& e) {
         fail(name, e.what());
       }

@@ -240,6 +240,15 @@ uint64_t DrawList::primitive_count() const {
   return n;
 }
 
+size_t DrawList::memory_bytes() const {
+  size_t n = commands_.capacity() * sizeof(Command) + states_.capacity() * sizeof(PipelineState) +
+             clears_.capacity() * sizeof(ClearValues) + vertices_.capacity() * sizeof(Vertex) +
+             line_vertices_.capacity() * sizeof(LineVertex);
+  for (const auto& t : textures_)
+    n += t->u8_texels().size() + (t->f32_texels().size() + size_t(t->width()) * t->height() * t->channels()) * sizeof(float);
+  return n;
+}
+
 bool DrawList::operator==(const DrawList& o) const {
   const bool same_textures =
       std::equal(textures_.begin(), textures_.end(), o.textures_.begin(), o.textures_.end(),

@@ -114,6 +114,10 @@ class DrawList {
   const VertexTable& vertices() const { return vertices_; }
   const LineVertexTable& line_vertices() const { return line_vertices_; }
 
+  // Bytes the DrawList holds (its tables as allocated; shared textures
+  // count in full).
+  size_t memory_bytes() const;
+
   // Primitives as GL and the rasterizer count them (RasterStats::primitives):
   // triangles, with a quad as its two triangles, lines and points.
   uint64_t primitive_count() const;

@@ -40,6 +40,8 @@ class Framebuffer {
   float depth(int x, int y) const { return depth_[size_t(y) * width_ + x]; }
 
   size_t pixel_count() const { return size_t(width_) * size_t(height_); }
+  // Bytes of the colour and depth planes.
+  size_t memory_bytes() const { return f32_.size() * sizeof(float) + u8_.size() + depth_.size() * sizeof(float); }
   // Channel plane k (0..3) of a Float32 / Unorm8 framebuffer.
   float* plane_f32(int k) { return f32_.data() + size_t(k) * pixel_count(); }
   const float* plane_f32(int k) const { return f32_.data() + size_t(k) * pixel_count(); }

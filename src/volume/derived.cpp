@@ -18,7 +18,7 @@ void need(const Field& f, FieldKind k, const char* what) {
 Field magnitude(const Field& v, std::string name) {
   need(v, FieldKind::Vector, "magnitude");
   Field out{name.empty() ? v.name + "_magnitude" : std::move(name), FieldKind::Scalar, {}, v.missing,
-            "magnitude of " + v.name};
+            "magnitude of " + v.name, v.units};
   const size_t n = v.data.size() / 3;
   out.data.resize(n);
   for (size_t p = 0; p < n; ++p) {
@@ -32,7 +32,7 @@ Field component(const Field& v, int c, std::string name) {
   need(v, FieldKind::Vector, "component");
   if (c < 0 || c > 2) throw std::invalid_argument("component index must be 0, 1 or 2");
   Field out{name.empty() ? v.name + "_" + "xyz"[c] : std::move(name), FieldKind::Scalar, {}, v.missing,
-            std::string("component ") + "xyz"[c] + " of " + v.name};
+            std::string("component ") + "xyz"[c] + " of " + v.name, v.units};
   const size_t n = v.data.size() / 3;
   out.data.resize(n);
   for (size_t p = 0; p < n; ++p) out.data[p] = v.data[3 * p + size_t(c)];
@@ -42,7 +42,7 @@ Field component(const Field& v, int c, std::string name) {
 Field gradient(const Grid& g, const Field& f, std::string name) {
   need(f, FieldKind::Scalar, "gradient");
   if (f.data.size() != g.point_count()) throw std::invalid_argument("gradient: field and grid sizes differ");
-  Field out{name.empty() ? f.name + "_gradient" : std::move(name), FieldKind::Vector, {}, 0, "gradient of " + f.name};
+  Field out{name.empty() ? f.name + "_gradient" : std::move(name), FieldKind::Vector, {}, 0, "gradient of " + f.name, {}};
   out.data.assign(3 * f.data.size(), 0.0f);
   const auto& d = g.dims();
   const size_t stride[3] = {1, size_t(d[0]), size_t(d[0]) * size_t(d[1])};
@@ -89,7 +89,7 @@ Field gradient(const Grid& g, const Field& f, std::string name) {
 Field unit_vectors(const Field& v, std::string name) {
   need(v, FieldKind::Vector, "unit_vectors");
   Field out{name.empty() ? v.name + "_unit" : std::move(name), FieldKind::Vector, v.data, v.missing,
-            "unit vectors of " + v.name};
+            "unit vectors of " + v.name, "1"};
   const size_t n = v.data.size() / 3;
   for (size_t p = 0; p < n; ++p) {
     float* o = &out.data[3 * p];

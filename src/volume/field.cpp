@@ -39,16 +39,25 @@ const Field& Volume::add(Field f) {
 }
 
 const Field& Volume::add_scalar(std::string name, std::vector<float> data, std::optional<float> fill_value) {
-  Field f{std::move(name), FieldKind::Scalar, std::move(data), 0, {}};
+  Field f{std::move(name), FieldKind::Scalar, std::move(data), 0, {}, {}};
   if (f.data.size() == grid_->point_count()) normalise_missing(f, fill_value);
   return add(std::move(f));
 }
 
-const Field& Volume::add_vector(std::string name, std::vector<float> xyz, std::optional<float> fill_value,
-                                std::string origin) {
-  Field f{std::move(name), FieldKind::Vector, std::move(xyz), 0, std::move(origin)};
+const Field& Volume::add_vector(std::string name, std::vector<float> xyz, std::optional<float> fill_value) {
+  Field f{std::move(name), FieldKind::Vector, std::move(xyz), 0, {}, {}};
   if (f.data.size() == 3 * grid_->point_count()) normalise_missing(f, fill_value);
   return add(std::move(f));
+}
+
+void Volume::describe(const std::string& name, std::string origin, std::string units) {
+  for (Field& f : fields_)
+    if (f.name == name) {
+      f.origin = std::move(origin);
+      f.units = std::move(units);
+      return;
+    }
+  field(name);  // throws, naming the fields
 }
 
 bool Volume::has(const std::string& name) const {

@@ -27,6 +27,7 @@ struct Field {
   std::vector<float> data;  // point_count values, or 3 * point_count (x, y, z interleaved)
   size_t missing = 0;       // points with missing data
   std::string origin;       // where it came from, for refsplat info ("U, V, W" for a file's vector); may be empty
+  std::string units;        // as the data file says ("K", "m s-1"); may be empty
 
   int components() const { return kind == FieldKind::Scalar ? 1 : 3; }
   float scalar(size_t p) const { return data[p]; }
@@ -48,8 +49,9 @@ class Volume {
   // Throw std::invalid_argument when the length does not match the grid, the
   // name is empty or already used.
   const Field& add_scalar(std::string name, std::vector<float> data, std::optional<float> fill_value = {});
-  const Field& add_vector(std::string name, std::vector<float> xyz, std::optional<float> fill_value = {},
-                          std::string origin = {});
+  const Field& add_vector(std::string name, std::vector<float> xyz, std::optional<float> fill_value = {});
+  // Sets a field's description (Field::origin, Field::units); the data stay.
+  void describe(const std::string& name, std::string origin, std::string units);
   const Field& add(Field f);
 
   bool has(const std::string& name) const;
@@ -71,6 +73,9 @@ struct TimeSeries {
   // What the reader noticed but did not refuse (components in different
   // units, ...), one sentence each, for the caller to show.
   std::vector<std::string> warnings;
+  // CF time: "hours since 1900-01-01 00:00:0.0" and the calendar; empty
+  // when the file has none (times are then step numbers).
+  std::string time_units, calendar;
   std::vector<double> times;
   std::vector<Volume> steps;
 };
