@@ -88,6 +88,7 @@ TEST(SceneFile, BadScenesAreRejectedWithThePathAndAHint) {
       {R"({"data": {"vertical": "pressure"}})", "scene.data.vertical: expected one of coordinate, index, log; got \"pressure\""},
       {R"({"data": {"z_scale": 0}})", "scene.data.z_scale: must be in (0, 1000000], got 0"},
       {R"({"refsplat_scene": 2})", "scene.refsplat_scene: must be in 1..1, got 2"},
+      {"{\"data\":\n {\"size\": 1e400}}", "scene: not valid JSON: number overflow parsing '1e400' at line 2, column 11"},
   };
   for (const auto& [text, want] : cases) {
     const std::string got = error_of(text);

@@ -232,6 +232,41 @@ TEST(VolumeFiles, NetcdfTruncatedClassicFilesAreRefused) {
   fs::remove_all(d);
 }
 
+// Errors a user of real data met, each naming the file and what to do.
+TEST(VolumeFiles, SceneErrorsNameTheFile) {
+  const fs::path d = temp_dir("refsplat_scene_errors");
+  const std::string path = (d / "one.nc").string();
+  int nc, dx, dy, v;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+  nc_def_dim(nc, "y", 2, &dy);
+  nc_def_dim(nc, "x", 2, &dx);
+  const int dims[2] = {dy, dx};
+  nc_def_var(nc, "empty", NC_FLOAT, 2, dims, &v);
+  const float fill = -999;
+  nc_put_att_float(nc, v, "_FillValue", NC_FLOAT, 1, &fill);
+  nc_enddef(nc);
+  const float q[4] = {-999, -999, -999, -999};
+  nc_put_var_float(nc, v, q);
+  nc_close(nc);
+  auto error_of = [](const Scene& s) {
+    try {
+      SceneRenderer(s, load_scene_volume(s));
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Scene s;
+  s.file = path;
+  s.scalar = "empty";
+  s.time_step = 5;
+  EXPECT_NE(error_of(s).find("one.nc: time step 5 is past the file's last (it has 1 time step, number 0)"),
+            std::string::npos) << error_of(s);
+  s.time_step = 0;
+  EXPECT_NE(error_of(s).find("'empty' has no values (all missing) in " + path), std::string::npos) << error_of(s);
+  fs::remove_all(d);
+}
+
 // CF time values as dates (checked against Python's datetime).
 TEST(VolumeFiles, CfTimesAsDates) {
   EXPECT_EQ(cf_time_string(979800, "hours since 1900-01-01 00:00:0.0"), "2011-10-11 00:00");
@@ -586,7 +621,14 @@ TEST(VolumeFiles, BadFilesHaveClearErrors) {
       // A stack overflow inside nc_inq_dim (found by fuzzing).
       {write("p6.nc", classic_netcdf({{std::string(257, 'x'), 2}}, {})), "a name is longer than NC_MAX_NAME"},
       {write("q.xyz", ""), "unknown volume format"},
+      {(d / "adir.nc").string(), "is a directory, not a data file"},
+      {(d / "missing.vtk").string(), "missing.vtk: no such file"},
+      // A BINARY section under an ASCII header: no raw bytes in the message.
+      {write("r.vtk", header + "DIMENSIONS 2 1 1\nPOINT_DATA 2\nSCALARS s float\nLOOKUP_TABLE default\n" +
+                          std::string("\x3f\xc0\x00\x00\x7f\x01", 6)),
+       "got '?\\xc0\\x00\\x00\\x7f\\x01' (binary data in a file whose header says ASCII?)"},
   };
+  fs::create_directories(d / "adir.nc");
   write("l.raw", "abc");
   for (const auto& [path, want] : cases) {
     const std::string got = error_of(path);

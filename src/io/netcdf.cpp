@@ -233,7 +233,16 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   const size_t steps_total = time_dim >= 0 ? dim_len[size_t(time_dim)] : 1;
   const size_t t0 = size_t(std::max(0, opt.time_begin));
   const size_t t1 = opt.time_end < 0 ? steps_total : std::min(steps_total, size_t(opt.time_end));
-  if (t0 >= t1) fail(name, "the time range is empty (the file has " + std::to_string(steps_total) + " steps)");
+  if (t0 >= t1) {
+    const std::string steps = std::to_string(steps_total) + (steps_total == 1 ? " time step" : " time steps");
+    if (t0 >= steps_total)
+      fail(name, "time step " + std::to_string(t0) + " is past the file's last (it has " + steps +
+                     (steps_total == 1 ? std::string(", number 0")
+                      : steps_total > 1 ? ", 0 to " + std::to_string(steps_total - 1)
+                                        : std::string()) +
+                     ")");
+    fail(name, "the time range is empty (the file has " + steps + ")");
+  }
   // Only the chosen steps' times are read: the record count of a file with no
   // record data is not bounded by its size (fuzzing found a 13 GB vector).
   io_detail::check_dims(name, int64_t(coords[0].size()), int64_t(coords[1].size()), int64_t(coords[2].size()),

@@ -15,6 +15,26 @@ namespace refsplat::io_detail {
   throw std::runtime_error(name + ": " + why);
 }
 
+// A token from a file as it may stand in a message: bytes that are not
+// printable ASCII as \xNN, at most 32 characters (a binary section read as
+// text would otherwise print raw bytes to the terminal).
+inline std::string printable(const std::string& token) {
+  std::string out;
+  for (size_t i = 0; i < token.size() && out.size() < 32; ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c >= 32 && c < 127) {
+      out += char(c);
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  if (out.size() >= 32 && token.size() > out.size()) out += "...";
+  return out;
+}
+
 enum class Sample { U8, I8, U16, I16, U32, I32, U64, I64, F32, F64 };
 
 inline size_t sample_size(Sample s) {

@@ -373,8 +373,22 @@ Scene parse_scene(const std::string& text) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(std::string("scene: not valid JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    // "[json.exception.out_of_range.406] number overflow parsing '1e400'":
+    // the library's tag means nothing to a user; its sentence does.
+    std::string why = e.what();
+    if (const size_t tag = why.find("] "); why.rfind("[json.exception.", 0) == 0 && tag != std::string::npos)
+      why = why.substr(tag + 2);
+    // A number too large for a double names no position: find it.
+    if (const size_t q = why.find("parsing '"); q != std::string::npos) {
+      const std::string literal = why.substr(q + 9, why.find('\'', q + 9) - (q + 9));
+      if (const size_t at = literal.empty() ? std::string::npos : text.find(literal); at != std::string::npos) {
+        const size_t line = size_t(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n')) + 1;
+        const size_t column = at - (text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1) + 1;
+        why += " at line " + std::to_string(line) + ", column " + std::to_string(column);
+      }
+    }
+    throw std::runtime_error("scene: not valid JSON: " + why);
   }
   try {
     return parse(root);

@@ -11,6 +11,9 @@ namespace refsplat {
 TimeSeries read_netcdf_file(const std::string& path, const VolumeReadOptions& options);
 
 TimeSeries read_volume_file(const std::string& path, const VolumeReadOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) io_detail::fail(path, "is a directory, not a data file");
+  if (!std::filesystem::exists(path, ec)) io_detail::fail(path, "no such file");
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   const std::string dir = std::filesystem::path(path).parent_path().string();

@@ -1,6 +1,7 @@
 // VTK legacy files: STRUCTURED_POINTS, RECTILINEAR_GRID and STRUCTURED_GRID
 // (demoted to its ijk lattice, thesis 2.1), ASCII and BINARY (big-endian),
 // POINT_DATA with SCALARS (and LOOKUP_TABLE) and VECTORS, several arrays.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -50,7 +51,11 @@ class VtkParser {
     const std::string t = token();
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0') fail(name_, std::string("expected a number for ") + what + ", got '" + t + "'");
+    if (t.empty() || *end != '\0') {
+      const bool binary = std::any_of(t.begin(), t.end(), [](char c) { return static_cast<unsigned char>(c) >= 127 || (c < 32 && c != '\t'); });
+      fail(name_, std::string("expected a number for ") + what + ", got '" + io_detail::printable(t) + "'" +
+                      (binary ? " (binary data in a file whose header says ASCII?)" : ""));
+    }
     return v;
   }
   Sample type(const std::string& t) {

@@ -46,7 +46,9 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
     range = *scene_.range;
   } else {
     const auto r = value_range(*scalar_);
-    if (!r) throw std::invalid_argument("'" + scene_.scalar + "' has no values (all missing)");
+    if (!r)
+      throw std::invalid_argument("'" + scene_.scalar + "' has no values (all missing)" +
+                                  (scene_.file.empty() ? std::string() : " in " + scene_.file));
     range = *r;
   }
   tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.colormap), range.first, range.second, scene_.opacity);
