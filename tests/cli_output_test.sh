@@ -19,14 +19,23 @@ grep -q "cannot write $d/x.png: File too large" "$d/err" || fail "no reason give
 [ $? -ne 0 ] || fail "animate into a full disk exited 0"
 ls "$d" | grep -q '\.tmp' && fail "animate left temporary files: $(ls -A "$d")"
 
-# 2. A camera that misses most of the volume is pointed out.
+# 2. Outputs are checked before the work: a GIF into a missing directory
+# fails before the first frame, so no frame is written either.
+"$refsplat" animate --example tornado --frames 2 -o "$d/g_%02d.png" --gif "$d/nodir/g.gif" >"$d/out" 2>"$d/err" &&
+  fail "animate into a missing directory exited 0"
+grep -q "directory $d/nodir does not exist" "$d/err" || fail "no reason given: $(cat "$d/err")"
+ls "$d" | grep -q '^g_' && fail "frames were rendered before the GIF's directory was checked"
+"$refsplat" render --example tornado -o "$d/nodir/x.png" >"$d/out" 2>"$d/err" && fail "render into a missing directory exited 0"
+grep -q "points" "$d/out" && fail "render did the work before checking its output"
+
+# 3. A camera that misses most of the volume is pointed out.
 echo '{"data": {"procedural": "tornado", "size": 12}, "camera": {"projection": "perspective", "eye": [0.5, 0.5, 0.6], "target": [0.5, 0.5, 0]}, "image": {"width": 64, "height": 64}}' >"$d/near.json"
 "$refsplat" render "$d/near.json" -o "$d/near.png" >"$d/out" 2>"$d/err" || fail "render near.json: $(cat "$d/err")"
 grep -q "warning: .* primitives (.*%) were culled" "$d/err" || fail "no warning for a mostly culled frame: $(cat "$d/err")"
 "$refsplat" render --example tornado -o "$d/ok.png" >"$d/out" 2>"$d/err"
 grep -q "warning" "$d/err" && fail "a warning for a framed scene: $(cat "$d/err")"
 
-# 3. animate --time-series --gif: one frame per step, and the GIF.
+# 4. animate --time-series --gif: one frame per step, and the GIF.
 if command -v ncgen >/dev/null; then
   cat >"$d/ts.cdl" <<'CDL'
 netcdf ts {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
 
@@ -194,6 +195,21 @@ Volume scene_volume_warned(const Scene& scene) {
   return v;
 }
 
+// Every output a command will write, checked before any work: a directory
+// that does not exist or cannot be written to fails now, not after the
+// last frame. Empty paths are skipped.
+void check_outputs(std::initializer_list<std::string> paths) {
+  for (const std::string& out : paths) {
+    if (out.empty()) continue;
+    const std::filesystem::path dir = std::filesystem::path(out).parent_path();
+    const std::string d = dir.empty() ? "." : dir.string();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(d, ec))
+      throw std::runtime_error("cannot write " + out + ": directory " + d + " does not exist");
+    if (::access(d.c_str(), W_OK) != 0) throw std::runtime_error("cannot write " + out + ": " + std::strerror(errno));
+  }
+}
+
 // What a frame draws, in the technique's own terms.
 std::string technique_summary(const Scene& s, const FrameInfo& fi) {
   switch (s.technique) {
@@ -327,6 +343,7 @@ int main(int argc, char** argv) {
   try {
     if (*render) {
       need_one(render_scene, render_example);
+      check_outputs({render_out});
       Scene scene = load_scene(render_scene, render_example);
       if (render_flags.threads) scene.threads = render_flags.threads;
       scene.framebuffer = render_flags.color_format(scene.framebuffer);
@@ -340,6 +357,7 @@ int main(int argc, char** argv) {
       render_drawlist(dl, render_flags, scene.framebuffer, render_out);
     } else if (*record) {
       need_one(record_scene, record_example);
+      check_outputs({record_out});
       const Scene scene = load_scene(record_scene, record_example);
       const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
@@ -398,10 +416,8 @@ int main(int argc, char** argv) {
       Scene scene = load_scene(anim_scene, anim_example);
       if (anim_flags.threads) scene.threads = anim_flags.threads;
       scene.framebuffer = anim_flags.color_format(scene.framebuffer);
-      // Check the pattern and every output directory before any work.
-      for (const std::string& out : {frame_path(anim_out, 0), anim_gif})
-        if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty() && !std::filesystem::is_directory(dir))
-          throw std::runtime_error("cannot write " + out + ": directory " + dir.string() + " does not exist");
+      // Check the pattern and every output before any work.
+      check_outputs({frame_path(anim_out, 0), anim_gif});
       if (anim_time_series) {
         // One frame per time step, the colour range fixed over all of them.
         if (scene.file.empty()) throw std::runtime_error("--time-series needs a scene with a data file");
@@ -507,10 +523,12 @@ int main(int argc, char** argv) {
       for (const std::string& f : write_gallery(gallery_technique, gallery_dir, gallery_size, gallery_threads))
         fmt::print("{}\n", f);
     } else if (*demo) {
+      check_outputs({demo_out, demo_record});
       const DrawList dl = make_demo_drawlist(demo_size, demo_size);
       if (!demo_record.empty()) write_drawlist_file(dl, demo_record);
       render_drawlist(dl, demo_flags, demo_flags.color_format(ColorFormat::Float32), demo_out);
     } else if (*replay) {
+      check_outputs({replay_out});
       render_drawlist(read_drawlist_file(replay_in), replay_flags, replay_flags.color_format(ColorFormat::Float32),
                       replay_out);
     }
