@@ -35,7 +35,18 @@ grep -q "warning: .* primitives (.*%) were culled" "$d/err" || fail "no warning 
 "$refsplat" render --example tornado -o "$d/ok.png" >"$d/out" 2>"$d/err"
 grep -q "warning" "$d/err" && fail "a warning for a framed scene: $(cat "$d/err")"
 
-# 4. animate --time-series --gif: one frame per step, and the GIF.
+# 4. Progress: on a terminal for work over a second, never in a pipe, not with --quiet.
+if command -v script >/dev/null; then
+  echo '{"technique": "line-bundles", "data": {"procedural": "tornado", "size": 48}, "image": {"width": 768, "height": 768}}' >"$d/slow.json"
+  script -qc "'$refsplat' render '$d/slow.json' -o '$d/slow.png' --threads 1" /dev/null >"$d/tty" 2>&1 || fail "render under a terminal"
+  grep -aq 'raster \[\|building the DrawList' "$d/tty" || fail "no progress on a terminal: $(tr '\r' '\n' <"$d/tty" | tail -3)"
+  script -qc "'$refsplat' render '$d/slow.json' -o '$d/slow.png' --threads 1 --quiet" /dev/null >"$d/tty" 2>&1
+  grep -aq 'raster \[' "$d/tty" && fail "progress despite --quiet"
+  "$refsplat" render "$d/slow.json" -o "$d/slow.png" --threads 1 >"$d/out" 2>"$d/err"
+  grep -q $'\r' "$d/err" "$d/out" && fail "progress written to a pipe"
+fi
+
+# 5. animate --time-series --gif: one frame per step, and the GIF.
 if command -v ncgen >/dev/null; then
   cat >"$d/ts.cdl" <<'CDL'
 netcdf ts {

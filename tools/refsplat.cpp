@@ -14,11 +14,13 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <string>
 
 #include "scene/names.h"
 #include "demo/demo_drawlist.h"
 #include "gallery.h"
+#include "progress.h"
 #include "io/animation.h"
 #include "io/cf_time.h"
 #include "io/atomic_file.h"
@@ -35,33 +37,10 @@
 #include "splat/frame.h"
 
 using namespace refsplat;
+using refsplat::cli::Progress;
+using refsplat::cli::Stage;
 
 namespace {
-
-// A progress bar on stderr, only when stderr is a terminal.
-class Progress {
- public:
-  explicit Progress(std::string label) : label_(std::move(label)), on_(isatty(2)) {}
-  ~Progress() {
-    if (on_ && shown_) std::fprintf(stderr, "\r\033[K");
-  }
-  void operator()(uint64_t done, uint64_t total) {
-    if (!on_ || total == 0) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    shown_ = true;
-    const int width = 30, filled = int(width * double(done) / double(total));
-    std::fprintf(stderr, "\r%s [%s%s] %3d%%", label_.c_str(), std::string(size_t(filled), '#').c_str(),
-                 std::string(size_t(width - filled), ' ').c_str(), int(100.0 * double(done) / double(total)));
-    std::fflush(stderr);
-  }
-
- private:
-  std::string label_;
-  bool on_, shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
 
 struct RasterFlags {
   int threads = 0;
@@ -70,9 +49,12 @@ struct RasterFlags {
   bool reference = false;
   std::string path;
   bool alpha = false;
+  bool quiet = false;
   std::string format;
 
   void add_to(CLI::App* cmd, bool with_format = true) {
+    cmd->add_flag("-q,--quiet", quiet, "no progress display (it shows on a terminal for work over a second)")
+        ->each([](const std::string&) { cli::set_quiet(true); });
     cmd->add_option("--threads", threads, "worker threads (0: all cores, or the scene's setting)")->check(CLI::Range(0, 1024));
     cmd->add_option("--tile", tile, "tile size in pixels")->check(CLI::Range(4, 1024))->capture_default_str();
     cmd->add_option("--batch", batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28))->capture_default_str();
@@ -118,9 +100,10 @@ void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat f
   Framebuffer fb(dl.width(), dl.height(), format);
   const auto t0 = std::chrono::steady_clock::now();
   RasterOptions opt = flags.options();
-  Progress bar("raster");
-  opt.progress = [&](uint64_t d, uint64_t t) { bar(d, t); };
+  std::optional<Progress> bar(std::in_place, "raster");
+  opt.progress = [&](uint64_t d, uint64_t t) { (*bar)(d, t); };
   const RasterStats st = rasterize(dl, fb, opt);
+  bar.reset();  // clears its line before the summary
   const double secs = seconds_since(t0);
   write_image(fb, out, flags.alpha);
   fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", out, dl.width(), dl.height(),
@@ -348,9 +331,11 @@ int main(int argc, char** argv) {
       if (render_flags.threads) scene.threads = render_flags.threads;
       scene.framebuffer = render_flags.color_format(scene.framebuffer);
       const auto t0 = std::chrono::steady_clock::now();
+      std::optional<Stage> stage(std::in_place, "preparing the scene and building the DrawList");
       const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(render_frame, &fi);
+      stage.reset();
       const double t_build = seconds_since(t0);
       fmt::print("{} points, {} selected, {} splats, {} opaque triangles, DrawList built in {:.3f} s\n", fi.points,
                  fi.selected, fi.splats, fi.opaque_triangles, t_build);
@@ -450,12 +435,14 @@ int main(int argc, char** argv) {
         }
         return 0;
       }
+      std::optional<Stage> preparing(std::in_place, "preparing the scene");
       const SceneRenderer sr(scene, scene_volume_warned(scene));
+      preparing.reset();
       std::vector<Framebuffer> frames;
       frames.reserve(size_t(anim_frames));
       for (int f = 0; f < anim_frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);
       std::vector<std::pair<uint64_t, uint64_t>> culled(static_cast<size_t>(anim_frames));  // (culled, primitives) per frame
-      Progress bar("frames");
+      std::optional<Progress> bar(std::in_place, "frames");
       std::atomic<int> done{0};
       const auto t0 = std::chrono::steady_clock::now();
       tbb::task_arena arena(anim_jobs);
@@ -465,10 +452,10 @@ int main(int argc, char** argv) {
           frames[size_t(f)] = sr.render(f, anim_flags.options(), &fi);
           culled[size_t(f)] = {fi.culled, fi.primitives};
           write_image(frames[size_t(f)], frame_path(anim_out, f), anim_flags.alpha);
-          ++done;
+          (*bar)(uint64_t(++done), uint64_t(anim_frames));
         });
       });
-      bar(1, 1);
+      bar.reset();  // clears its line before the list
       for (const auto& [c, p] : culled)
         if (double(c) > 0.05 * double(p)) {
           warn_if_culled(c, p);  // once, for the first such frame
