@@ -320,4 +320,22 @@ TEST(Splat, DerivedFieldsByName) {
   }
 }
 
+// camera.zoom magnifies both projections about the image centre.
+TEST(Splat, CameraZoomMagnifies) {
+  for (Projection proj : {Projection::Orthographic, Projection::Perspective}) {
+    Scene s;
+    s.size = 8;
+    s.projection = proj;
+    s.width = 200;
+    s.height = 100;
+    const SceneRenderer one(s, load_scene_volume(s));
+    s.zoom = 2;
+    const SceneRenderer two(s, load_scene_volume(s));
+    const glm::dvec3 p(0.8, 0.3, 0.5);  // on the target's plane: x, y as the image sees them
+    const WindowPoint a = one.camera(0).to_window(p), b = two.camera(0).to_window(p);
+    EXPECT_NEAR(b.x - 100, 2 * (a.x - 100), 1e-9) << (proj == Projection::Orthographic ? "ortho" : "persp");
+    EXPECT_NEAR(b.y - 50, 2 * (a.y - 50), 1e-9) << (proj == Projection::Orthographic ? "ortho" : "persp");
+  }
+}
+
 }  // namespace

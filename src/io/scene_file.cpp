@@ -312,7 +312,7 @@ Scene parse(const json& root) {
   s.order = top.choice("order", {"octree", "depth"}, "octree") == "octree" ? DrawOrder::Octree : DrawOrder::DepthSorted;
   if (top.has("camera")) {
     const Obj c = top.object("camera");
-    c.only({"projection", "eye", "target", "up", "fovy", "orbit_frames"});
+    c.only({"projection", "eye", "target", "up", "fovy", "zoom", "orbit_frames"});
     s.projection = c.choice("projection", {"orthographic", "perspective"}, "orthographic") == "orthographic"
                        ? Projection::Orthographic
                        : Projection::Perspective;
@@ -320,6 +320,7 @@ Scene parse(const json& root) {
     if (c.has("target")) s.target = c.vec3("target", {});
     s.up = c.vec3("up", s.up);
     s.fovy = c.number("fovy", 0, 179, s.fovy, true);
+    s.zoom = c.number("zoom", 0, 1000, s.zoom, true);
     s.orbit_frames = int(c.integer("orbit_frames", 0, 100000, 0));
   }
   if (top.has("image")) {

@@ -92,6 +92,7 @@ struct Scene {
   std::optional<glm::dvec3> target;  // default: the volume's centre
   glm::dvec3 up{0, 1, 0};
   double fovy = 30;
+  double zoom = 1;  // > 1 magnifies: the orthographic height or the perspective tan(fovy / 2) divided by it
   int orbit_frames = 0;  // > 0: frame f orbits 360 f / orbit_frames degrees about up
   int width = 512, height = 512;
   Rgba background{0, 0, 0, 1};

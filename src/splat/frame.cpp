@@ -85,19 +85,23 @@ Camera SceneRenderer::camera(int frame) const {
   const glm::dvec3 target = scene_.target ? drawn_point(*scene_.target) : centre;
   const double radius = 0.5 * glm::length(hi - lo);
   glm::dvec3 eye = scene_.eye ? drawn_point(*scene_.eye) : target + glm::dvec3(0, 0, 3 * radius);
+  // camera.zoom narrows the field of view (an exact identity at zoom 1).
+  const double fovy = scene_.zoom == 1
+                          ? scene_.fovy
+                          : 2 * pm::atan2d(pm::tand(0.5 * scene_.fovy * pm::kPi / 180), scene_.zoom) * 180 / pm::kPi;
   if (z_map_ && scene_.projection == Projection::Perspective && eye != target) {
     // Stretched, the volume may not fit the field of view from the carried
     // eye (no similarity maps the view): back off along the line of sight
     // until its bounding sphere does.
     const double aspect = double(scene_.width) / double(scene_.height);
-    const double half_v = 0.5 * scene_.fovy * pm::kPi / 180;
+    const double half_v = 0.5 * fovy * pm::kPi / 180;
     const double half = std::min(half_v, pm::atan2d(pm::tand(half_v) * aspect, 1.0));
     const double need = (glm::length(centre - target) + 1.05 * radius) / pm::sind(half);
     const double have = glm::length(eye - target);
     if (have < need) eye = target + (eye - target) * (need / have);
   }
   Camera cam(eye, target, scene_.up, scene_.projection, scene_.width, scene_.height);
-  if (scene_.projection == Projection::Perspective) cam.set_fovy_degrees(scene_.fovy);
+  if (scene_.projection == Projection::Perspective) cam.set_fovy_degrees(fovy);
   if (scene_.orbit_frames > 0) cam = cam.orbited(frame, scene_.orbit_frames);
   // Frame the volume (and the opaque planes) so that nothing is clipped.
   glm::dvec3 blo = lo, bhi = hi;
@@ -108,7 +112,7 @@ Camera SceneRenderer::camera(int frame) const {
   cam.frame_box(blo, bhi);
   if (scene_.projection == Projection::Orthographic) {
     // Keep the view of the volume itself, not of the planes.
-    cam.set_ortho_height(2 * radius * 1.05 / std::min(1.0, double(scene_.width) / scene_.height));
+    cam.set_ortho_height(2 * radius * 1.05 / std::min(1.0, double(scene_.width) / scene_.height) / scene_.zoom);
   }
   return cam;
 }
