@@ -60,7 +60,7 @@ struct Scene {
   std::string scalar = "magnitude";
   std::string colormap = "cold-to-hot";
   std::optional<std::pair<float, float>> range;   // colour range; the data range when absent
-  std::vector<std::pair<float, float>> opacity;   // (value, alpha) points; constant 1 when empty
+  std::vector<std::pair<float, float>> opacity;   // (value, alpha) points; empty: a ramp over the range (frame.cpp)
   float opacity_scale = 1.0f;                     // multiplies the transfer function's alpha
 
   // Vector techniques.

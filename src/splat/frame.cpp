@@ -1,5 +1,6 @@
 #include "splat/frame.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "splat/opaque.h"
@@ -9,6 +10,17 @@
 namespace refsplat {
 
 namespace {
+
+// The default opacity, when a scene gives none: a linear ramp over the
+// colour range (ParaView's default shape) from 0 to 4 / N, N the points
+// along the longest axis, so that a column of N points of the highest value
+// reaches 1 - (1 - 4/N)^N, about 98 %, and the inside of the volume shows.
+// (A constant 1 drew an opaque coloured cube.)
+std::vector<std::pair<float, float>> default_opacity(std::pair<float, float> range, const Grid& g) {
+  const int n = std::max({g.dim(0), g.dim(1), g.dim(2), 4});
+  if (!(range.first < range.second)) return {{range.first, 4.0f / float(n)}};  // a constant field
+  return {{range.first, 0.0f}, {range.second, 4.0f / float(n)}};
+}
 
 // The vector techniques' default field: the volume's only vector.
 std::string only_vector_field(const Volume& v) {
@@ -51,7 +63,8 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
                                   (scene_.file.empty() ? std::string() : " in " + scene_.file));
     range = *r;
   }
-  tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.colormap), range.first, range.second, scene_.opacity);
+  tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.colormap), range.first, range.second,
+                                           scene_.opacity.empty() ? default_opacity(range, volume_->grid()) : scene_.opacity);
   selection_.require(*scalar_);
   technique_ = prepare_technique(TechniqueInputs{scene_, *volume_, *scalar_, *tf_, *kernel_}, selection_);
   if (scene_.select_range) selection_.value_range(*scalar_, scene_.select_range->first, scene_.select_range->second);
