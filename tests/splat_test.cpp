@@ -338,4 +338,31 @@ TEST(Splat, CameraZoomMagnifies) {
   }
 }
 
+// The default opacity shows the inside of the volume: a change at its
+// centre changes the image (with a constant 1 the front layer hid it).
+TEST(Splat, DefaultOpacityShowsTheInside) {
+  auto centre_pixel = [](float centre_value, std::vector<std::pair<float, float>> opacity) {
+    const int n = 17;
+    Volume v(Grid::regular({n, n, n}, {0, 0, 0}, glm::dvec3(1.0 / (n - 1))));
+    std::vector<float> f(size_t(n) * n * n, 0.5f);
+    f[v.grid().index(n / 2, n / 2, n / 2)] = centre_value;
+    f[0] = 0, f[1] = 1;  // the same range in both
+    v.add_scalar("f", f);
+    Scene s;
+    s.scalar = "f";
+    s.opacity = std::move(opacity);
+    s.width = s.height = 64;
+    const Framebuffer fb = SceneRenderer(s, drawn_volume(v, s.vertical, s.z_scale)).render(0, RasterOptions{});
+    return fb.color(32, 32);
+  };
+  auto difference = [&](std::vector<std::pair<float, float>> opacity) {
+    const Rgba a = centre_pixel(0.9f, opacity), b = centre_pixel(0.1f, opacity);
+    return std::fabs(a[0] - b[0]) + std::fabs(a[1] - b[1]) + std::fabs(a[2] - b[2]);
+  };
+  const float ramp = difference({}), opaque = difference({{0.0f, 1.0f}});
+  std::printf("[ centre change seen: default %.4g, constant 1 %.4g ]\n", ramp, opaque);
+  EXPECT_GT(ramp, 0.02f);
+  EXPECT_GT(ramp, 1000 * opaque);  // constant 1: hidden behind the front layers
+}
+
 }  // namespace
