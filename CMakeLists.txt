@@ -37,6 +37,9 @@ find_package(glm REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+# The plugins link the static module libraries into shared objects.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -118,11 +121,30 @@ add_library(refsplat_io STATIC
   src/io/vtk_legacy.cpp
   src/io/nrrd.cpp
   src/io/raw_json.cpp
-  src/io/netcdf.cpp
+  src/io/netcdf_host.cpp
+  src/io/png_encode.cpp
   src/io/cf_time.cpp
+  src/io/plugins/plugin_loader.cpp
 )
 target_link_libraries(refsplat_io PUBLIC refsplat_scene refsplat_raster refsplat_volume
-                      PRIVATE PkgConfig::OIIO PkgConfig::NETCDF ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json)
+                      PRIVATE PkgConfig::PNG ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# io's plugins (src/io/plugins/plugin_api_p.h): OpenImageIO and libnetcdf,
+# with the ~250 libraries they load, only when a command needs them. They
+# are built beside the programs (the loader looks there and up to two
+# directories above) and keep their copies of refsplat's code to themselves.
+foreach(plugin images netcdf)
+  add_library(refsplat_${plugin}_plugin MODULE)
+  set_target_properties(refsplat_${plugin}_plugin PROPERTIES OUTPUT_NAME refsplat_${plugin}
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden
+                        VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(refsplat_${plugin}_plugin PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
+  add_dependencies(refsplat_io refsplat_${plugin}_plugin)
+endforeach()
+target_sources(refsplat_images_plugin PRIVATE src/io/plugins/image_plugin.cpp)
+target_link_libraries(refsplat_images_plugin PRIVATE refsplat_util glm::glm PkgConfig::OIIO)
+target_sources(refsplat_netcdf_plugin PRIVATE src/io/netcdf.cpp src/io/plugins/netcdf_plugin.cpp)
+target_link_libraries(refsplat_netcdf_plugin PRIVATE refsplat_volume PkgConfig::NETCDF fmt::fmt)
 
 # The built-in demo DrawList (the raster core with no data), shared by the
 # command line, the tests and the benchmarks.

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libopenimageio-dev openimageio-tools libglm-dev
+  libopenimageio-dev openimageio-tools libglm-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libhwy-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   fonts-dejavu-core

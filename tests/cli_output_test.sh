@@ -46,7 +46,22 @@ if command -v script >/dev/null; then
   grep -q $'\r' "$d/err" "$d/out" && fail "progress written to a pipe"
 fi
 
-# 5. animate --time-series --gif: one frame per step, and the GIF.
+# 5. Load only what a command needs: --help and a PNG render load none of
+# OpenImageIO's libraries (they took 0.19 s of every start); an EXR does,
+# through the image plugin, which a copied program finds by REFSPLAT_PLUGIN_DIR.
+LD_DEBUG=files "$refsplat" --help >/dev/null 2>"$d/ld"
+grep -q OpenImageIO "$d/ld" && fail "--help loads OpenImageIO"
+LD_DEBUG=files "$refsplat" render --example tornado -o "$d/p.png" >/dev/null 2>"$d/ld"
+grep -q OpenImageIO "$d/ld" && fail "a PNG render loads OpenImageIO"
+LD_DEBUG=files "$refsplat" render --example tornado -o "$d/p.exr" >/dev/null 2>"$d/ld"
+grep -q "librefsplat_images" "$d/ld" || fail "an EXR render did not load the image plugin"
+mkdir "$d/alone" && cp "$refsplat" "$d/alone/refsplat"
+"$d/alone/refsplat" render --example tornado -o "$d/alone.exr" >"$d/out" 2>"$d/err" && fail "an EXR without the plugin exited 0"
+grep -q "cannot find librefsplat_images.so" "$d/err" || fail "no clear message without the plugin: $(cat "$d/err")"
+REFSPLAT_PLUGIN_DIR="$(dirname "$refsplat")" "$d/alone/refsplat" render --example tornado -o "$d/alone.exr" >"$d/out" 2>"$d/err" ||
+  fail "REFSPLAT_PLUGIN_DIR: $(cat "$d/err")"
+
+# 6. animate --time-series --gif: one frame per step, and the GIF.
 if command -v ncgen >/dev/null; then
   cat >"$d/ts.cdl" <<'CDL'
 netcdf ts {

@@ -1,12 +1,11 @@
 #include "io/animation.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <cstdio>
 #include <cctype>
 #include <stdexcept>
 
-#include "io/encoded_image_p.h"
+#include "io/atomic_file.h"
+#include "io/plugins/plugin_api_p.h"
 #include "io/image_io.h"
 
 namespace refsplat {
@@ -35,24 +34,13 @@ std::string frame_path(const std::string& pattern, int frame) {
 void write_gif(const std::vector<Framebuffer>& frames, double fps, const std::string& path) {
   if (frames.empty()) throw std::invalid_argument("an animation needs frames");
   const int w = frames[0].width(), h = frames[0].height();
-  detail::write_encoded_image(path, [&](OIIO::ImageOutput& out) {
-    if (!out.supports("multiimage")) throw std::runtime_error("cannot write " + path + ": no animated GIF support");
-    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("FramesPerSecond", OIIO::TypeRational, std::vector<int>{int(fps * 1000), 1000}.data());
-    spec.attribute("oiio:LoopCount", 0);
-    std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
-    if (!out.open(path, int(specs.size()), specs.data())) throw std::runtime_error("cannot write " + path + ": " + out.geterror());
-    for (size_t f = 0; f < frames.size(); ++f) {
-      if (frames[f].width() != w || frames[f].height() != h) throw std::runtime_error("animation frames differ in size");
-      if (f > 0 && !out.open(path, spec, OIIO::ImageOutput::AppendSubimage))
-        throw std::runtime_error("cannot write " + path + ": " + out.geterror());
-      const std::vector<uint8_t> rgba = to_rgba8_top_down(frames[f]);
-      const OIIO::stride_t px = 4;
-      if (!out.write_image(OIIO::TypeDesc::UINT8, rgba.data(), px, px * w))
-        throw std::runtime_error("cannot write " + path + ": " + out.geterror());
-    }
-    if (!out.close()) throw std::runtime_error("cannot write " + path + ": " + out.geterror());
-  });
+  std::vector<std::vector<uint8_t>> rgba;
+  rgba.reserve(frames.size());
+  for (const Framebuffer& f : frames) {
+    if (f.width() != w || f.height() != h) throw std::runtime_error("animation frames differ in size");
+    rgba.push_back(to_rgba8_top_down(f));
+  }
+  write_bytes_atomically(path, detail::image_plugin().encode_gif(rgba, w, h, fps, path));
 }
 
 }  // namespace refsplat

@@ -1,43 +1,15 @@
 #include "io/image_compare.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <cmath>
 #include <stdexcept>
 
+#include "io/plugins/plugin_api_p.h"
 #include "volume/colormap.h"
 
 namespace refsplat {
 
-namespace {
-
-OIIO::ImageBuf to_buf(const ImageF& img) {
-  OIIO::ImageBuf b(OIIO::ImageSpec(img.width, img.height, 4, OIIO::TypeDesc::FLOAT));
-  b.set_pixels(OIIO::ROI(0, img.width, 0, img.height, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT, img.rgba.data());
-  return b;
-}
-
-}  // namespace
-
 CompareResult compare_images(const ImageF& a, const ImageF& b, double threshold) {
-  CompareResult r;
-  if (a.width != b.width || a.height != b.height) {
-    r.size_mismatch = true;
-    return r;
-  }
-  const OIIO::ImageBuf ba = to_buf(a), bb = to_buf(b);
-  const auto cr = OIIO::ImageBufAlgo::compare(ba, bb, float(threshold), float(threshold));
-  r.mean_error = cr.meanerror;
-  r.rms_error = cr.rms_error;
-  r.psnr = cr.PSNR;
-  r.max_error = cr.maxerror;
-  r.max_x = cr.maxx;
-  r.max_y = cr.maxy;
-  r.max_channel = cr.maxc;
-  r.pixels = size_t(a.width) * size_t(a.height);
-  r.pixels_over = size_t(cr.nfail);
-  return r;
+  return detail::image_plugin().compare_images(a, b, threshold);
 }
 
 void write_heat_map(const ImageF& a, const ImageF& b, double scale, const std::string& path) {

@@ -1,14 +1,12 @@
 #include "io/image_io.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
-#include "io/encoded_image_p.h"
+#include "io/plugins/plugin_api_p.h"
+#include "io/png_encode.h"
 
 namespace refsplat {
 
@@ -20,40 +18,21 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// Writes interleaved RGBA pixels, as RGBA or (alpha false) RGB.
-void write_pixels(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* top_down,
-                  bool alpha) {
+// Writes interleaved top-down RGBA pixels (uint8, or float when is_float),
+// as RGBA or (alpha false) RGB. PNG is encoded here with libpng; EXR and TIFF
+// by the image plugin (OpenImageIO), loaded for them only.
+void write_pixels(const std::string& path, int width, int height, bool is_float, const void* top_down, bool alpha) {
   const std::string ext = lower_extension(path);
   if (ext != ".png" && ext != ".exr" && ext != ".tif" && ext != ".tiff")
     throw std::runtime_error("cannot write " + path + ": unsupported image extension (use .png, .exr or .tif)");
-  detail::write_encoded_image(path, [&](OIIO::ImageOutput& out) {
-    OIIO::ImageSpec spec(width, height, alpha ? 4 : 3, type);
-    spec.attribute("Software", "refsplat");
-    // The framebuffer holds GL colours with straight (unassociated) alpha;
-    // without this OpenImageIO would un-premultiply them on the way to PNG.
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (!out.open(path, spec)) throw std::runtime_error("cannot write " + path + ": " + out.geterror());
-    // Strides of the RGBA source let the writer skip alpha for RGB files.
-    const OIIO::stride_t px = OIIO::stride_t(4 * type.size());
-    if (!out.write_image(type, top_down, px, px * width))
-      throw std::runtime_error("cannot write " + path + ": " + out.geterror());
-    if (!out.close()) throw std::runtime_error("cannot write " + path + ": " + out.geterror());
-  });
+  if (ext == ".png" && !is_float) {
+    write_bytes_atomically(path, detail::encode_png(static_cast<const uint8_t*>(top_down), width, height, alpha, path));
+    return;
+  }
+  write_bytes_atomically(path, detail::image_plugin().encode_pixels(path, width, height, is_float, top_down, alpha));
 }
 
 }  // namespace
-
-void detail::write_encoded_image(const std::string& path, const std::function<void(OIIO::ImageOutput& out)>& encode) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
-  if (!out->supports("ioproxy")) throw std::runtime_error("cannot write " + path + ": this OpenImageIO cannot encode it in memory");
-  std::vector<unsigned char> encoded;
-  OIIO::Filesystem::IOVecOutput proxy(encoded);
-  if (!out->set_ioproxy(&proxy)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-  encode(*out);
-  out.reset();
-  write_bytes_atomically(path, encoded);
-}
 
 std::vector<uint8_t> to_rgba8_top_down(const Framebuffer& fb) {
   const int w = fb.width(), h = fb.height();
@@ -80,7 +59,7 @@ void write_image(const Framebuffer& fb, const std::string& path, bool alpha) {
   const bool want_float = ext == ".exr" || ((ext == ".tif" || ext == ".tiff") && fb.format() == ColorFormat::Float32);
   if (!want_float) {
     const std::vector<uint8_t> px = to_rgba8_top_down(fb);
-    write_pixels(path, w, h, OIIO::TypeDesc::UINT8, px.data(), alpha);
+    write_pixels(path, w, h, false, px.data(), alpha);
     return;
   }
   std::vector<float> px(size_t(w) * h * 4);
@@ -89,40 +68,14 @@ void write_image(const Framebuffer& fb, const std::string& path, bool alpha) {
       const Rgba c = fb.color(x, y);
       std::copy(c.begin(), c.end(), px.begin() + (size_t(h - 1 - y) * w + x) * 4);
     }
-  write_pixels(path, w, h, OIIO::TypeDesc::FLOAT, px.data(), alpha);
+  write_pixels(path, w, h, true, px.data(), alpha);
 }
 
 void write_rgba8_image(const std::vector<uint8_t>& rgba, int width, int height, const std::string& path, bool alpha) {
   if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("write_rgba8_image: size mismatch");
-  write_pixels(path, width, height, OIIO::TypeDesc::UINT8, rgba.data(), alpha);
+  write_pixels(path, width, height, false, rgba.data(), alpha);
 }
 
-ImageF read_image(const std::string& path) {
-  // Keep straight alpha as stored (no premultiplication on read).
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) throw std::runtime_error("cannot read " + path + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.width > 65536 || spec.height > 65536)
-    throw std::runtime_error("cannot read " + path + ": bad image size");
-  std::vector<float> raw(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, raw.data()))
-    throw std::runtime_error("cannot read " + path + ": " + in->geterror());
-  ImageF img;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.rgba.resize(size_t(spec.width) * spec.height * 4);
-  const int nc = spec.nchannels;
-  for (size_t i = 0; i < size_t(spec.width) * spec.height; ++i) {
-    const float* s = &raw[i * nc];
-    float* d = &img.rgba[i * 4];
-    d[0] = s[0];
-    d[1] = nc >= 3 ? s[1] : s[0];
-    d[2] = nc >= 3 ? s[2] : s[0];
-    d[3] = nc == 4 ? s[3] : (nc == 2 ? s[1] : 1.0f);
-  }
-  return img;
-}
+ImageF read_image(const std::string& path) { return detail::image_plugin().read_image(path); }
 
 }  // namespace refsplat
