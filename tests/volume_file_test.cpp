@@ -507,6 +507,12 @@ TEST(VolumeFiles, RealWindDataFromNcarGraphics) {
       const Volume drawn = scene_volume_of_step(up, ts, 0);
       EXPECT_GT(drawn.grid().coord(2, 13), drawn.grid().coord(2, 0)) << int(mode);
     }
+    // The camera is in the data's coordinates too: 0 hPa is above the top.
+    up.scalar = "T";
+    up.vertical = VerticalAxis::Coordinate;
+    const SceneRenderer r(up, scene_volume_of_step(up, ts, 0));
+    EXPECT_GT(r.drawn_point({0, 0, 0}).z, r.volume().grid().coord(2, 13));
+    EXPECT_NEAR(r.drawn_point({0, 0, 500}).z, -500, 1e-3);
     up.z_positive_down = false;  // the scene may overrule the file
     up.vertical = VerticalAxis::Coordinate;
     const Volume as_is = scene_volume_of_step(up, ts, 0);

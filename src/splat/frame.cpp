@@ -71,14 +71,17 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
   selection_.stride(scene_.stride);
   if (scene_.isosurface) mesh_ = isosurface(volume_->grid(), volume_->field(scene_.isosurface->field), scene_.isosurface->value);
   // The drawn z as an affine function of the data's z, through the first
-  // and last levels ("height" keeps the data's z: volume/vertical.h).
-  const bool remapped = scene_.vertical != VerticalAxis::Coordinate || scene_.z_scale != 1 || scene_.z_positive_down.value_or(false);
+  // and last levels ("height" keeps the data's z: volume/vertical.h). A
+  // volume drawn as it is keeps float(z) == height exactly: no map then.
   const Grid& g = volume_->grid();
-  if (remapped && volume_->has("height")) {
-    const Field& h = volume_->field("height");
-    const int top = g.dim(2) - 1;
-    const double h0 = h.data[g.index(0, 0, 0)], h1 = h.data[g.index(0, 0, top)];
-    const double a = top > 0 && h1 != h0 ? (g.coord(2, top) - g.coord(2, 0)) / (h1 - h0) : scene_.z_scale;
+  const int top = g.dim(2) - 1;
+  const Field* h = volume_->has("height") ? &volume_->field("height") : nullptr;
+  const bool remapped = h != nullptr && (float(g.coord(2, 0)) != h->data[g.index(0, 0, 0)] ||
+                                         float(g.coord(2, top)) != h->data[g.index(0, 0, top)]);
+  if (remapped) {
+    const double h0 = h->data[g.index(0, 0, 0)], h1 = h->data[g.index(0, 0, top)];
+    // One level: nothing to scale by, so the eye moves with the level.
+    const double a = top > 0 && h1 != h0 ? (g.coord(2, top) - g.coord(2, 0)) / (h1 - h0) : 1.0;
     z_map_ = std::make_pair(a, g.coord(2, 0) - a * h0);
   }
 }
