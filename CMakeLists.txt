@@ -38,8 +38,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
-# The plugins link the static module libraries into shared objects.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -133,6 +132,12 @@ target_link_libraries(refsplat_io PUBLIC refsplat_scene refsplat_raster refsplat
 # with the ~250 libraries they load, only when a command needs them. They
 # are built beside the programs (the loader looks there and up to two
 # directories above) and keep their copies of refsplat's code to themselves.
+# The module libraries the plugins link are built position-independent,
+# without semantic interposition so that GCC still inlines their functions;
+# the raster is not (PIC measured 8-15 % slower frames).
+set_target_properties(refsplat_util refsplat_volume PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(refsplat_util PRIVATE -fno-semantic-interposition)
+target_compile_options(refsplat_volume PRIVATE -fno-semantic-interposition)
 foreach(plugin images netcdf)
   add_library(refsplat_${plugin}_plugin MODULE)
   set_target_properties(refsplat_${plugin}_plugin PROPERTIES OUTPUT_NAME refsplat_${plugin}
