@@ -82,6 +82,7 @@ add_library(refsplat_volume STATIC
   src/volume/traversal.cpp
   src/volume/colormap.cpp
   src/volume/isosurface.cpp
+  src/volume/sample.cpp
 )
 target_link_libraries(refsplat_volume PUBLIC refsplat_util glm::glm PRIVATE TBB::tbb)
 
@@ -89,6 +90,8 @@ target_link_libraries(refsplat_volume PUBLIC refsplat_util glm::glm PRIVATE TBB:
 add_library(refsplat_scene STATIC
   src/scene/names.cpp
   src/scene/examples.cpp
+  src/scene/hair_params.cpp
+  src/scene/scene.cpp
 )
 target_link_libraries(refsplat_scene PUBLIC refsplat_raster refsplat_volume)
 
@@ -100,6 +103,7 @@ add_library(refsplat_splat STATIC
   src/splat/line_bundles.cpp
   src/splat/vector_icons.cpp
   src/splat/textured_splats.cpp
+  src/splat/hair_splats.cpp
   src/splat/techniques.cpp
   src/splat/opaque.cpp
   src/splat/frame.cpp
@@ -108,6 +112,7 @@ target_link_libraries(refsplat_splat PUBLIC refsplat_scene refsplat_raster refsp
 
 add_library(refsplat_io STATIC
   src/io/scene_file.cpp
+  src/io/scene_file_hairs.cpp
   src/io/scene_volume.cpp
   src/io/atomic_file.cpp
   src/io/drawlist_file.cpp

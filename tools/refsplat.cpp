@@ -206,6 +206,12 @@ std::string technique_summary(const Scene& s, const FrameInfo& fi) {
       return fmt::format("{} textured splats ({}, icon table {}x{} of {}x{} texels)", fi.splats, kind,
                          s.icons.foreshortening, s.icons.phases, s.icons.resolution, s.icons.resolution);
     }
+    case Technique::HairSplats:
+      return fmt::format("hairs at {} splat points, up to {} of {} {} segments each{}", fi.splats, s.hairs.count,
+                         s.hairs.segments, s.hairs.smooth ? "smooth" : "aliased",
+                         s.hairs.contour ? fmt::format(" (hairy surface at {:g})", *s.hairs.contour)
+                         : s.hairs.time_evolving ? std::string(" (time-evolving)")
+                                                 : std::string());
     case Technique::Scalar:
       break;
   }
@@ -416,6 +422,10 @@ int main(int argc, char** argv) {
           scene.range = std::make_pair(lo, hi);
         }
         anim_frames = int(ts.steps.size());
+        // Time-evolving hairs draw each step with the next one: one frame fewer.
+        if (scene.technique == Technique::HairSplats && scene.hairs.time_evolving) {
+          if (--anim_frames < 1) throw std::runtime_error(scene.file + ": time-evolving hairs need two time steps, the file has one");
+        }
         std::vector<Framebuffer> steps;  // kept for the GIF only
         for (int f = 0; f < anim_frames; ++f) {
           Scene step = scene;

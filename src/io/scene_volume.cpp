@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "io/volume_file.h"
+#include "scene/hair_params.h"
 #include "volume/procedural.h"
 #include "volume/vertical.h"
 
@@ -17,15 +18,31 @@ VolumeReadOptions read_options(const Scene& s) {
   return o;
 }
 
+// Time-evolving hairs (thesis 7.4) read a vector field and its next time step.
+bool needs_next_step(const Scene& s) { return s.technique == Technique::HairSplats && s.hairs.time_evolving; }
+
+// Adds each vector field of `next` to v as its next step's copy.
+void add_next_step(Volume& v, const Volume& next) {
+  for (const Field& f : next.fields()) {
+    if (f.kind != FieldKind::Vector || !v.has(f.name)) continue;
+    Field copy = f;
+    copy.name = next_step_name(f.name);
+    copy.origin = "the next time step of " + f.name;
+    v.add(std::move(copy));
+  }
+}
+
 }  // namespace
 
 Volume load_scene_volume(const Scene& s, std::vector<std::string>* warnings) {
-  if (s.file.empty())
-    return drawn_volume(procedural_volume(s.procedural, s.size, s.time), s.vertical, s.z_scale,
-                        s.z_positive_down.value_or(false));
+  if (s.file.empty()) {
+    Volume v = procedural_volume(s.procedural, s.size, s.time);
+    if (needs_next_step(s)) add_next_step(v, procedural_volume(s.procedural, s.size, s.hairs.next_time.value_or(s.time + 10)));
+    return drawn_volume(std::move(v), s.vertical, s.z_scale, s.z_positive_down.value_or(false));
+  }
   VolumeReadOptions o = read_options(s);
   o.time_begin = s.time_step;
-  o.time_end = s.time_step + 1;
+  o.time_end = s.time_step + (needs_next_step(s) ? 2 : 1);
   const TimeSeries series = read_volume_file(s.file, o);
   if (warnings) warnings->insert(warnings->end(), series.warnings.begin(), series.warnings.end());
   return scene_volume_of_step(s, series, 0);
@@ -36,12 +53,28 @@ TimeSeries load_scene_time_series(const Scene& s) {
   return read_volume_file(s.file, read_options(s));
 }
 
-Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t step) {
+namespace {
+
+Volume scaled_step(const Scene& s, const TimeSeries& series, size_t step) {
   Volume v(series.grid);
   for (Field f : series.steps.at(step).fields()) {
     if (f.kind == FieldKind::Vector && s.vector_scale != glm::dvec3(1))
       for (size_t i = 0; i < f.data.size(); ++i) f.data[i] = float(double(f.data[i]) * s.vector_scale[int(i % 3)]);
     v.add(std::move(f));
+  }
+  return v;
+}
+
+}  // namespace
+
+Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t step) {
+  Volume v = scaled_step(s, series, step);
+  if (needs_next_step(s)) {
+    if (step + 1 >= series.steps.size())
+      throw std::runtime_error(
+          s.file + ": hairs.time_evolving needs the time step after " + std::to_string(s.time_step) +
+          " (the file has none: time-evolving hairs show a vector field and its next time step, thesis 7.4)");
+    add_next_step(v, scaled_step(s, series, step + 1));
   }
   return drawn_volume(std::move(v), s.vertical, s.z_scale, s.z_positive_down.value_or(series.z_positive_down));
 }

@@ -4,9 +4,52 @@
 
 namespace refsplat {
 
-std::vector<std::string> example_names() { return {"tornado", "tornado-line-bundles", "tornado-vands"}; }
+std::vector<std::string> example_names() {
+  return {"tornado", "tornado-line-bundles", "tornado-vands", "tornado-hairs", "tornado-hairs-time"};
+}
 
 Scene example_scene(const std::string& name) {
+  if (name == "tornado-hairs") {
+    // A hairy surface (thesis 7-2): the |v| contour, hairs growing out of it
+    // along grad |v| and bending into the velocity.
+    Scene s = example_scene("tornado");
+    s.technique = Technique::HairSplats;
+    s.size = 48;
+    s.select_range.reset();
+    s.range = std::make_pair(0.1f, 0.32f);
+    HairParams& h = s.hairs;
+    h.contour = 0.2;
+    h.flip_normal = true;  // grad |v| points into the tube's wall: grow outward
+    h.width = 0.5;
+    h.count = 4;
+    h.segments = 6;
+    h.percent_norm = {1.0, 0.8, 0.5, 0.2, 0.0, 0.0};
+    h.stiffness = {0.25, 0.25, 0.3, 0.4, 0.6, 1.0};
+    h.root_color = {0.0f, 0.0f, 0.1f};
+    h.vector_color = {0.15f, 0.1f, 1.0f};
+    h.opacity = {1.0f, 1.0f, 1.0f, 0.9f, 0.8f, 0.6f, 0.3f};
+    return s;
+  }
+  if (name == "tornado-hairs-time") {
+    // Time-evolving glyphs (thesis 7-5): hairs start along v(t) and end
+    // along v(t + 10), black roots, pale pink heads, semi-transparent.
+    Scene s = example_scene("tornado");
+    s.technique = Technique::HairSplats;
+    s.size = 32;
+    s.select_range = std::make_pair(0.15f, 10.0f);
+    s.range = std::make_pair(0.1f, 0.32f);
+    HairParams& h = s.hairs;
+    h.time_evolving = true;
+    h.next_time = 40.0;
+    h.count = 6;
+    h.segments = 4;
+    h.percent_norm = {1.0, 0.67, 0.33, 0.0};
+    h.stiffness = {0.5, 0.5, 0.5, 0.5};
+    h.root_color = {0.0f, 0.0f, 0.0f};
+    h.vector_color = {0.95f, 0.25f, 1.0f};
+    h.opacity = {0.5f, 0.5f, 0.5f, 0.4f, 0.3f};
+    return s;
+  }
   if (name == "tornado-vands") {
     // Velocity magnitude volume-rendered, icons coloured by height (thesis 6-6).
     Scene s = example_scene("tornado");
@@ -35,7 +78,7 @@ Scene example_scene(const std::string& name) {
     return s;
   }
   if (name != "tornado")
-    throw std::invalid_argument("unknown example '" + name + "' (known: tornado, tornado-line-bundles, tornado-vands)");
+    throw std::invalid_argument("unknown example '" + name + "' (known: tornado, tornado-line-bundles, tornado-vands, tornado-hairs, tornado-hairs-time)");
   Scene s;
   s.procedural = "tornado";
   s.size = 48;

@@ -35,7 +35,7 @@ struct IsosurfaceParams {
   glm::vec3 color{0.9f, 0.85f, 0.7f};
 };
 
-enum class Technique { Scalar, LineBundles, TexturedSplats };
+enum class Technique { Scalar, LineBundles, TexturedSplats, HairSplats };
 
 struct Scene {
   Technique technique = Technique::Scalar;
@@ -71,6 +71,7 @@ struct Scene {
   IconTableParams icons;
   std::string icon_color_by;       // VandS: the icons' colour variable ("" = textured.icon_color)
   std::string icon_colormap = "hot-to-cold";
+  HairParams hairs;
 
   // Selection.
   std::optional<std::pair<float, float>> select_range;
@@ -105,6 +106,17 @@ struct Scene {
   uint64_t seed = 1;
   int threads = 0;
 };
+
+// Every field the scene reads by name (derived ones included, so that the
+// frame driver can make them first): the scalar, the vector, the icons'
+// colour variable, the isosurface's field and the hairs' fields. `vector`
+// is the vector field's name once resolved (the volume's only one when the
+// scene names none; empty for a scalar scene).
+std::vector<std::string> scene_field_names(const Scene& s, const std::string& vector);
+
+// The opaque isosurface the scene draws: opaque.isosurface, or else a hairy
+// surface's contour (hairs.contour with hairs.draw_surface).
+std::optional<IsosurfaceParams> scene_isosurface(const Scene& s);
 
 
 }  // namespace refsplat

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -91,6 +94,49 @@ struct TexturedSplatParams {
   bool stretch = false;          // Vectors: stretch along the projected vector by |v|
   double stretch_scale = 1.0;
   float opacity_scale = 1.0f;
+  uint64_t seed = 1;
+};
+
+// The space Hair Splats blend their vertex colours in (thesis 7.2, 7.4).
+enum class HairColorSpace {
+  Hsv,  // the thesis: colours are HSV triples, the weighted sum's hue wraps
+  Rgb,  // section 7.4's remedy: RGB sums, so white and black ends carry no hue
+};
+
+// Hair Splats (thesis chapter 7, SoSplatHairs): at each splat point `count`
+// curves of `segments` line segments. Per-segment arrays have `segments`
+// entries, per-vertex arrays `segments + 1` (vertex 0 is the root); empty
+// arrays take the defaults of scene/hair_params.h. The fields' names are
+// resolved there too.
+struct HairParams {
+  int count = 4;                  // NumHairs: hairs per splat point
+  int segments = 4;               // NumSegments
+  std::vector<double> percent_norm;  // PercentNorm[ns]: weight of the normal in segment ns's direction
+  std::vector<double> stiffness;     // Stiffness[ns]: segment ns's length, in splat sizes (unbounded)
+  double splat_size = 1.0;           // grid units: the unit of stiffness and jitter
+  glm::dvec3 jitter{0.5, 0.5, 0.5};  // the start's offset from the point, per axis, at most this many splat sizes
+  std::string normal;  // the "normal" vector field; empty: the scalar's gradient (time mode: the vector)
+  std::string vector;  // the "vector" field; empty: the scene's vector (time mode: its next time step)
+  bool flip_normal = false;  // hairs start along -normal (a gradient that points into the surface's inside)
+  HairColorSpace color_space = HairColorSpace::Hsv;
+  glm::vec3 root_color{0.0f, 0.0f, 0.15f};   // RootHSVColor (RGB in the rgb space)
+  glm::vec3 vector_color{0.0f, 0.0f, 1.0f};  // VectorColor: the head's colour
+  std::vector<float> root_blend, vec_blend, splat_blend;  // RootBlend, VecBlend, SplatBlend: per vertex
+  std::vector<glm::vec3> hsv_jitter;  // the splat colour's per-vertex HSV jitter amplitude
+  std::vector<float> opacity;         // per-vertex alpha (transparency)
+  // Hairy surfaces (7.3): hairs only where the start lies within `width`
+  // grid units of the contour f = contour (to first order), roots moved
+  // `push` of that distance along -grad f (1: onto the surface).
+  std::optional<double> contour;  // Contour
+  double width = 1.0;             // Width
+  double push = 1.0;
+  bool draw_surface = true;                 // the contour surface drawn opaque first
+  glm::vec3 surface_color{0.55f, 0.55f, 0.6f};
+  // Time-evolving glyphs (7.4): normal = v(t), vector = v(t + 1).
+  bool time_evolving = false;
+  std::optional<double> next_time;  // procedural data: the second time (default data.time + 10)
+  bool smooth = true;               // anti-aliased lines
+  float line_width = 1.0f;
   uint64_t seed = 1;
 };
 

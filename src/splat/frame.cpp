@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "scene/hair_params.h"
 #include "splat/opaque.h"
 #include "volume/derived.h"
 #include "util/pinned_math.h"
@@ -25,8 +26,15 @@ std::vector<std::pair<float, float>> default_opacity(std::pair<float, float> ran
 // The vector techniques' default field: the volume's only vector.
 std::string only_vector_field(const Volume& v) {
   std::vector<std::string> names;
+  // A next time step's copy loaded beside its field (scene/hair_params.h)
+  // is not a choice of its own.
+  auto next_copy = [&](const std::string& n) {
+    for (const Field& f : v.fields())
+      if (f.kind == FieldKind::Vector && next_step_name(f.name) == n) return true;
+    return false;
+  };
   for (const Field& f : v.fields())
-    if (f.kind == FieldKind::Vector) names.push_back(f.name);
+    if (f.kind == FieldKind::Vector && !next_copy(f.name)) names.push_back(f.name);
   if (names.size() == 1) return names[0];
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -42,9 +50,7 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
   // Derived fields the scene names (wind_magnitude, T_gradient, ...) are made
   // now, before anything holds a reference into the volume's field list.
   if (scene_.vector.empty() && scene_.technique != Technique::Scalar) scene_.vector = only_vector_field(*volume_);
-  for (const std::string* name : {&scene_.scalar, &scene_.vector, &scene_.icon_color_by})
-    if (!name->empty()) field_or_derived(*volume_, *name);
-  if (scene_.isosurface) field_or_derived(*volume_, scene_.isosurface->field);
+  for (const std::string& name : scene_field_names(scene_, scene_.vector)) field_or_derived(*volume_, name);
   scalar_ = &volume_->field(scene_.scalar);
   if (scalar_->kind != FieldKind::Scalar) {
     const std::vector<std::string> d = derivable_names(*scalar_);
@@ -69,7 +75,8 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
   technique_ = prepare_technique(TechniqueInputs{scene_, *volume_, *scalar_, *tf_, *kernel_}, selection_);
   if (scene_.select_range) selection_.value_range(*scalar_, scene_.select_range->first, scene_.select_range->second);
   selection_.stride(scene_.stride);
-  if (scene_.isosurface) mesh_ = isosurface(volume_->grid(), volume_->field(scene_.isosurface->field), scene_.isosurface->value);
+  iso_ = scene_isosurface(scene_);
+  if (iso_) mesh_ = isosurface(volume_->grid(), volume_->field(iso_->field), iso_->value);
   // The drawn z as an affine function of the data's z, through the first
   // and last levels ("height" keeps the data's z: volume/vertical.h). A
   // volume drawn as it is keeps float(z) == height exactly: no map then.
@@ -141,7 +148,7 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
     p.center = drawn_point(p.center);  // in the data's coordinates, as the camera
     emit_plane(dl, cam, p);
   }
-  if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, scene_.isosurface->color);
+  if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, iso_->color);
   const std::vector<uint32_t> order = back_to_front(*octree_, cam, selection_, scene_.order, scene_.threads);
   const SplatPoints points(volume_->grid(), order);
   const size_t splats = emit(*technique_, dl, FrameInputs{cam, points, frame, scene_.threads});

@@ -53,6 +53,7 @@ class SceneRenderer {
   std::unique_ptr<Kernel> kernel_;
   std::unique_ptr<TransferFunction> tf_;
   Selection selection_;
+  std::optional<IsosurfaceParams> iso_;
   TriangleMesh mesh_;
   std::optional<AnyTechnique> technique_;
   std::optional<std::pair<double, double>> z_map_;  // drawn z = first * data z + second

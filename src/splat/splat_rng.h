@@ -10,7 +10,7 @@
 
 namespace refsplat {
 
-enum class RngPurpose : uint32_t { BundleLines = 1, BundleJitter = 2, BundleTable = 3, IconPhase = 4, Noise = 5 };
+enum class RngPurpose : uint32_t { BundleLines = 1, BundleJitter = 2, BundleTable = 3, IconPhase = 4, Noise = 5, Hairs = 6 };
 
 class SplatRng {
  public:

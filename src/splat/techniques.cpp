@@ -19,6 +19,8 @@ AnyTechnique prepare_technique(const TechniqueInputs& in, Selection& selection) 
       return LineBundleTechnique::prepare(in, selection);
     case Technique::TexturedSplats:
       return TexturedSplatTechnique::prepare(in, selection);
+    case Technique::HairSplats:
+      return HairSplatTechnique::prepare(in, selection);
   }
   throw std::invalid_argument("unknown technique");
 }

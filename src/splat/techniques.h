@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <variant>
 
+#include "splat/hair_splats.h"
 #include "splat/line_bundles.h"
 #include "splat/scalar_splats.h"
 #include "splat/technique.h"
@@ -13,7 +14,8 @@
 
 namespace refsplat {
 
-using AnyTechnique = std::variant<ScalarSplatTechnique, LineBundleTechnique, TexturedSplatTechnique>;
+using AnyTechnique =
+    std::variant<ScalarSplatTechnique, LineBundleTechnique, TexturedSplatTechnique, HairSplatTechnique>;
 
 // The technique the scene names, prepared.
 AnyTechnique prepare_technique(const TechniqueInputs& in, Selection& selection);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace refsplat {
 
@@ -29,6 +30,12 @@ Selection& Selection::contour_band(const Field& f, const Field& grad_magnitude, 
 Selection& Selection::stride(int k) {
   if (k < 1) throw std::invalid_argument("stride must be at least 1");
   stride_ = k;
+  return *this;
+}
+
+Selection& Selection::point_mask(std::shared_ptr<const std::vector<uint8_t>> keep) {
+  if (mask_) throw std::invalid_argument("a selection takes one point mask");
+  mask_ = std::move(keep);
   return *this;
 }
 

@@ -5,6 +5,8 @@
 // subtree, so traversals skip what cannot contain a selected point.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "volume/octree.h"
@@ -22,9 +24,13 @@ class Selection {
   Selection& contour_band(const Field& f, const Field& grad_magnitude, float c, float width);
   // Every k-th point along each axis (i, j, k all multiples of stride).
   Selection& stride(int k);
+  // Only points p with keep[p] != 0 (a technique's own per-point test, made
+  // once per scene: Hair Splats' contour band at jittered starts).
+  Selection& point_mask(std::shared_ptr<const std::vector<uint8_t>> keep);
 
   bool accepts(const Grid& g, size_t p, int i, int j, int k) const {
     if (stride_ > 1 && (i % stride_ || j % stride_ || k % stride_)) return false;
+    if (mask_ && (*mask_)[p] == 0) return false;
     for (const Field* f : required_)
       if (f->missing != 0 && f->is_missing(p)) return false;  // complete fields need no look
     for (const RangeCond& r : ranges_) {
@@ -57,6 +63,7 @@ class Selection {
   std::vector<RangeCond> ranges_;
   std::vector<BandCond> bands_;
   int stride_ = 1;
+  std::shared_ptr<const std::vector<uint8_t>> mask_;
 };
 
 }  // namespace refsplat
