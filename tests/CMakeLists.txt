@@ -23,6 +23,7 @@ add_executable(refsplat_tests
   scene_file_test.cpp
   line_bundles_test.cpp
   textured_splats_test.cpp
+  hair_splats_test.cpp
   volume_file_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo PkgConfig::NETCDF GTest::gtest GTest::gtest_main)

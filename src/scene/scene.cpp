@@ -4,15 +4,15 @@
 
 namespace refsplat {
 
-std::vector<std::string> scene_field_names(const Scene& s, const std::string& vector) {
-  std::vector<std::string> out{s.scalar};
-  if (!vector.empty()) out.push_back(vector);
-  if (!s.icon_color_by.empty()) out.push_back(s.icon_color_by);
-  if (const auto iso = scene_isosurface(s)) out.push_back(iso->field);
+std::vector<SceneField> scene_field_names(const Scene& s, const std::string& vector) {
+  std::vector<SceneField> out{{"scalar", s.scalar}};
+  if (!vector.empty()) out.push_back({"vector", vector});
+  if (!s.icon_color_by.empty()) out.push_back({"textured.icon_color_by", s.icon_color_by});
+  if (const auto iso = scene_isosurface(s)) out.push_back({s.isosurface ? "opaque.isosurface.field" : "hairs.contour", iso->field});
   if (s.technique == Technique::HairSplats) {
-    out.push_back(hair_normal_field(s, vector));
-    out.push_back(hair_vector_field(s, vector));
-    if (s.hairs.contour) out.push_back(s.scalar + "_gradient");
+    out.push_back({s.hairs.normal.empty() ? "hairs.normal (the default)" : "hairs.normal", hair_normal_field(s, vector)});
+    out.push_back({s.hairs.vector.empty() ? "hairs.vector (the default)" : "hairs.vector", hair_vector_field(s, vector)});
+    if (s.hairs.contour) out.push_back({"hairs.contour", s.scalar + "_gradient"});
   }
   return out;
 }

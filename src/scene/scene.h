@@ -108,11 +108,16 @@ struct Scene {
 };
 
 // Every field the scene reads by name (derived ones included, so that the
-// frame driver can make them first): the scalar, the vector, the icons'
-// colour variable, the isosurface's field and the hairs' fields. `vector`
-// is the vector field's name once resolved (the volume's only one when the
-// scene names none; empty for a scalar scene).
-std::vector<std::string> scene_field_names(const Scene& s, const std::string& vector);
+// frame driver can make them first), each with the scene file key that
+// names it (for messages): the scalar, the vector, the icons' colour
+// variable, the isosurface's field and the hairs' fields. `vector` is the
+// vector field's name once resolved (the volume's only one when the scene
+// names none; empty for a scalar scene).
+struct SceneField {
+  std::string key;   // "scalar", "hairs.normal", ...
+  std::string name;  // "magnitude", "magnitude_gradient", ...
+};
+std::vector<SceneField> scene_field_names(const Scene& s, const std::string& vector);
 
 // The opaque isosurface the scene draws: opaque.isosurface, or else a hairy
 // surface's contour (hairs.contour with hairs.draw_surface).

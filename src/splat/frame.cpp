@@ -50,7 +50,13 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
   // Derived fields the scene names (wind_magnitude, T_gradient, ...) are made
   // now, before anything holds a reference into the volume's field list.
   if (scene_.vector.empty() && scene_.technique != Technique::Scalar) scene_.vector = only_vector_field(*volume_);
-  for (const std::string& name : scene_field_names(scene_, scene_.vector)) field_or_derived(*volume_, name);
+  for (const SceneField& f : scene_field_names(scene_, scene_.vector)) {
+    try {
+      field_or_derived(*volume_, f.name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(f.key + ": " + e.what());
+    }
+  }
   scalar_ = &volume_->field(scene_.scalar);
   if (scalar_->kind != FieldKind::Scalar) {
     const std::vector<std::string> d = derivable_names(*scalar_);
