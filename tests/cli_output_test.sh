@@ -80,5 +80,28 @@ CDL
     fail "animate --time-series: $(cat "$d/err")"
   [ -s "$d/ts.gif" ] || fail "animate --time-series --gif wrote no GIF"
   [ -s "$d/t_02.png" ] || fail "animate --time-series wrote no frame per step"
+
+  # 7. Time-evolving hairs: each step drawn with the next (one frame fewer);
+  # the last step alone is refused with the key's name.
+  ones=$(printf '1, %.0s' $(seq 80))1
+  {
+    echo 'netcdf w { dimensions: time = UNLIMITED ; z = 3 ; y = 3 ; x = 3 ;'
+    echo 'variables: double time(time) ; float u(time, z, y, x) ; float v(time, z, y, x) ;'
+    echo "data: time = 0, 1, 2 ; u = $ones ; v = $(seq -s ', ' 1 81) ; }"
+  } >"$d/w.cdl"
+  ncgen -o "$d/w.nc" "$d/w.cdl" || fail "ncgen w"
+  echo '{"technique": "hair-splats", "data": {"file": "w.nc", "vector": ["u", "v"]}, "scalar": "wind_magnitude",
+         "hairs": {"time_evolving": true}, "image": {"width": 32, "height": 32}}' >"$d/w.json"
+  "$refsplat" animate "$d/w.json" --time-series -o "$d/w_%02d.png" >"$d/out" 2>"$d/err" ||
+    fail "animate --time-series of time-evolving hairs: $(cat "$d/err")"
+  [ -s "$d/w_01.png" ] && [ ! -e "$d/w_02.png" ] || fail "time-evolving hairs: not one frame per step but the last"
+  sed 's/"vector": \["u", "v"\]/"vector": ["u", "v"], "time_step": 2/' "$d/w.json" >"$d/w2.json"
+  "$refsplat" render "$d/w2.json" -o "$d/w2.png" >"$d/out" 2>"$d/err" && fail "time-evolving hairs on the last step exited 0"
+  grep -q "hairs.time_evolving needs the time step after 2" "$d/err" || fail "last step: $(cat "$d/err")"
+  [ ! -e "$d/w2.png" ] || fail "a failed render left an image"
 fi
+
+# 8. The Hair Splats gallery writes its six sheets.
+"$refsplat" gallery hair-splats --panel-size 48 -o "$d/hg" >"$d/out" 2>"$d/err" || fail "gallery hair-splats: $(cat "$d/err")"
+[ "$(ls "$d/hg" | wc -l)" -eq 6 ] || fail "gallery hair-splats wrote $(ls "$d/hg" | wc -l) sheets, not 6"
 echo "cli outputs: ok"

@@ -1,5 +1,7 @@
 #include "gallery.h"
 
+#include "gallery_p.h"
+
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -30,9 +32,7 @@ Scene bundle_base(int size, int threads) {
   return s;
 }
 
-Panel panel(const std::string& label, const Scene& s, int frame = 0) {
-  return Panel{label, SceneRenderer(s, load_scene_volume(s)).render(frame, RasterOptions{})};
-}
+Panel panel(const std::string& label, const Scene& s, int frame = 0) { return render_panel(label, s, frame); }
 
 // A texture channel as a grey image, enlarged with nearest-neighbour.
 Framebuffer channel_image(const std::vector<float>& v, int n, int size) {
@@ -105,11 +105,15 @@ void textured_gallery(const std::string& dir, int size, int threads,
 
 }  // namespace
 
-std::vector<std::string> gallery_names() { return {"line-bundles", "textured-splats"}; }
+Panel render_panel(const std::string& label, const Scene& s, int frame) {
+  return Panel{label, SceneRenderer(s, load_scene_volume(s)).render(frame, RasterOptions{})};
+}
+
+std::vector<std::string> gallery_names() { return {"line-bundles", "textured-splats", "hair-splats"}; }
 
 std::vector<std::string> write_gallery(const std::string& technique, const std::string& dir, int size, int threads) {
-  if (technique != "line-bundles" && technique != "textured-splats")
-    throw std::runtime_error("unknown gallery '" + technique + "' (known: line-bundles, textured-splats)");
+  if (technique != "line-bundles" && technique != "textured-splats" && technique != "hair-splats")
+    throw std::runtime_error("unknown gallery '" + technique + "' (known: line-bundles, textured-splats, hair-splats)");
   std::filesystem::create_directories(dir);
   std::vector<std::string> files;
   auto sheet = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
@@ -117,6 +121,10 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
     write_contact_sheet(panels, cols, title, path);
     files.push_back(path);
   };
+  if (technique == "hair-splats") {
+    hair_gallery(size, threads, sheet);
+    return files;
+  }
   if (technique == "textured-splats") {
     textured_gallery(dir, size, threads, sheet, files);
     return files;

@@ -297,7 +297,7 @@ int main(int argc, char** argv) {
   auto* gallery = app.add_subcommand("gallery", "contact sheets of a technique's parameter sweeps (thesis figures)");
   std::string gallery_technique, gallery_dir;
   int gallery_size = 256, gallery_threads = 0;
-  gallery->add_option("technique", gallery_technique, "line-bundles or textured-splats")->required()->check(CLI::IsMember(gallery_names()));
+  gallery->add_option("technique", gallery_technique, "line-bundles, textured-splats or hair-splats")->required()->check(CLI::IsMember(gallery_names()));
   gallery->add_option("-o,--output", gallery_dir, "output directory")->required();
   gallery->add_option("--panel-size", gallery_size, "panel width and height in pixels")->check(CLI::Range(32, 2048));
   gallery->add_option("--threads", gallery_threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
@@ -416,8 +416,13 @@ int main(int argc, char** argv) {
         for (const std::string& w : ts.warnings) std::fprintf(stderr, "refsplat: warning: %s\n", w.c_str());
         if (!scene.range) {
           float lo = INFINITY, hi = -INFINITY;
-          for (const Volume& v : ts.steps)
-            if (const auto r = value_range(v.field(scene.scalar))) lo = std::min(lo, r->first), hi = std::max(hi, r->second);
+          for (const Volume& v : ts.steps) {
+            // A derived scalar (wind_magnitude) is made on a copy of the step.
+            std::optional<Volume> derived;
+            if (!v.has(scene.scalar)) derived.emplace(v);
+            const Field& f = derived ? field_or_derived(*derived, scene.scalar) : v.field(scene.scalar);
+            if (const auto r = value_range(f)) lo = std::min(lo, r->first), hi = std::max(hi, r->second);
+          }
           if (lo > hi) throw std::runtime_error("'" + scene.scalar + "' has no values in any time step");
           scene.range = std::make_pair(lo, hi);
         }
