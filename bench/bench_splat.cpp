@@ -55,8 +55,39 @@ void BM_TornadoVandS(benchmark::State& state) {
   run_scene(state, s, false);
 }
 
+// A hairy surface (the target): the tornado 64^3 |v| contour, 10
+// hairs of 8 segments per selected point, the contour drawn opaque.
+void BM_TornadoHairySurface(benchmark::State& state) {
+  Scene s = example_scene("tornado-hairs");
+  s.size = 64;
+  s.threads = int(state.range(0));
+  HairParams& h = s.hairs;
+  h.count = 10;
+  h.segments = 8;
+  h.percent_norm = {1.0, 0.85, 0.7, 0.5, 0.3, 0.15, 0.0, 0.0};
+  h.stiffness = {0.2, 0.2, 0.2, 0.25, 0.3, 0.4, 0.6, 1.0};
+  h.opacity.clear();  // the defaults, for 8 segments
+  const SceneRenderer sr(s, load_scene_volume(s));
+  RasterOptions opt;
+  opt.threads = s.threads;
+  FrameInfo info;
+  size_t segments = 0;
+  for (auto _ : state) {
+    const DrawList dl = sr.draw_list(0, &info);
+    segments = dl.line_vertices().size() / 2;
+    Framebuffer fb(dl.width(), dl.height());
+    rasterize(dl, fb, opt);
+    benchmark::DoNotOptimize(fb.plane_f32(0));
+  }
+  state.counters["points"] = double(info.splats);
+  state.counters["hairs"] = double(segments / 8);
+  state.counters["segments"] = double(segments);
+  state.counters["segments/s"] = benchmark::Counter(double(segments), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 }  // namespace
 
+BENCHMARK(BM_TornadoHairySurface)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoTextureSplats)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoLineBundles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoVandS)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

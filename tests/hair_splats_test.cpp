@@ -4,6 +4,7 @@
 // golden hashes of the two examples, and the scene errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -22,6 +23,7 @@
 #include "test_util.h"
 #include "volume/derived.h"
 #include "volume/procedural.h"
+#include "volume/sample.h"
 
 using namespace refsplat;
 
@@ -218,6 +220,40 @@ TEST(HairSplats, HairySurfaceDrawsOnlyTheBandAndPushesRootsOntoTheSphere) {
   EXPECT_GT(drawn, 1000u);
   EXPECT_GT(inside, 1000u);
   EXPECT_GT(outside, 1000u);
+}
+
+TEST(HairSplats, TrilinearSamplesAreExactForLinearFields) {
+  // f = 1 + 2x - y + 0.5z at the nodes of a regular and of a rectilinear
+  // grid with a decreasing axis (pressure-like); off the box, clamped.
+  const Grid grids[] = {Grid::regular({5, 4, 3}, {0, 0, 0}, {0.25, 0.5, 1.0}),
+                        Grid::rectilinear({0, 0.1, 0.5, 0.75, 1.0}, {1.5, 1.0, 0.0}, {3, 2, 1.5, 0})};
+  for (const Grid& g : grids) {
+    Volume v(g);
+    std::vector<float> f;
+    for (int k = 0; k < g.dim(2); ++k)
+      for (int j = 0; j < g.dim(1); ++j)
+        for (int i = 0; i < g.dim(0); ++i) {
+          const glm::dvec3 x = g.position(i, j, k);
+          f.push_back(float(1 + 2 * x.x - x.y + 0.5 * x.z));
+        }
+    const Field& field = v.add_scalar("f", f);
+    test::Rng rng{3};
+    for (int n = 0; n < 500; ++n) {
+      const glm::dvec3 lo = g.lower(), hi = g.upper();
+      const glm::dvec3 p(lo.x + rng.uniform() * (hi.x - lo.x), lo.y + rng.uniform() * (hi.y - lo.y),
+                         lo.z + rng.uniform() * (hi.z - lo.z));
+      glm::dvec3 c = p;  // clamped to the nodes' box
+      for (int a = 0; a < 3; ++a) {
+        const double e0 = g.coord(a, 0), e1 = g.coord(a, g.dim(a) - 1);
+        c[a] = std::clamp(c[a], std::min(e0, e1), std::max(e0, e1));
+      }
+      const auto s = sample_scalar(g, field, p);
+      ASSERT_TRUE(s.has_value());
+      EXPECT_NEAR(*s, 1 + 2 * c.x - c.y + 0.5 * c.z, 1e-5);
+    }
+    // At a node: the node's value exactly.
+    EXPECT_EQ(*sample_scalar(g, field, g.position(2, 1, 1)), double(f[g.index(2, 1, 1)]));
+  }
 }
 
 Scene small_hair_scene(const std::string& example) {

@@ -52,15 +52,17 @@ namespace {
 // segments + 1 entries each; returns how many were drawn. The random
 // numbers of hair h are draws 6h..6h+5 of the point's stream whether or not
 // earlier hairs were drawn, so a hair never depends on another.
+// grid_unit is grid.min_spacing(), which scans the coordinates: found once
+// by the caller, not per point.
 template <class Sink>
-int for_each_hair(const Grid& grid, const HairFields& f, const SplatPoint& pt, const HairParams& p,
+int for_each_hair(const Grid& grid, double grid_unit, const HairFields& f, const SplatPoint& pt, const HairParams& p,
                   std::vector<glm::dvec3>& verts, std::vector<glm::vec4>& colors, Sink&& hair) {
   const size_t idx = pt.index;
   if (f.normal->is_missing(idx) || f.vector->is_missing(idx) || f.scalar->is_missing(idx)) return 0;
   const glm::dvec3 normal = glm::dvec3(f.normal->vector(idx)) * (p.flip_normal ? -1.0 : 1.0);
   const std::vector<glm::dvec3> dirs = hair_directions(p, normal, glm::dvec3(f.vector->vector(idx)));
   if (dirs.empty()) return 0;
-  const double unit = p.splat_size * grid.min_spacing();
+  const double unit = p.splat_size * grid_unit;
   const glm::vec3 splat_hsv = rgb_to_hsv(glm::vec3((*f.tf)(f.scalar->data[idx])));
   const size_t nv = size_t(p.segments) + 1;
   verts.resize(nv);
@@ -83,7 +85,7 @@ int for_each_hair(const Grid& grid, const HairFields& f, const SplatPoint& pt, c
         if (off != 0) continue;
       } else {
         const double dist = off / gm;
-        if (!(std::fabs(dist) < p.width * grid.min_spacing())) continue;
+        if (!(std::fabs(dist) < p.width * grid_unit)) continue;
         root = start - p.push * dist * (*gs / gm);
       }
     }
@@ -111,7 +113,7 @@ std::vector<Hair> make_hairs(const Grid& grid, const HairFields& f, const SplatP
   std::vector<Hair> out;
   std::vector<glm::dvec3> verts;
   std::vector<glm::vec4> colors;
-  for_each_hair(grid, f, pt, p, verts, colors,
+  for_each_hair(grid, grid.min_spacing(), f, pt, p, verts, colors,
                 [&](const std::vector<glm::dvec3>& v, const std::vector<glm::vec4>& c) { out.push_back(Hair{v, c}); });
   return out;
 }
@@ -140,6 +142,7 @@ HairSplatTechnique HairSplatTechnique::prepare(const TechniqueInputs& in, Select
     // Which points have a hair in the band: the test at every point, once.
     const Grid& g = in.volume.grid();
     auto keep = std::make_shared<std::vector<uint8_t>>(g.point_count(), 0);
+    const double unit = g.min_spacing();
     tbb::task_arena arena(resolve_threads(s.threads));
     arena.execute([&] {
       tbb::parallel_for(size_t(0), (g.point_count() + kSplatChunk - 1) / kSplatChunk, [&](size_t c) {
@@ -147,7 +150,7 @@ HairSplatTechnique HairSplatTechnique::prepare(const TechniqueInputs& in, Select
         std::vector<glm::vec4> colors;
         const size_t end = std::min(g.point_count(), (c + 1) * kSplatChunk);
         for (size_t n = c * kSplatChunk; n < end; ++n)
-          (*keep)[n] = for_each_hair(g, t.fields_, SplatPoint::at(g, uint32_t(n)), t.params_, verts, colors,
+          (*keep)[n] = for_each_hair(g, unit, t.fields_, SplatPoint::at(g, uint32_t(n)), t.params_, verts, colors,
                                      [](const auto&, const auto&) {}) > 0;
       });
     });
@@ -162,6 +165,7 @@ size_t HairSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
   st.line_width = params_.line_width;
   dl.set_state(st);
   const Grid& grid = f.points.grid();
+  const double unit = grid.min_spacing();
   auto fill = [&](size_t begin, size_t end, LineVertexTable& out) {
     std::vector<glm::dvec3> verts;
     std::vector<glm::vec4> colors;
@@ -169,7 +173,7 @@ size_t HairSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
     size_t splats = 0;
     out.reserve((end - begin) * size_t(params_.count) * size_t(params_.segments) * 2);
     for (size_t n = begin; n < end; ++n) {
-      const int drawn = for_each_hair(grid, fields_, f.points[n], params_, verts, colors,
+      const int drawn = for_each_hair(grid, unit, fields_, f.points[n], params_, verts, colors,
                                       [&](const std::vector<glm::dvec3>& v, const std::vector<glm::vec4>& c) {
                                         win.resize(v.size());
                                         for (size_t k = 0; k < v.size(); ++k) win[k] = f.camera.to_window(v[k]);

@@ -24,9 +24,18 @@ AxisCell locate(const Grid& g, int axis, double x) {
   int lo = 0, hi = dim - 1;  // invariant: the cell is in [lo, hi)
   if (!before(0)) return {0, 0.0};
   if (before(dim - 1)) return {dim - 2, 1.0};
-  while (hi - lo > 1) {
-    const int mid = (lo + hi) / 2;
-    (before(mid) ? lo : hi) = mid;
+  if (g.is_regular()) {
+    // Uniform steps: a first guess from the step, then the same cell the
+    // search would find (the last node at or before x).
+    const double step = g.coord(axis, 1) - g.coord(axis, 0);
+    lo = std::clamp(int(std::floor((x - g.coord(axis, 0)) / step)), 0, dim - 2);
+    while (lo > 0 && !before(lo)) --lo;
+    while (lo + 1 < dim - 1 && before(lo + 1)) ++lo;
+  } else {
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      (before(mid) ? lo : hi) = mid;
+    }
   }
   const double a = g.coord(axis, lo), b = g.coord(axis, lo + 1);
   return {lo, std::clamp((x - a) / (b - a), 0.0, 1.0)};
