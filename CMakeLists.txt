@@ -104,6 +104,9 @@ add_library(refsplat_splat STATIC
   src/splat/vector_icons.cpp
   src/splat/textured_splats.cpp
   src/splat/hair_splats.cpp
+  src/splat/noise_patterns.cpp
+  src/splat/noise_table.cpp
+  src/splat/noise_splats.cpp
   src/splat/techniques.cpp
   src/splat/opaque.cpp
   src/splat/frame.cpp
@@ -113,6 +116,7 @@ target_link_libraries(refsplat_splat PUBLIC refsplat_scene refsplat_raster refsp
 add_library(refsplat_io STATIC
   src/io/scene_file.cpp
   src/io/scene_file_hairs.cpp
+  src/io/scene_file_noise.cpp
   src/io/scene_volume.cpp
   src/io/atomic_file.cpp
   src/io/drawlist_file.cpp

@@ -212,6 +212,9 @@ std::string technique_summary(const Scene& s, const FrameInfo& fi) {
                          s.hairs.contour ? fmt::format(" (hairy surface at {:g})", *s.hairs.contour)
                          : s.hairs.time_evolving ? std::string(" (time-evolving)")
                                                  : std::string());
+    case Technique::NoiseSplats:
+      return fmt::format("{} noise splats ({} of '{}', table {}x{}{})", fi.splats, to_string(s.noise.generator),
+                         s.noise.field, s.noise.rows, s.noise.columns, s.noise.icons ? ", with vector icons" : "");
     case Technique::Scalar:
       break;
   }

@@ -26,14 +26,16 @@ Scene parse(const json& root) {
   Scene s;
   const Obj top(root, "scene");
   top.only({"refsplat_scene", "technique", "data", "scalar", "vector", "transfer_function", "selection", "splat",
-            "line_bundles", "textured", "hairs", "optical_model", "order", "camera", "image", "opaque", "seed", "threads"});
+            "line_bundles", "textured", "hairs", "noise", "optical_model", "order", "camera", "image", "opaque", "seed", "threads"});
   top.integer("refsplat_scene", 1, 1, 1);
   {
-    const std::string t = top.choice("technique", {"scalar", "line-bundles", "textured-splats", "hair-splats"}, "scalar");
+    const std::string t =
+        top.choice("technique", {"scalar", "line-bundles", "textured-splats", "hair-splats", "noise-splats"}, "scalar");
     s.technique = t == "scalar"            ? Technique::Scalar
                   : t == "line-bundles"    ? Technique::LineBundles
                   : t == "textured-splats" ? Technique::TexturedSplats
-                                           : Technique::HairSplats;
+                  : t == "hair-splats"     ? Technique::HairSplats
+                                           : Technique::NoiseSplats;
   }
   if (top.has("textured")) {
     const Obj t = top.object("textured");
@@ -136,6 +138,7 @@ Scene parse(const json& root) {
                                 : s.procedural == "gravity" ? "potential"
                                                             : "sines");
   if (top.has("hairs")) scene_json::parse_hairs(top.object("hairs"), s);
+  if (top.has("noise")) scene_json::parse_noise(top.object("noise"), s);
   if (top.has("transfer_function")) {
     const Obj t = top.object("transfer_function");
     t.only({"colormap", "range", "opacity", "opacity_scale"});

@@ -153,5 +153,7 @@ class Obj {
 
 // The "hairs" section (src/io/scene_file_hairs.cpp), read after the scalar.
 void parse_hairs(const Obj& hairs, Scene& s);
+// The "noise" section (src/io/scene_file_noise.cpp).
+void parse_noise(const Obj& noise, Scene& s);
 
 }  // namespace refsplat::scene_json

@@ -5,10 +5,24 @@
 namespace refsplat {
 
 std::vector<std::string> example_names() {
-  return {"tornado", "tornado-line-bundles", "tornado-vands", "tornado-hairs", "tornado-hairs-time"};
+  return {"tornado", "tornado-line-bundles", "tornado-vands", "tornado-hairs", "tornado-hairs-time", "tornado-noise"};
 }
 
 Scene example_scene(const std::string& name) {
+  if (name == "tornado-noise") {
+    // Noise Splats (thesis 8-20): |v| volume-rendered, the positive
+    // x-component of the velocity as the density of stretched dots.
+    Scene s = example_scene("tornado");
+    s.technique = Technique::NoiseSplats;
+    s.size = 32;
+    s.noise.field = "velocity_x";
+    s.noise.range = std::make_pair(0.0f, 0.2f);
+    s.noise.generator = NoiseGenerator::Stretched;
+    s.noise.max_dots = 10;
+    s.noise.granularity = 3;
+    s.opacity = {{0.05f, 0.0f}, {0.12f, 0.08f}, {0.32f, 0.4f}};
+    return s;
+  }
   if (name == "tornado-hairs") {
     // A hairy surface (thesis 7-2): the |v| contour, hairs growing out of it
     // along grad |v| and bending into the velocity.
@@ -78,7 +92,7 @@ Scene example_scene(const std::string& name) {
     return s;
   }
   if (name != "tornado")
-    throw std::invalid_argument("unknown example '" + name + "' (known: tornado, tornado-line-bundles, tornado-vands, tornado-hairs, tornado-hairs-time)");
+    throw std::invalid_argument("unknown example '" + name + "' (known: tornado, tornado-line-bundles, tornado-vands, tornado-hairs, tornado-hairs-time, tornado-noise)");
   Scene s;
   s.procedural = "tornado";
   s.size = 48;

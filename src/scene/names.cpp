@@ -1,6 +1,7 @@
 #include "scene/names.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace refsplat {
 
@@ -62,6 +63,36 @@ const char* to_string(OpticalModel m) {
       return "absorption";
   }
   return "?";
+}
+
+namespace {
+
+constexpr std::pair<NoiseGenerator, const char*> kGenerators[] = {
+    {NoiseGenerator::WhiteNoise, "white-noise"},    {NoiseGenerator::RandomDots, "random-dots"},
+    {NoiseGenerator::Poisson, "poisson"},           {NoiseGenerator::WeightedPoisson, "weighted-poisson"},
+    {NoiseGenerator::DitherThreshold, "dither-threshold"}, {NoiseGenerator::DitherIncrement, "dither-increment"},
+    {NoiseGenerator::Stretched, "stretched"}};
+
+}  // namespace
+
+NoiseGenerator noise_generator_from_string(const std::string& s) {
+  for (const auto& [g, name] : kGenerators)
+    if (s == name) return g;
+  std::string all;
+  for (const auto& [g, name] : kGenerators) all += (all.empty() ? "" : ", ") + std::string(name);
+  throw std::invalid_argument("unknown noise generator '" + s + "' (known: " + all + ")");
+}
+
+const char* to_string(NoiseGenerator g) {
+  for (const auto& [k, name] : kGenerators)
+    if (k == g) return name;
+  return "?";
+}
+
+std::vector<std::string> noise_generator_names() {
+  std::vector<std::string> out;
+  for (const auto& [g, name] : kGenerators) out.push_back(name);
+  return out;
 }
 
 }  // namespace refsplat

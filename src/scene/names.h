@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scene/technique_params.h"
 
@@ -14,5 +15,10 @@ OpticalModel optical_model_from_string(const std::string& s);
 const char* to_string(KernelKind k);
 const char* to_string(SplatKind k);
 const char* to_string(OpticalModel m);
+// "white-noise", "random-dots", "poisson", "weighted-poisson",
+// "dither-threshold", "dither-increment", "stretched".
+NoiseGenerator noise_generator_from_string(const std::string& s);
+const char* to_string(NoiseGenerator g);
+std::vector<std::string> noise_generator_names();
 
 }  // namespace refsplat

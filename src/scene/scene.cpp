@@ -14,7 +14,25 @@ std::vector<SceneField> scene_field_names(const Scene& s, const std::string& vec
     out.push_back({s.hairs.vector.empty() ? "hairs.vector (the default)" : "hairs.vector", hair_vector_field(s, vector)});
     if (s.hairs.contour) out.push_back({"hairs.contour", s.scalar + "_gradient"});
   }
+  if (s.technique == Technique::NoiseSplats) {
+    if (!s.noise.field.empty()) out.push_back({"noise.field", s.noise.field});
+    if (!s.noise.color_by.empty()) out.push_back({"noise.color_by", s.noise.color_by});
+  }
   return out;
+}
+
+bool scene_uses_vector(const Scene& s) {
+  switch (s.technique) {
+    case Technique::Scalar:
+      return false;
+    case Technique::NoiseSplats:
+      return s.noise.icons;
+    case Technique::LineBundles:
+    case Technique::TexturedSplats:
+    case Technique::HairSplats:
+      return true;
+  }
+  return false;
 }
 
 std::optional<IsosurfaceParams> scene_isosurface(const Scene& s) {

@@ -35,7 +35,7 @@ struct IsosurfaceParams {
   glm::vec3 color{0.9f, 0.85f, 0.7f};
 };
 
-enum class Technique { Scalar, LineBundles, TexturedSplats, HairSplats };
+enum class Technique { Scalar, LineBundles, TexturedSplats, HairSplats, NoiseSplats };
 
 struct Scene {
   Technique technique = Technique::Scalar;
@@ -72,6 +72,7 @@ struct Scene {
   std::string icon_color_by;       // VandS: the icons' colour variable ("" = textured.icon_color)
   std::string icon_colormap = "hot-to-cold";
   HairParams hairs;
+  NoiseParams noise;
 
   // Selection.
   std::optional<std::pair<float, float>> select_range;
@@ -118,6 +119,10 @@ struct SceneField {
   std::string name;  // "magnitude", "magnitude_gradient", ...
 };
 std::vector<SceneField> scene_field_names(const Scene& s, const std::string& vector);
+
+// Whether the scene's technique reads a vector field (the frame driver then
+// picks the volume's only one when the scene names none).
+bool scene_uses_vector(const Scene& s);
 
 // The opaque isosurface the scene draws: opaque.isosurface, or else a hairy
 // surface's contour (hairs.contour with hairs.draw_surface).

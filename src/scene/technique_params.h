@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -94,6 +95,40 @@ struct TexturedSplatParams {
   bool stretch = false;          // Vectors: stretch along the projected vector by |v|
   double stretch_scale = 1.0;
   float opacity_scale = 1.0f;
+  uint64_t seed = 1;
+};
+
+// Noise Splats' texture generators (thesis 8.2).
+enum class NoiseGenerator {
+  WhiteNoise,       // 8.2.1: the footprint modulated by white noise, (1 - w) h + w h n; MODULATE env
+  RandomDots,       // 8.2.2: dots uniform in the footprint's disc; BLEND env with the noise colour
+  Poisson,          // 8.2.3: a Poisson disc sequence
+  WeightedPoisson,  // 8.2.3: Poisson with the distance growing as the footprint falls
+  DitherThreshold,  // 8.2.4: Mitchell's jittered dithering, threshold 1/2 over the footprint
+  DitherIncrement,  // 8.2.4: Mitchell's jittered dithering, increment times the footprint
+  Stretched,        // 8.2.5: uniform points pulled towards the centre so their density follows the footprint
+};
+
+// Noise Splats (thesis chapter 8, SoSplatNoise / SoSplatRandom /
+// SoSplatPoints): the scene's scalar volume-rendered with footprint
+// textures that carry noise or dots; a second field picks the texture's row
+// (how much noise), a third may colour the dots.
+struct NoiseParams {
+  std::string field;  // AmountNoise: the noise scalar (required)
+  std::optional<std::pair<float, float>> range;  // the noise values mapped to rows 0 and rows - 1; default: the data range
+  NoiseGenerator generator = NoiseGenerator::Stretched;
+  int rows = 8;              // numTextures: noise amounts from none to the most
+  int columns = 4;           // independent textures per row (3-5 avoid regular patterns, 8.2.2)
+  double max_amplitude = 0.8;  // MaxAmplitude: white noise's amplitude in the last row, in [0, 1]
+  int max_dots = 12;           // the dot generators' dots in the last row
+  double granularity = 2.5;    // Granularity: a noise cell's side or a dot's diameter, in texels
+  glm::vec3 color{1, 1, 1};    // NoiseColor: the dots' colour (BLEND env colour)
+  std::string color_by;        // a third field colouring the dots through `colormap` (8.4); "" = color
+  std::string colormap = "heat";
+  int texture_size = 32;       // texels per side (the textures span the splat's extent)
+  bool sparkle = true;         // a new random column every frame (8.3); false: fixed
+  int loop_length = 16;        // the sparkle repeats after this many frames
+  bool icons = false;          // 8.4: vector icons (the textured.icons table) in the same textures
   uint64_t seed = 1;
 };
 

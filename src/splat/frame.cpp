@@ -49,7 +49,7 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
     : scene_(std::move(scene)), volume_(std::make_unique<Volume>(std::move(volume))) {
   // Derived fields the scene names (wind_magnitude, T_gradient, ...) are made
   // now, before anything holds a reference into the volume's field list.
-  if (scene_.vector.empty() && scene_.technique != Technique::Scalar) scene_.vector = only_vector_field(*volume_);
+  if (scene_.vector.empty() && scene_uses_vector(scene_)) scene_.vector = only_vector_field(*volume_);
   for (const SceneField& f : scene_field_names(scene_, scene_.vector)) {
     try {
       field_or_derived(*volume_, f.name);

@@ -34,11 +34,13 @@ class Kernel {
   double h(double R) const;
   // The footprint, normalised to integrate to 1 over the plane.
   double footprint(double r) const;
+  // The Gaussian's standard deviation, grid units.
+  double sigma() const { return sigma_; }
 
  private:
   double raw_footprint(double r) const;
   KernelKind kind_;
-  double sigma_;
+  double sigma_;  // Gaussian only
   double support_;
   double scale_ = 1.0;  // normalisation of the footprint
 };

@@ -10,7 +10,7 @@
 
 namespace refsplat {
 
-enum class RngPurpose : uint32_t { BundleLines = 1, BundleJitter = 2, BundleTable = 3, IconPhase = 4, Noise = 5, Hairs = 6 };
+enum class RngPurpose : uint32_t { BundleLines = 1, BundleJitter = 2, BundleTable = 3, IconPhase = 4, Noise = 5, Hairs = 6, NoiseTable = 7 };
 
 class SplatRng {
  public:
@@ -21,6 +21,8 @@ class SplatRng {
   float uniform() { return float(g_() >> 8) * (1.0f / 16777216.0f); }
   // Uniform in [-1, 1).
   float symmetric() { return 2.0f * uniform() - 1.0f; }
+  // Skips n draws (in O(log n): PCG's jump ahead).
+  void discard(uint64_t n) { g_.advance(n); }
 
  private:
   static uint64_t mix(uint64_t z) {  // SplitMix64's finaliser

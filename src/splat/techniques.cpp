@@ -21,6 +21,8 @@ AnyTechnique prepare_technique(const TechniqueInputs& in, Selection& selection) 
       return TexturedSplatTechnique::prepare(in, selection);
     case Technique::HairSplats:
       return HairSplatTechnique::prepare(in, selection);
+    case Technique::NoiseSplats:
+      return NoiseSplatTechnique::prepare(in, selection);
   }
   throw std::invalid_argument("unknown technique");
 }

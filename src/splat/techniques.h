@@ -8,6 +8,7 @@
 
 #include "splat/hair_splats.h"
 #include "splat/line_bundles.h"
+#include "splat/noise_splats.h"
 #include "splat/scalar_splats.h"
 #include "splat/technique.h"
 #include "splat/textured_splats.h"
@@ -15,7 +16,7 @@
 namespace refsplat {
 
 using AnyTechnique =
-    std::variant<ScalarSplatTechnique, LineBundleTechnique, TexturedSplatTechnique, HairSplatTechnique>;
+    std::variant<ScalarSplatTechnique, LineBundleTechnique, TexturedSplatTechnique, HairSplatTechnique, NoiseSplatTechnique>;
 
 // The technique the scene names, prepared.
 AnyTechnique prepare_technique(const TechniqueInputs& in, Selection& selection);

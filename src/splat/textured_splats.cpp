@@ -27,6 +27,34 @@ int icon_phase(uint64_t node_id, int frame, double speed, int phases, int loop, 
   return int((int64_t(start) + advance) % phases);
 }
 
+IconOrientation icon_orientation(const Camera& cam, const glm::dvec3& c, const glm::dvec3& us, const glm::dvec3& vs,
+                                 const glm::dvec3& v, double unit, int foreshortening) {
+  const glm::dvec3 normal = glm::cross(us, vs);
+  const double pu = glm::dot(v, us), pv = glm::dot(v, vs), pn = glm::dot(v, normal);
+  const double in_plane = std::sqrt(pu * pu + pv * pv);
+  // The rotation about the normal that makes +u follow the vector on
+  // screen. In orthographic views that is the projected angle in the
+  // splat's plane; in perspective the splat's plane is tilted against
+  // the image plane, so solve in screen space: write the vector's screen
+  // direction in the screen images of the splat's axes.
+  double theta = pm::atan2d(pv, pu);
+  if (cam.projection() == Projection::Perspective) {
+    const double mag = glm::length(v);
+    const double eps = 1e-3 * unit;
+    const WindowPoint w0 = cam.to_window(c), wu = cam.to_window(c + eps * us), wv = cam.to_window(c + eps * vs);
+    const WindowPoint wd = cam.to_window(c + (eps / mag) * v);
+    const double ux = wu.x - w0.x, uy = wu.y - w0.y, vx = wv.x - w0.x, vy = wv.y - w0.y;
+    const double dx = wd.x - w0.x, dy = wd.y - w0.y;
+    const double det = ux * vy - uy * vx;
+    if (std::fabs(det) > 0 && (dx != 0 || dy != 0)) {
+      const double alpha = (dx * vy - dy * vx) / det, beta = (ux * dy - uy * dx) / det;
+      theta = pm::atan2d(beta, alpha);
+    }
+  }
+  const int row = int(std::lround(in_plane / std::sqrt(in_plane * in_plane + pn * pn) * (foreshortening - 1)));
+  return {theta, row};
+}
+
 namespace {
 
 struct SplatRecord {
@@ -68,28 +96,9 @@ size_t emit_textured_splats(DrawList& dl, const SplatPoints& points, const Field
       if (!cam.in_front(c)) return;
       glm::dvec3 us, vs;
       splat_basis(cam, c, us, vs);
-      const glm::dvec3 normal = glm::cross(us, vs);
-      const double pu = glm::dot(v, us), pv = glm::dot(v, vs), pn = glm::dot(v, normal);
-      const double in_plane = std::sqrt(pu * pu + pv * pv);
-      // The rotation about the normal that makes +u follow the vector on
-      // screen. In orthographic views that is the projected angle in the
-      // splat's plane; in perspective the splat's plane is tilted against
-      // the image plane, so solve in screen space: write the vector's screen
-      // direction in the screen images of the splat's axes.
-      double theta = pm::atan2d(pv, pu);
-      if (cam.projection() == Projection::Perspective) {
-        const double eps = 1e-3 * unit;
-        const WindowPoint w0 = cam.to_window(c), wu = cam.to_window(c + eps * us), wv = cam.to_window(c + eps * vs);
-        const WindowPoint wd = cam.to_window(c + (eps / mag) * v);
-        const double ux = wu.x - w0.x, uy = wu.y - w0.y, vx = wv.x - w0.x, vy = wv.y - w0.y;
-        const double dx = wd.x - w0.x, dy = wd.y - w0.y;
-        const double det = ux * vy - uy * vx;
-        if (std::fabs(det) > 0 && (dx != 0 || dy != 0)) {
-          const double alpha = (dx * vy - dy * vx) / det, beta = (ux * dy - uy * dx) / det;
-          theta = pm::atan2d(beta, alpha);
-        }
-      }
-      const int row = int(std::lround(in_plane / std::sqrt(in_plane * in_plane + pn * pn) * (spec.foreshortening - 1)));
+      const IconOrientation io = icon_orientation(cam, c, us, vs, v, unit, spec.foreshortening);
+      const double theta = io.theta;
+      const int row = io.row;
       double speed = prm.phase_speed;
       if (prm.per_splat_speed) speed = std::clamp(prm.phase_speed * prm.speed_scale * mag / vref, 0.0, 0.25);
       const int phase = icon_phase(sp.node_id, frame, speed, spec.phases, prm.loop_length, prm.seed);

@@ -36,6 +36,17 @@ struct TexturedColoring {
 // loop_length frames closes exactly).
 int icon_phase(uint64_t node_id, int frame, double speed, int phases, int loop_length, uint64_t seed);
 
+// The rotation about the splat's normal that makes the texture's +u follow
+// the vector v on screen (6.3), and the foreshortening row of a table of
+// `foreshortening` rows from v's share in the splat's plane (6.4). us, vs
+// span the splat (splat_basis); unit is the grid unit.
+struct IconOrientation {
+  double theta;  // radians
+  int row;
+};
+IconOrientation icon_orientation(const Camera& cam, const glm::dvec3& centre, const glm::dvec3& us, const glm::dvec3& vs,
+                                 const glm::dvec3& v, double unit, int foreshortening);
+
 // Appends one state change (texture and env colour) and one quad per splat.
 // texture_ids are the DrawList ids of the table's textures, row-major.
 size_t emit_textured_splats(DrawList& dl, const SplatPoints& points, const Field& vectors, const Camera& camera,

@@ -95,7 +95,7 @@ ColorMap ColorMap::diverging(glm::vec3 low, glm::vec3 high) {
 }
 
 std::vector<std::string> ColorMap::names() {
-  return {"grey", "cold-to-hot", "hot-to-cold", "magenta-yellow", "viridis", "cool-to-warm"};
+  return {"grey", "cold-to-hot", "hot-to-cold", "magenta-yellow", "viridis", "cool-to-warm", "heat"};
 }
 
 ColorMap ColorMap::named(const std::string& name) {
@@ -110,6 +110,8 @@ ColorMap ColorMap::named(const std::string& name) {
     return ColorMap(r);
   }
   if (name == "magenta-yellow") return ColorMap({{0.0f, {1, 0, 1}}, {1.0f, {1, 1, 0}}});
+  // Black, red, yellow, white: the thesis's map for coloured noise (8.4).
+  if (name == "heat") return ColorMap({{0.0f, {0, 0, 0}}, {1.0f / 3, {1, 0, 0}}, {2.0f / 3, {1, 1, 0}}, {1.0f, {1, 1, 1}}});
   if (name == "viridis") {
     const unsigned v[10] = {0x440154, 0x482878, 0x3e4a89, 0x31688e, 0x26828e,
                             0x1f9e89, 0x35b779, 0x6dcd59, 0xb4de2c, 0xfde725};

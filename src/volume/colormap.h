@@ -23,7 +23,8 @@ class ColorMap {
 
   // The named maps: "grey", "cold-to-hot" (the thesis's blue, cyan, green,
   // yellow, red, white ramp), "hot-to-cold" (its reverse), "magenta-yellow",
-  // "viridis" (from ten samples of matplotlib's map), "cool-to-warm".
+  // "viridis" (from ten samples of matplotlib's map), "cool-to-warm", "heat"
+  // (black, red, yellow, white: the thesis's noise colours, 8.4).
   // Throws std::invalid_argument listing the names for an unknown one.
   static ColorMap named(const std::string& name);
   static std::vector<std::string> names();
