@@ -170,7 +170,7 @@ add_library(refsplat INTERFACE)
 target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_scene refsplat_raster refsplat_volume
                       refsplat_util TBB::tbb)
 
-add_executable(refsplat_cli tools/refsplat.cpp tools/gallery.cpp tools/gallery_hairs.cpp tools/progress.cpp)
+add_executable(refsplat_cli tools/refsplat.cpp tools/gallery.cpp tools/gallery_hairs.cpp tools/gallery_noise.cpp tools/progress.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)
 target_link_libraries(refsplat_cli PRIVATE refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
 target_include_directories(refsplat_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)

@@ -104,4 +104,10 @@ fi
 # 8. The Hair Splats gallery writes its six sheets.
 "$refsplat" gallery hair-splats --panel-size 48 -o "$d/hg" >"$d/out" 2>"$d/err" || fail "gallery hair-splats: $(cat "$d/err")"
 [ "$(ls "$d/hg" | wc -l)" -eq 6 ] || fail "gallery hair-splats wrote $(ls "$d/hg" | wc -l) sheets, not 6"
+"$refsplat" gallery noise-splats --panel-size 48 -o "$d/ng" >"$d/out" 2>"$d/err" || fail "gallery noise-splats: $(cat "$d/err")"
+[ "$(ls "$d/ng" | wc -l)" -eq 8 ] || fail "gallery noise-splats wrote $(ls "$d/ng" | wc -l) sheets, not 8"
+# A noise scene without its noise field is refused with the key.
+echo '{"technique": "noise-splats"}' >"$d/n.json"
+"$refsplat" render "$d/n.json" -o "$d/n.png" >"$d/out" 2>"$d/err" && fail "a noise scene without noise.field exited 0"
+grep -q "noise.field: missing" "$d/err" || fail "noise.field: $(cat "$d/err")"
 echo "cli outputs: ok"

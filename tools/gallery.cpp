@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
 
@@ -33,19 +34,6 @@ Scene bundle_base(int size, int threads) {
 }
 
 Panel panel(const std::string& label, const Scene& s, int frame = 0) { return render_panel(label, s, frame); }
-
-// A texture channel as a grey image, enlarged with nearest-neighbour.
-Framebuffer channel_image(const std::vector<float>& v, int n, int size) {
-  Framebuffer fb(size, size);
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
-      const float c = v[size_t(y * n / size) * size_t(n) + size_t(x * n / size)];
-      const size_t p = size_t(y) * size_t(size) + size_t(x);
-      for (int k = 0; k < 3; ++k) fb.plane_f32(k)[p] = c;
-      fb.plane_f32(3)[p] = 1;
-    }
-  return fb;
-}
 
 void textured_gallery(const std::string& dir, int size, int threads,
                       const std::function<void(const std::string&, const std::string&, const std::vector<Panel>&, int)>& sheet,
@@ -105,15 +93,29 @@ void textured_gallery(const std::string& dir, int size, int threads,
 
 }  // namespace
 
+// A texture channel as a grey image, enlarged with nearest-neighbour.
+Framebuffer channel_image(const std::vector<float>& v, int n, int size) {
+  Framebuffer fb(size, size);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const float c = v[size_t(y * n / size) * size_t(n) + size_t(x * n / size)];
+      const size_t p = size_t(y) * size_t(size) + size_t(x);
+      for (int k = 0; k < 3; ++k) fb.plane_f32(k)[p] = c;
+      fb.plane_f32(3)[p] = 1;
+    }
+  return fb;
+}
+
 Panel render_panel(const std::string& label, const Scene& s, int frame) {
   return Panel{label, SceneRenderer(s, load_scene_volume(s)).render(frame, RasterOptions{})};
 }
 
-std::vector<std::string> gallery_names() { return {"line-bundles", "textured-splats", "hair-splats"}; }
+std::vector<std::string> gallery_names() { return {"line-bundles", "textured-splats", "hair-splats", "noise-splats"}; }
 
 std::vector<std::string> write_gallery(const std::string& technique, const std::string& dir, int size, int threads) {
-  if (technique != "line-bundles" && technique != "textured-splats" && technique != "hair-splats")
-    throw std::runtime_error("unknown gallery '" + technique + "' (known: line-bundles, textured-splats, hair-splats)");
+  const std::vector<std::string> known = gallery_names();
+  if (std::find(known.begin(), known.end(), technique) == known.end())
+    throw std::runtime_error("unknown gallery '" + technique + "' (known: line-bundles, textured-splats, hair-splats, noise-splats)");
   std::filesystem::create_directories(dir);
   std::vector<std::string> files;
   auto sheet = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
@@ -121,6 +123,10 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
     write_contact_sheet(panels, cols, title, path);
     files.push_back(path);
   };
+  if (technique == "noise-splats") {
+    noise_gallery(size, threads, sheet);
+    return files;
+  }
   if (technique == "hair-splats") {
     hair_gallery(size, threads, sheet);
     return files;

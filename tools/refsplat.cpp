@@ -300,7 +300,7 @@ int main(int argc, char** argv) {
   auto* gallery = app.add_subcommand("gallery", "contact sheets of a technique's parameter sweeps (thesis figures)");
   std::string gallery_technique, gallery_dir;
   int gallery_size = 256, gallery_threads = 0;
-  gallery->add_option("technique", gallery_technique, "line-bundles, textured-splats or hair-splats")->required()->check(CLI::IsMember(gallery_names()));
+  gallery->add_option("technique", gallery_technique, "line-bundles, textured-splats, hair-splats or noise-splats")->required()->check(CLI::IsMember(gallery_names()));
   gallery->add_option("-o,--output", gallery_dir, "output directory")->required();
   gallery->add_option("--panel-size", gallery_size, "panel width and height in pixels")->check(CLI::Range(32, 2048));
   gallery->add_option("--threads", gallery_threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
