@@ -4,6 +4,8 @@
 
 #include "io/scene_volume.h"
 #include "scene/examples.h"
+#include "scene/names.h"
+#include "splat/noise_table.h"
 #include "splat/frame.h"
 
 using namespace refsplat;
@@ -85,8 +87,34 @@ void BM_TornadoHairySurface(benchmark::State& state) {
   state.counters["segments/s"] = benchmark::Counter(double(segments), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Noise splats on the same points as BM_TornadoTextureSplats (every point
+// of the 64^3 tornado), stretched dots by the x-velocity; the issue's
+// budget is that frame plus 10 %.
+void BM_TornadoNoiseSplats(benchmark::State& state) {
+  Scene s = example_scene("tornado-noise");
+  s.size = 64;
+  s.select_range.reset();
+  s.opacity = example_scene("tornado").opacity;
+  run_scene(state, s, false);
+}
+
+// The texture table, made once per scene: per generator (the argument).
+void BM_NoiseTable(benchmark::State& state) {
+  const NoiseGenerator g = NoiseGenerator(state.range(0));
+  const Kernel k(KernelKind::CrawfisMax);
+  NoiseTableSpec spec = noise_table_spec(NoiseParams{}, kCrawfisMaxSupport);
+  spec.generator = g;
+  for (auto _ : state) {
+    const NoiseTable t(k, spec);
+    benchmark::DoNotOptimize(t.texture(0, 0).values());
+  }
+  state.SetLabel(to_string(g));
+}
+
 }  // namespace
 
+BENCHMARK(BM_TornadoNoiseSplats)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NoiseTable)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoHairySurface)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoTextureSplats)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoLineBundles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
