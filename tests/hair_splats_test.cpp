@@ -20,6 +20,7 @@
 #include "scene/hair_params.h"
 #include "splat/frame.h"
 #include "splat/hair_splats.h"
+#include "scene_test_util.h"
 #include "test_util.h"
 #include "volume/derived.h"
 #include "volume/procedural.h"
@@ -319,30 +320,21 @@ TEST(HairSplats, GoldenExamples) {
   }
 }
 
-std::string scene_error(const std::string& json) {
-  try {
-    parse_scene(json);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(HairSplats, BadParametersNameTheKey) {
   const std::string head = R"({"technique": "hair-splats", "hairs": )";
-  EXPECT_NE(scene_error(head + R"({"segments": 3, "stiffness": [1, 2]}})").find("scene.hairs.stiffness: expected 3"),
+  EXPECT_NE(test::scene_parse_error(head + R"({"segments": 3, "stiffness": [1, 2]}})").find("scene.hairs.stiffness: expected 3"),
             std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"segments": 3, "percent_norm": [1, 0.5, 0, 0]}})").find("scene.hairs.percent_norm"),
+  EXPECT_NE(test::scene_parse_error(head + R"({"segments": 3, "percent_norm": [1, 0.5, 0, 0]}})").find("scene.hairs.percent_norm"),
             std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"segments": 2, "root_blend": [1, 0]}})").find("scene.hairs.root_blend: expected 3"),
+  EXPECT_NE(test::scene_parse_error(head + R"({"segments": 2, "root_blend": [1, 0]}})").find("scene.hairs.root_blend: expected 3"),
             std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"count": -1}})").find("scene.hairs.count"), std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"width": 0}})").find("scene.hairs.width"), std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"width": -2}})").find("scene.hairs.width"), std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"stiffness": [1, -1, 1, 1]}})").find("scene.hairs.stiffness[1]"), std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"colour_space": "rgb"}})").find("did you mean \"color_space\""), std::string::npos);
-  EXPECT_NE(scene_error(head + R"({"next_time": 3}})").find("scene.hairs.next_time"), std::string::npos);
-  EXPECT_EQ(scene_error(head + R"({"segments": 2, "stiffness": [1, 2], "opacity": 0.5, "hsv_jitter": [0, 0.1, 0.2]}})"), "");
+  EXPECT_NE(test::scene_parse_error(head + R"({"count": -1}})").find("scene.hairs.count"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"width": 0}})").find("scene.hairs.width"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"width": -2}})").find("scene.hairs.width"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"stiffness": [1, -1, 1, 1]}})").find("scene.hairs.stiffness[1]"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"colour_space": "rgb"}})").find("did you mean \"color_space\""), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"next_time": 3}})").find("scene.hairs.next_time"), std::string::npos);
+  EXPECT_EQ(test::scene_parse_error(head + R"({"segments": 2, "stiffness": [1, 2], "opacity": 0.5, "hsv_jitter": [0, 0.1, 0.2]}})"), "");
 
   // A normal field that does not exist.
   Scene s = small_hair_scene("tornado-hairs");

@@ -17,6 +17,7 @@
 #include "scene/names.h"
 #include "splat/frame.h"
 #include "splat/noise_splats.h"
+#include "scene_test_util.h"
 #include "test_util.h"
 #include "util/pinned_math.h"
 #include "volume/octree.h"
@@ -320,15 +321,6 @@ std::string error_of(const Scene& s) {
   return "";
 }
 
-std::string parse_error(const std::string& json) {
-  try {
-    parse_scene(json);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(NoiseSplats, BadInputNamesTheKey) {
   Scene s = example_scene("tornado-noise");
   s.size = 8;
@@ -340,13 +332,13 @@ TEST(NoiseSplats, BadInputNamesTheKey) {
   s.noise.max_dots = 5000;
   EXPECT_NE(error_of(s).find("noise.max_dots: the texture is too small"), std::string::npos) << error_of(s);
   const std::string head = R"({"technique": "noise-splats", "noise": )";
-  EXPECT_NE(parse_error(head + R"({"rows": 0}})").find("scene.noise.rows"), std::string::npos);
-  EXPECT_NE(parse_error(head + R"({"columns": 0}})").find("scene.noise.columns"), std::string::npos);
-  EXPECT_NE(parse_error(head + R"({"max_amplitude": 1.5}})").find("scene.noise.max_amplitude"), std::string::npos);
-  EXPECT_NE(parse_error(head + R"({"max_amplitude": -0.1}})").find("scene.noise.max_amplitude"), std::string::npos);
-  EXPECT_NE(parse_error(head + R"({"generator": "poison"}})").find("did you mean \"poisson\""), std::string::npos);
-  EXPECT_NE(parse_error(head + R"({"granularity": 20}})").find("scene.noise.granularity"), std::string::npos);
-  EXPECT_EQ(parse_error(head + R"({"field": "velocity_x", "generator": "dither-increment", "rows": 4}})"), "");
+  EXPECT_NE(test::scene_parse_error(head + R"({"rows": 0}})").find("scene.noise.rows"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"columns": 0}})").find("scene.noise.columns"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"max_amplitude": 1.5}})").find("scene.noise.max_amplitude"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"max_amplitude": -0.1}})").find("scene.noise.max_amplitude"), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"generator": "poison"}})").find("did you mean \"poisson\""), std::string::npos);
+  EXPECT_NE(test::scene_parse_error(head + R"({"granularity": 20}})").find("scene.noise.granularity"), std::string::npos);
+  EXPECT_EQ(test::scene_parse_error(head + R"({"field": "velocity_x", "generator": "dither-increment", "rows": 4}})"), "");
 }
 
 }  // namespace

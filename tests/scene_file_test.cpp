@@ -7,18 +7,11 @@
 #include "scene/examples.h"
 #include "splat/frame.h"
 
+#include "scene_test_util.h"
+
 using namespace refsplat;
 
 namespace {
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_scene(text);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(SceneFile, DefaultsAndAFullScene) {
   const Scene d = parse_scene("{}");
@@ -91,7 +84,7 @@ TEST(SceneFile, BadScenesAreRejectedWithThePathAndAHint) {
       {"{\"data\":\n {\"size\": 1e400}}", "scene: not valid JSON: number overflow parsing '1e400' at line 2, column 11"},
   };
   for (const auto& [text, want] : cases) {
-    const std::string got = error_of(text);
+    const std::string got = test::scene_parse_error(text);
     EXPECT_NE(got.find(want), std::string::npos) << "scene " << text << "\n  wanted: " << want << "\n  got:    " << got;
   }
 }
