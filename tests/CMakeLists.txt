@@ -25,6 +25,7 @@ add_executable(refsplat_tests
   textured_splats_test.cpp
   hair_splats_test.cpp
   noise_splats_test.cpp
+  gl_rules_test.cpp
   volume_file_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo PkgConfig::NETCDF GTest::gtest GTest::gtest_main)

@@ -23,8 +23,11 @@ TEST(Golden, DemoScene) {
 
 TEST(Golden, RandomStream) {
   const DrawList dl = test::random_drawlist(42, 96, 64, 1500);
-  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "9684daaff9768a00");
-  EXPECT_EQ(hash_of(dl, ColorFormat::Unorm8), "e44e84ee89365fee");
+  // f750fb57 / f560a574: perspective triangles whose min and mag filters
+  // differ choose the filter per fragment (GL 1.5 3.8.8), not once from
+  // vertex 0 (9684daaf / e44e84ee); nothing else of the stream changed.
+  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "f750fb57b24ecf27");
+  EXPECT_EQ(hash_of(dl, ColorFormat::Unorm8), "f560a574f1eb6030");
 }
 
 }  // namespace

@@ -49,6 +49,8 @@ template <TexKind TK, BlendKind BK, DepthKind DK>
 uint64_t raster_fast(const TriangleSetup& t, const PipelineState& st, const Texture* tex, const TapTable* taps,
                      Framebuffer& fb, const PixelRect& clip) {
   constexpr bool kTextured = TK != TexKind::None;
+  // A filter per fragment is the reference's work.
+  if (kTextured && t.filter_per_fragment) return raster_triangle_reference(t, st, tex, fb, clip);
   const PixelRect r = intersect(t.box, clip);
   if (r.empty()) return 0;
   const bool perspective = t.color_perspective || t.tex_perspective;

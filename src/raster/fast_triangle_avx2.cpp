@@ -104,8 +104,10 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
                                                      const Texture* tex, const TapTable* taps, Framebuffer& fb,
                                                      const PixelRect& clip) {
   constexpr bool kTextured = TX != Tex::None;
-  // The kernels cover LINEAR filtering only; NEAREST triangles take the reference.
-  if (kTextured && t.filter != TexFilter::Linear) return raster_triangle_reference(t, st, tex, fb, clip);
+  // The kernels cover LINEAR filtering only; NEAREST triangles, and those
+  // whose fragments choose their filter, take the reference.
+  if (kTextured && (t.filter != TexFilter::Linear || t.filter_per_fragment))
+    return raster_triangle_reference(t, st, tex, fb, clip);
   const PixelRect r = intersect(t.box, clip);
   if (r.empty()) return 0;
 

@@ -42,6 +42,11 @@ Plane make_plane(const double x[3], const double y[3], double a0, double a1, dou
 
 Plane constant_plane(float v) { return Plane{v, 0.0f, 0.0f}; }
 
+// GL clamps each vertex colour to [0, 1] before interpolation (GL 1.5
+// 2.14.6: "the colour ... is clamped"); a NaN (which the DrawList reader
+// refuses) becomes 0.
+float vertex_color(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
 }  // namespace
 
 bool setup_triangle(const Vertex* const v[3], const Vertex& provoking, const PipelineState& st, const Texture* tex,
@@ -98,7 +103,7 @@ bool setup_triangle(const Vertex* const v[3], const Vertex& provoking, const Pip
 
   // Colour: flat shading and constant colours are exact constants; otherwise
   // a plane of colour (affine) or of colour * q (perspective-correct).
-  auto channel = [](const Vertex& w, int k) { return k == 0 ? w.r : k == 1 ? w.g : k == 2 ? w.b : w.a; };
+  auto channel = [](const Vertex& w, int k) { return vertex_color(k == 0 ? w.r : k == 1 ? w.g : k == 2 ? w.b : w.a); };
   bool constant_color = true;
   for (int k = 0; k < 4; ++k)
     constant_color = constant_color && channel(*v[0], k) == channel(*v[1], k) && channel(*v[1], k) == channel(*v[2], k);
@@ -116,6 +121,7 @@ bool setup_triangle(const Vertex* const v[3], const Vertex& provoking, const Pip
 
   t.tex_perspective = false;
   t.filter = st.mag_filter;
+  t.filter_per_fragment = false;
   if (st.texture_enable && tex != nullptr) {
     if (perspective) {
       t.s = make_plane(x, y, v[0]->s * q[0], v[1]->s * q[1], v[2]->s * q[2], det);
@@ -125,8 +131,11 @@ bool setup_triangle(const Vertex* const v[3], const Vertex& provoking, const Pip
       t.s = make_plane(x, y, v[0]->s, v[1]->s, v[2]->s, det);
       t.t = make_plane(x, y, v[0]->t, v[1]->t, v[2]->t, det);
     }
-    // Level of detail, once per triangle (GL allows approximating rho): the
-    // texel-space derivatives at vertex 0. Magnification when rho <= 1.
+    // Level of detail. An affine triangle has one rho for all its fragments:
+    // the texel-space derivatives, magnification when rho <= 1. A
+    // perspective one has a rho per fragment: when the filters differ, each
+    // fragment chooses (fragment_filter()); otherwise the choice is moot.
+    t.filter_per_fragment = perspective && st.min_filter != st.mag_filter;
     const double s0 = v[0]->s, t0 = v[0]->t, q0 = q[0];
     auto deriv = [&](double dsq, double dq, double a) { return perspective ? (dsq - a * dq) / q0 : dsq; };
     const double dsdx = deriv(t.s.dx, t.q.dx, s0) * tex->width(), dsdy = deriv(t.s.dy, t.q.dy, s0) * tex->width();
@@ -148,7 +157,8 @@ bool setup_line(const LineVertex& a, const LineVertex& b, const PipelineState& s
   l.y1 = b.y;
   l.z0 = a.z;
   l.z1 = b.z;
-  const float ca[4] = {a.r, a.g, a.b, a.a}, cb[4] = {b.r, b.g, b.b, b.a};
+  const float ca[4] = {vertex_color(a.r), vertex_color(a.g), vertex_color(a.b), vertex_color(a.a)};
+  const float cb[4] = {vertex_color(b.r), vertex_color(b.g), vertex_color(b.b), vertex_color(b.a)};
   const bool flat = st.shade_model == ShadeModel::Flat;  // provoking vertex of line i is 2i + 1
   for (int k = 0; k < 4; ++k) {
     l.c0[k] = flat ? cb[k] : ca[k];
@@ -225,10 +235,10 @@ bool setup_point(const LineVertex& v, const PipelineState& st, int fb_width, int
   }
   p.box = clip_rect(box, fb_width, fb_height);
   p.z = v.z;
-  p.c[0] = v.r;
-  p.c[1] = v.g;
-  p.c[2] = v.b;
-  p.c[3] = v.a;
+  p.c[0] = vertex_color(v.r);
+  p.c[1] = vertex_color(v.g);
+  p.c[2] = vertex_color(v.b);
+  p.c[3] = vertex_color(v.a);
   p.state = state;
   return !p.box.empty();
 }

@@ -2,6 +2,8 @@
 // raster loops need, computed once per primitive.
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <cstring>
 
@@ -39,7 +41,10 @@ struct TriangleSetup {
   Plane s, t;
   bool color_perspective;  // colour planes hold colour * q
   bool tex_perspective;    // s, t planes hold s * q, t * q
-  TexFilter filter;        // the min or mag filter, chosen once per triangle
+  TexFilter filter;        // the min or mag filter, when the same for every fragment
+  // A perspective triangle with min != mag filters: the scale factor rho
+  // varies over it, so each fragment chooses (GL 1.5 3.8.8; fragment_filter()).
+  bool filter_per_fragment;
   uint32_t state;
   // A quad whose two triangles have bit-identical attribute planes (every
   // screen-aligned splat square) is drawn as one primitive by the fast paths:
@@ -113,7 +118,7 @@ inline bool same_attributes(const TriangleSetup& a, const TriangleSetup& b) {
   for (int k = 0; k < 4; ++k)
     if (!same(a.color[k], b.color[k])) return false;
   return a.color_perspective == b.color_perspective && a.tex_perspective == b.tex_perspective &&
-         a.filter == b.filter && a.state == b.state;
+         a.filter == b.filter && a.filter_per_fragment == b.filter_per_fragment && a.state == b.state;
 }
 
 struct LineSetup {
@@ -142,5 +147,23 @@ struct PointSetup {
 };
 
 enum class PrimKind : uint8_t { Triangle, Line, Point };
+
+// The filter of one fragment of a triangle with filter_per_fragment (GL 1.5
+// 3.8.8): rho^2 = max((du/dx)^2 + (dv/dx)^2, (du/dy)^2 + (dv/dy)^2), the
+// exact scale factor (GL allows approximations; this is none), from the
+// derivatives of s = S / Q at the fragment, u = s * width, v = t * height.
+// (X, Y) are relative to the setup's vertex 0, s and t the fragment's
+// coordinates, w = 1 / Q as the raster computed them. Magnification when
+// rho <= 1 (no mipmaps: c = 0).
+inline TexFilter fragment_filter(const TriangleSetup& t, TexFilter min_filter, TexFilter mag_filter, int width, int height,
+                                 float s, float tt, float w) {
+  const double qdx = t.q.dx, qdy = t.q.dy;
+  const double dsdx = (double(t.s.dx) - double(s) * qdx) * double(w) * width;
+  const double dsdy = (double(t.s.dy) - double(s) * qdy) * double(w) * width;
+  const double dtdx = (double(t.t.dx) - double(tt) * qdx) * double(w) * height;
+  const double dtdy = (double(t.t.dy) - double(tt) * qdy) * double(w) * height;
+  const double rho2 = std::max(dsdx * dsdx + dtdx * dtdx, dsdy * dsdy + dtdy * dtdy);
+  return rho2 <= 1.0 ? mag_filter : min_filter;
+}
 
 }  // namespace refsplat::detail

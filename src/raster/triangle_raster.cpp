@@ -28,7 +28,9 @@ uint64_t raster_triangle_reference(const TriangleSetup& t, const PipelineState& 
         if (textured) {
           const float s = t.tex_perspective ? t.s.at(X, Y) * w : t.s.at(X, Y);
           const float tt = t.tex_perspective ? t.t.at(X, Y) * w : t.t.at(X, Y);
-          texture_env(st.env_mode, tex->format(), st.env_color, sample(*tex, smp, s, tt), c);
+          SamplerState fs = smp;
+          if (t.filter_per_fragment) fs.filter = fragment_filter(t, st.min_filter, st.mag_filter, tex->width(), tex->height(), s, tt, w);
+          texture_env(st.env_mode, tex->format(), st.env_color, sample(*tex, fs, s, tt), c);
         }
         fragment_ops(st, fb, px, py, c, z);
         ++n;
