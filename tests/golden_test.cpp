@@ -26,7 +26,10 @@ TEST(Golden, RandomStream) {
   // f750fb57 / f560a574: perspective triangles whose min and mag filters
   // differ choose the filter per fragment (GL 1.5 3.8.8), not once from
   // vertex 0 (9684daaf / e44e84ee); nothing else of the stream changed.
-  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "f750fb57b24ecf27");
+  // d51706e2: smooth lines longer than 64 pixels find their pixels'
+  // offsets in double (coverage errors of up to 1e-6 gone; the 8-bit image
+  // rounds to the same bytes); checked by turning it off: f750fb57 returns.
+  EXPECT_EQ(hash_of(dl, ColorFormat::Float32), "d51706e208e929d7");
   EXPECT_EQ(hash_of(dl, ColorFormat::Unorm8), "f560a574f1eb6030");
 }
 

@@ -114,6 +114,65 @@ TEST(LineCoverage, FloatCoverageMatchesExactAreaWithin1e5) {
   EXPECT_LT(worst, 1e-5);
 }
 
+// The error does not grow with the line's length: lines of 10 to 23,000
+// pixels (the diagonal of a 16,384^2 image) at random directions and widths,
+// the pixels around 300 points along each, against the exact area.
+TEST(LineCoverage, ErrorDoesNotGrowWithLength) {
+  test::Rng rng{21};
+  std::printf("[ smooth-line coverage by length: ");
+  double worst_all = 0;
+  for (double len : {10.0, 100.0, 300.0, 1000.0, 3000.0, 10000.0, 23000.0}) {
+    double worst = 0;
+    for (int k = 0; k < 12; ++k) {
+      const double ang = rng.range(0, 6.2831853f);
+      const double cx = 8192, cy = 8192;
+      const float ax = float(cx - 0.5 * len * std::cos(ang)), ay = float(cy - 0.5 * len * std::sin(ang));
+      const float bx = float(cx + 0.5 * len * std::cos(ang)), by = float(cy + 0.5 * len * std::sin(ang));
+      const float w = k % 2 ? 1.0f : rng.range(0.5f, 3);
+      SmoothLineGeometry g;
+      ASSERT_TRUE(make_smooth_line_geometry(ax, ay, bx, by, w, g));
+      for (int i = 0; i <= 300; ++i) {
+        const double t = i / 300.0;
+        const int qx = int(std::floor(ax + t * (bx - ax))), qy = int(std::floor(ay + t * (by - ay)));
+        for (int py = qy - 2; py <= qy + 2; ++py)
+          for (int px = qx - 2; px <= qx + 2; ++px)
+            worst = std::max(worst, std::fabs(reference_coverage(ax, ay, bx, by, w, px, py) - smooth_line_coverage(g, px, py)));
+      }
+    }
+    std::printf("%g px %.1e; ", len, worst);
+    worst_all = std::max(worst_all, worst);
+  }
+  std::printf("]\n");
+  EXPECT_LT(worst_all, 1e-5);
+  // The repro: exact 0.66370 at pixel (51, 49).
+  SmoothLineGeometry g;
+  ASSERT_TRUE(make_smooth_line_geometry(6417.085f, 7722.882f, 32.651f, 26.195f, 1.0f, g));
+  EXPECT_NEAR(smooth_line_coverage(g, 51, 49), reference_coverage(6417.085f, 7722.882f, 32.651f, 26.195f, 1.0, 51, 49), 1e-5);
+}
+
+// Long lines through every tier: the same bits, and the exact area.
+TEST(LineCoverage, LongLinesAgreeAcrossTiersAndWithTheExactArea) {
+  DrawList dl(256, 256);
+  dl.clear({{0, 0, 0, 0}, 1.0f, true, true});
+  PipelineState st;
+  st.line_smooth = true;
+  st.blend_enable = true;
+  st.blend_src = st.blend_dst = BlendFactor::One;
+  dl.set_state(st);
+  const float lines[][4] = {{-9000.3f, 40.7f, 9100.2f, 200.1f}, {128.4f, -7000.6f, 60.2f, 7000.9f}, {-3000, -2900, 3100, 3150.5f}};
+  for (const auto& l : lines) dl.line(LineVertex{l[0], l[1], 0.5f, 1, 1, 1, 1}, LineVertex{l[2], l[3], 0.5f, 1, 1, 1, 1});
+  EXPECT_EQ(test::compare_tiers(dl, ColorFormat::Float32, "long-lines"), "");
+  const Framebuffer fb = test::render(dl);
+  double worst = 0;
+  for (int py = 0; py < 256; ++py)
+    for (int px = 0; px < 256; ++px) {
+      double want = 0;
+      for (const auto& l : lines) want += reference_coverage(l[0], l[1], l[2], l[3], 1.0, px, py);
+      worst = std::max(worst, std::fabs(want - fb.color(px, py)[3]));
+    }
+  EXPECT_LT(worst, 3e-5);  // three lines, each within 1e-5
+}
+
 TEST(LineCoverage, CoverageSumsToTheRectangleArea) {
   // Rendered additively, the alpha of all fragments adds up to length * width.
   test::Rng rng{13};

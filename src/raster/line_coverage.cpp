@@ -15,6 +15,10 @@ bool make_smooth_line_geometry(float x0, float y0, float x1, float y1, float wid
   g.uy = float(dy / len);
   g.len = float(len);
   g.hw = 0.5f * width;
+  g.precise = len > kPreciseLineLength;
+  g.ux_d = dx / len;
+  g.uy_d = dy / len;
+  g.len_d = len;
   return true;
 }
 

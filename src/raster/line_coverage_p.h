@@ -51,7 +51,60 @@ REFSPLAT_INLINE int clip_half_plane(const P2* in, int n, P2* out, float kx, floa
   return m;
 }
 
+// The pixel square clipped by the half-planes the rectangle's sides and ends
+// put across it: s and e are the start's and the end's offsets along u from
+// the pixel's corner, on the start's offset along n (all small where they
+// are used), ku / kn the ranges of the corners' projections.
+REFSPLAT_INLINE float clipped_area(const SmoothLineGeometry& g, float nx, float ny, float s, float e, float on, bool clip_start,
+                                   bool clip_end, bool clip_low, bool clip_high) {
+  P2 a[12] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, b[12];
+  P2* in = a;
+  P2* out = b;
+  int n = 4;
+  auto clip = [&](float kx, float ky, float k0) {
+    n = clip_half_plane(in, n, out, kx, ky, k0);
+    P2* t = in;
+    in = out;
+    out = t;
+  };
+  if (clip_start) clip(g.ux, g.uy, -s);  // (p-start).u >= 0
+  if (clip_end) clip(-g.ux, -g.uy, e);   // (p-start).u <= len
+  if (clip_low) clip(nx, ny, g.hw - on);  // (p-start).n >= -hw
+  if (clip_high) clip(-nx, -ny, g.hw + on);  // (p-start).n <= hw
+  if (n < 3) return 0.0f;
+  float twice = 0.0f;
+  for (int i = 0; i < n; ++i) {
+    const P2 p = in[i], q = in[i + 1 < n ? i + 1 : 0];
+    twice += p.x * q.y - q.x * p.y;
+  }
+  const float area = 0.5f * twice;
+  return area > 0.0f ? (area < 1.0f ? area : 1.0f) : 0.0f;
+}
+
+// coverage() of a long line: the start's offsets from the pixel's corner,
+// along u and n, and the end's along u, in double, then rounded to float
+// where they are small, so no error grows with the line's length.
+REFSPLAT_INLINE float coverage_precise(const SmoothLineGeometry& g, int px, int py) {
+  const double ox = double(g.x0) - px, oy = double(g.y0) - py;
+  const double ou_d = ox * g.ux_d + oy * g.uy_d;
+  const float s = float(ou_d), e = float(ou_d + g.len_d), on = float(oy * g.ux_d - ox * g.uy_d);
+  const float nx = -g.uy, ny = g.ux;
+  const float kumin = (g.ux < 0.0f ? g.ux : 0.0f) + (g.uy < 0.0f ? g.uy : 0.0f);
+  const float kumax = (g.ux > 0.0f ? g.ux : 0.0f) + (g.uy > 0.0f ? g.uy : 0.0f);
+  const float nmin = (nx < 0.0f ? nx : 0.0f) + (ny < 0.0f ? ny : 0.0f) - on;
+  const float nmax = (nx > 0.0f ? nx : 0.0f) + (ny > 0.0f ? ny : 0.0f) - on;
+  // (p - start).u over the square is [kumin - s, kumax - s]; against [0, len]
+  // that is kumin, kumax against s and e.
+  if (kumax <= s || kumin >= e || nmax <= -g.hw || nmin >= g.hw) return 0.0f;
+  if (kumin >= s && kumax <= e) {
+    const float area = square_cdf(nx, ny, on + g.hw) - square_cdf(nx, ny, on - g.hw);
+    return area > 0.0f ? area : 0.0f;
+  }
+  return clipped_area(g, nx, ny, s, e, on, kumin < s, kumax > e, nmin < -g.hw, nmax > g.hw);
+}
+
 REFSPLAT_INLINE float coverage(const SmoothLineGeometry& g, int px, int py) {
+  if (g.precise) return coverage_precise(g, px, py);
   // Start point relative to the pixel's lower-left corner.
   const float ox = g.x0 - float(px), oy = g.y0 - float(py);
   const float ou = ox * g.ux + oy * g.uy;  // start's projection on u
@@ -70,28 +123,7 @@ REFSPLAT_INLINE float coverage(const SmoothLineGeometry& g, int px, int py) {
   }
   // An end of the rectangle crosses the square: clip the square by the
   // half-planes that cut it.
-  P2 a[12] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, b[12];
-  P2* in = a;
-  P2* out = b;
-  int n = 4;
-  auto clip = [&](float kx, float ky, float k0) {
-    n = clip_half_plane(in, n, out, kx, ky, k0);
-    P2* t = in;
-    in = out;
-    out = t;
-  };
-  if (umin < 0.0f) clip(g.ux, g.uy, -ou);             // (p-start).u >= 0
-  if (umax > g.len) clip(-g.ux, -g.uy, ou + g.len);   // (p-start).u <= len
-  if (nmin < -g.hw) clip(nx, ny, g.hw - on);          // (p-start).n >= -hw
-  if (nmax > g.hw) clip(-nx, -ny, g.hw + on);         // (p-start).n <= hw
-  if (n < 3) return 0.0f;
-  float twice = 0.0f;
-  for (int i = 0; i < n; ++i) {
-    const P2 p = in[i], q = in[i + 1 < n ? i + 1 : 0];
-    twice += p.x * q.y - q.x * p.y;
-  }
-  const float area = 0.5f * twice;
-  return area > 0.0f ? (area < 1.0f ? area : 1.0f) : 0.0f;
+  return clipped_area(g, nx, ny, ou, ou + g.len, on, umin < 0.0f, umax > g.len, nmin < -g.hw, nmax > g.hw);
 }
 
 REFSPLAT_INLINE float parameter(const SmoothLineGeometry& g, int px, int py) {

@@ -175,8 +175,9 @@ __attribute__((target("avx2"))) void smooth_row_avx2(const LineSetup& l, int py,
 // Smooth lines into a float framebuffer, depth test and blend eight lanes at
 // a time: write_fragment<BL, DP>() per lane (the lanes are distinct pixels).
 template <BlendKind BL, DepthKind DP>
-__attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetup& l, const PipelineState&,
+__attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetup& l, const PipelineState& st,
                                                                    Framebuffer& fb, const PixelRect& clip) {
+  if (l.geom.precise) return raster_line(l, st, fb, clip);  // long lines: double offsets, the reference's
   const PixelRect r = intersect(l.box, clip);
   if (r.empty()) return 0;
   const size_t w = size_t(fb.width());
@@ -227,7 +228,8 @@ __attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetu
 // Smooth lines into an 8-bit framebuffer: the row kernel's fragments
 // through write_fragment<BL, DP>().
 template <BlendKind BL, DepthKind DP>
-uint64_t raster_smooth_rows_avx2(const LineSetup& l, const PipelineState&, Framebuffer& fb, const PixelRect& clip) {
+uint64_t raster_smooth_rows_avx2(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
+  if (l.geom.precise) return raster_line(l, st, fb, clip);  // long lines: double offsets, the reference's
   const PixelRect r = intersect(l.box, clip);
   if (r.empty()) return 0;
   return raster_smooth_line_rows(l, r, &smooth_row_avx2,

@@ -47,9 +47,11 @@ REFSPLAT_INLINE bool smooth_row_range(const LineSetup& l, int py, int& lo, int& 
     }
   }
   if (xmin > xmax) return false;
-  // A little slack: coverage is computed exactly, so extra pixels cost only time.
-  lo = int(std::floor(xmin - 1e-3f));
-  hi = int(std::floor(xmax + 1e-3f));
+  // A little slack, growing with |x| as the corners' float rounding does:
+  // coverage is computed exactly, so extra pixels cost only time.
+  const float slack = 1e-3f + 1e-6f * max2(std::fabs(xmin), std::fabs(xmax));
+  lo = int(std::floor(xmin - slack));
+  hi = int(std::floor(xmax + slack));
   return true;
 }
 
