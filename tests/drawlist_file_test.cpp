@@ -86,6 +86,63 @@ TEST(DrawListFile, CorruptionAndBadHeadersHaveClearMessages) {
   EXPECT_THROW(read_drawlist_file("/nonexistent/refsplat.rsdl"), std::runtime_error);
 }
 
+// The checksum recomputed after a test edits the bytes.
+std::vector<uint8_t> resealed(std::vector<uint8_t> b) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i + 8 < b.size(); ++i) {
+    h ^= b[i];
+    h *= 0x100000001b3ull;
+  }
+  for (int i = 0; i < 8; ++i) b[b.size() - 8 + i] = uint8_t(h >> (8 * i));
+  return b;
+}
+
+TEST(DrawListFile, WhatTheReaderRefusesAndAccepts) {
+  DrawList dl(16, 16);
+  dl.upload_texture(Texture::from_u8(TexFormat::LuminanceAlpha, 3, 3, std::vector<uint8_t>(18, 7)));
+  dl.line({1, 1, 0, 1, 1, 1, 1}, {5, 5, 0, 1, 1, 1, 1});
+  const std::vector<uint8_t> bytes = encode_drawlist(dl);
+  const size_t texels = 72 + dl.states().size() * 64 + 12;  // the 3 x 3 LA texture's 18 bytes, then 2 of padding
+
+  // Rows padded to 4 bytes each (GL's UNPACK_ALIGNMENT) instead of the block.
+  std::vector<uint8_t> rows(bytes.begin(), bytes.begin() + std::ptrdiff_t(texels));
+  for (int r = 0; r < 3; ++r) {
+    rows.insert(rows.end(), bytes.begin() + std::ptrdiff_t(texels + 6 * r), bytes.begin() + std::ptrdiff_t(texels + 6 * r + 6));
+    rows.insert(rows.end(), {0, 0});
+  }
+  rows.insert(rows.end(), bytes.begin() + std::ptrdiff_t(texels + 20), bytes.end());
+  EXPECT_NE(what_of(resealed(rows)).find("padded row by row"), std::string::npos) << what_of(resealed(rows));
+
+  // Reserved bytes and padding must be zero.
+  std::vector<uint8_t> pad = bytes;
+  pad.at(texels + 18) = 1;
+  EXPECT_NE(what_of(resealed(pad)).find("texel padding must be 0"), std::string::npos) << what_of(resealed(pad));
+  std::vector<uint8_t> cmd = bytes;
+  cmd.at(cmd.size() - 8 - 12 + 2) = 5;
+  EXPECT_NE(what_of(resealed(cmd)).find("a command's reserved bytes must be 0"), std::string::npos);
+
+  // A NaN colour has no clamped value.
+  std::vector<uint8_t> nan = bytes;
+  const size_t line_vertices = texels + 20 + dl.clears().size() * 24 + dl.vertices().size() * 40;
+  for (int i = 0; i < 4; ++i) nan.at(line_vertices + 12 + size_t(i)) = uint8_t(i < 2 ? 0 : i == 2 ? 0xc0 : 0x7f);
+  EXPECT_NE(what_of(resealed(nan)).find("line vertex 0: a NaN colour"), std::string::npos) << what_of(resealed(nan));
+
+  // Texturing enabled with no texture bound draws untextured, as GL does
+  // with an incomplete texture; colours out of range are clamped per vertex.
+  DrawList a(8, 8), b(8, 8);
+  PipelineState on;
+  on.texture_enable = true;
+  a.set_state(on);
+  const Vertex v[4] = {{0, 0, 0.5f, 1, 2, 0.5f, -1, 1, 0, 0}, {8, 0, 0.5f, 1, 2, 0.5f, -1, 1, 1, 0},
+                       {8, 8, 0.5f, 1, 2, 0.5f, -1, 1, 1, 1}, {0, 8, 0.5f, 1, 2, 0.5f, -1, 1, 0, 1}};
+  a.quad(v[0], v[1], v[2], v[3]);
+  b.quads(std::span<const Vertex>(v, 4));
+  const std::vector<uint8_t> ab = encode_drawlist(a);
+  const DrawList back = decode_drawlist(ab.data(), ab.size());
+  EXPECT_TRUE(test::same_pixels(test::render(back), test::render(b)));
+  EXPECT_EQ(test::render(back).color(3, 3), (Rgba{1, 0.5f, 0, 1}));
+}
+
 TEST(DrawListFile, TexturesBoundBeforeUploadAreRejected) {
   DrawList dl(4, 4);
   PipelineState st;

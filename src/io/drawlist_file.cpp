@@ -2,6 +2,7 @@
 // in docs/drawlist-format.md and the two must change together.
 #include "io/drawlist_file.h"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -95,6 +96,15 @@ class Reader {
     if (v >= limit) fail(std::string("bad ") + what + " " + std::to_string(v));
     return E(v);
   }
+  // Reserved bytes and padding: k bytes that must be zero.
+  void zeros(size_t k, const char* what) {
+    const uint8_t* p = take(k);
+    for (size_t i = 0; i < k; ++i)
+      if (p[i] != 0) {
+        at_ -= k - i;
+        fail(std::string(what) + " must be 0, found " + std::to_string(p[i]));
+      }
+  }
   bool flag(const char* what) {
     const uint8_t v = u8();
     if (v > 1) fail(std::string("bad ") + what + " flag " + std::to_string(v));
@@ -159,11 +169,37 @@ PipelineState read_state(Reader& r) {
   s.line_smooth = r.flag("line smooth");
   s.shade_model = r.enum_value<ShadeModel>(2, "shade model");
   s.texture = r.u32();
+  // (Texturing enabled with no texture bound is accepted: as in GL, where an
+  // incomplete texture disables texturing, it draws untextured.)
   for (float& v : s.env_color) v = r.f32();
   for (float& v : s.border_color) v = r.f32();
   s.line_width = r.f32();
   s.point_size = r.f32();
   return s;
+}
+
+// The texture table's records, walked without reading their texels: true
+// when they fill exactly `bytes`, each 8-bit block padded as a whole (or,
+// with row_padding, each row: GL's UNPACK_ALIGNMENT 4, which this format
+// does not use), with headers that make sense.
+bool texture_table_fits(Reader r, uint64_t count, uint64_t bytes, bool row_padding) {
+  const size_t begin = r.offset();
+  try {
+    for (uint64_t i = 0; i < count; ++i) {
+      const uint8_t format = r.u8(), type = r.u8();
+      r.u16();
+      const uint32_t w = r.u32(), h = r.u32();
+      if (format > 2 || type > 1 || w < 1 || h < 1 || w > uint32_t(kMaxTextureSize) || h > uint32_t(kMaxTextureSize)) return false;
+      const uint64_t ch = format == 0 ? 1 : format == 1 ? 2 : 4;
+      const uint64_t row = uint64_t(w) * ch * (type == 1 ? 4 : 1);
+      const uint64_t block = type == 1 ? row * h : row_padding ? (row + 3) / 4 * 4 * h : (row * h + 3) / 4 * 4;
+      if (block > r.remaining()) return false;
+      r.take(size_t(block));
+    }
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+  return r.offset() - begin == bytes;
 }
 
 }  // namespace
@@ -242,6 +278,25 @@ DrawList decode_drawlist(const uint8_t* data, size_t size) {
   const uint64_t n_line_vertices = body.count("line vertex", kLineVertexBytes);
   const uint64_t n_commands = body.count("command", kCommandBytes);
   if (n_states < 1) body.fail("the state table must hold the initial state");
+  // Every table but the textures has a fixed record size: what the counts
+  // leave is the texture table's.
+  const uint64_t fixed = n_states * kStateBytes + n_clears * kClearBytes + n_vertices * kVertexBytes +
+                         n_line_vertices * kLineVertexBytes + n_commands * kCommandBytes;
+  if (fixed > body.remaining())
+    body.fail("the counts need " + std::to_string(fixed) + " bytes of tables, the file has " + std::to_string(body.remaining()));
+  const uint64_t texture_bytes = body.remaining() - fixed;
+  {
+    Reader at_textures = body;
+    at_textures.take(size_t(n_states * kStateBytes));
+    if (!texture_table_fits(at_textures, n_textures, texture_bytes, false)) {
+      if (n_textures > 0 && texture_table_fits(at_textures, n_textures, texture_bytes, true))
+        at_textures.fail("texture table: the 8-bit texels are padded row by row (as GL's UNPACK_ALIGNMENT 4); this "
+                         "format pads each texture's whole block of texels to a multiple of 4 bytes, never a row "
+                         "(docs/drawlist-format.md)");
+      at_textures.fail("texture table: the " + std::to_string(n_textures) + " texture records do not fill the " +
+                       std::to_string(texture_bytes) + " bytes the other tables' counts leave for them");
+    }
+  }
 
   DrawList dl{int(width), int(height)};
   try {
@@ -250,14 +305,14 @@ DrawList decode_drawlist(const uint8_t* data, size_t size) {
     for (uint64_t i = 0; i < n_textures; ++i) {
       const TexFormat format = body.enum_value<TexFormat>(3, "texture format");
       const TexelType type = body.enum_value<TexelType>(2, "texel type");
-      body.u16();
+      body.zeros(2, "a texture record's reserved bytes");
       const uint32_t w = body.u32(), h = body.u32();
       if (w < 1 || h < 1 || w > uint32_t(kMaxTextureSize) || h > uint32_t(kMaxTextureSize))
         body.fail("bad texture size");
       const size_t values = size_t(w) * h * channel_count(format);
       if (type == TexelType::U8) {
         const uint8_t* p = body.take(values);
-        body.take((4 - values % 4) % 4);
+        body.zeros((4 - values % 4) % 4, "texel padding");
         dl.add_texture_entry(std::make_shared<const Texture>(Texture::from_u8(format, int(w), int(h), std::vector<uint8_t>(p, p + values))));
       } else {
         body.need(values * 4);
@@ -270,26 +325,35 @@ DrawList decode_drawlist(const uint8_t* data, size_t size) {
       ClearValues c;
       for (float& v : c.color) v = body.f32();
       c.depth = body.f32();
+      for (float v : {c.color[0], c.color[1], c.color[2], c.color[3], c.depth})
+        if (std::isnan(v)) body.fail("clear " + std::to_string(i) + ": a NaN colour or depth");
       c.clear_color = body.flag("clear colour");
       c.clear_depth = body.flag("clear depth");
-      body.u16();
+      body.zeros(2, "a clear record's reserved bytes");
       dl.add_clear_entry(c);
     }
     body.need(n_vertices * kVertexBytes);
     auto& verts = dl.mutable_vertices();
     verts.resize(n_vertices);
-    for (Vertex& v : verts)
+    for (size_t i = 0; i < verts.size(); ++i) {
+      Vertex& v = verts[i];
       for (float* f : {&v.x, &v.y, &v.z, &v.q, &v.r, &v.g, &v.b, &v.a, &v.s, &v.t}) *f = body.f32();
+      if (std::isnan(v.r) || std::isnan(v.g) || std::isnan(v.b) || std::isnan(v.a))
+        body.fail("vertex " + std::to_string(i) + ": a NaN colour (colours are clamped to [0, 1]; NaN has no value)");
+    }
     body.need(n_line_vertices * kLineVertexBytes);
     auto& lverts = dl.mutable_line_vertices();
     lverts.resize(n_line_vertices);
-    for (LineVertex& v : lverts)
+    for (size_t i = 0; i < lverts.size(); ++i) {
+      LineVertex& v = lverts[i];
       for (float* f : {&v.x, &v.y, &v.z, &v.r, &v.g, &v.b, &v.a}) *f = body.f32();
+      if (std::isnan(v.r) || std::isnan(v.g) || std::isnan(v.b) || std::isnan(v.a))
+        body.fail("line vertex " + std::to_string(i) + ": a NaN colour (colours are clamped to [0, 1]; NaN has no value)");
+    }
     for (uint64_t i = 0; i < n_commands; ++i) {
       Command c;
       c.op = body.enum_value<Op>(7, "opcode");
-      body.u8();
-      body.u16();
+      body.zeros(3, "a command's reserved bytes");
       c.index = body.u32();
       c.count = body.u32();
       dl.append_command(c);
