@@ -11,6 +11,7 @@
 #include "io/scene_volume.h"
 #include "scene/examples.h"
 #include "splat/frame.h"
+#include "splat/techniques.h"
 #include "test_util.h"
 #include "volume/procedural.h"
 

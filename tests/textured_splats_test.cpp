@@ -13,6 +13,7 @@
 #include "io/scene_volume.h"
 #include "scene/examples.h"
 #include "splat/frame.h"
+#include "splat/techniques.h"
 #include "test_util.h"
 
 using namespace refsplat;

@@ -14,6 +14,7 @@
 #include "io/scene_volume.h"
 #include "scene/examples.h"
 #include "splat/frame.h"
+#include "splat/vector_icons.h"
 
 namespace refsplat {
 

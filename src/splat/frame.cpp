@@ -5,10 +5,19 @@
 
 #include "scene/hair_params.h"
 #include "splat/opaque.h"
+#include "splat/techniques.h"
 #include "volume/derived.h"
 #include "util/pinned_math.h"
 
 namespace refsplat {
+
+struct PreparedTechnique {
+  AnyTechnique technique;
+};
+
+SceneRenderer::~SceneRenderer() = default;
+SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
+SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 
 namespace {
 
@@ -78,7 +87,8 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
   tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.colormap), range.first, range.second,
                                            scene_.opacity.empty() ? default_opacity(range, volume_->grid()) : scene_.opacity);
   selection_.require(*scalar_);
-  technique_ = prepare_technique(TechniqueInputs{scene_, *volume_, *scalar_, *tf_, *kernel_}, selection_);
+  technique_ = std::make_unique<PreparedTechnique>(
+      PreparedTechnique{prepare_technique(TechniqueInputs{scene_, *volume_, *scalar_, *tf_, *kernel_}, selection_)});
   if (scene_.select_range) selection_.value_range(*scalar_, scene_.select_range->first, scene_.select_range->second);
   selection_.stride(scene_.stride);
   iso_ = scene_isosurface(scene_);
@@ -157,7 +167,7 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
   if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, iso_->color);
   const std::vector<uint32_t> order = back_to_front(*octree_, cam, selection_, scene_.order, scene_.threads);
   const SplatPoints points(volume_->grid(), order);
-  const size_t splats = emit(*technique_, dl, FrameInputs{cam, points, frame, scene_.threads});
+  const size_t splats = emit(technique_->technique, dl, FrameInputs{cam, points, frame, scene_.threads});
   if (info) {
     info->points = volume_->grid().point_count();
     info->selected = order.size();

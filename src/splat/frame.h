@@ -13,9 +13,10 @@
 #include "raster/renderer.h"
 #include "scene/scene.h"
 #include "splat/kernels.h"
-#include "splat/techniques.h"
+#include "volume/colormap.h"
 #include "volume/isosurface.h"
 #include "volume/octree.h"
+#include "volume/selection.h"
 
 namespace refsplat {
 
@@ -28,11 +29,18 @@ struct FrameInfo {
   uint64_t culled = 0;      // render() only: primitives the raster dropped (RasterStats::culled)
 };
 
+// The scene's technique, prepared (splat/techniques.h); kept out of this
+// header, which is part of the installed API, with the techniques' insides.
+struct PreparedTechnique;
+
 class SceneRenderer {
  public:
   // Throws std::invalid_argument for scenes that name unknown fields or
   // values out of range (the scene file reader reports most errors earlier).
   SceneRenderer(Scene scene, Volume volume);
+  ~SceneRenderer();
+  SceneRenderer(SceneRenderer&&) noexcept;
+  SceneRenderer& operator=(SceneRenderer&&) noexcept;
 
   const Scene& scene() const { return scene_; }
   const Volume& volume() const { return *volume_; }
@@ -55,7 +63,7 @@ class SceneRenderer {
   Selection selection_;
   std::optional<IsosurfaceParams> iso_;
   TriangleMesh mesh_;
-  std::optional<AnyTechnique> technique_;
+  std::unique_ptr<PreparedTechnique> technique_;
   std::optional<std::pair<double, double>> z_map_;  // drawn z = first * data z + second
 };
 
