@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.22)
-project(refsplat VERSION 0.1.0 LANGUAGES CXX)
+# The version numbers, in one place: the library's here, the DrawList file
+# format's below; src/util/version.h.in carries both into the code, and the
+# installed CMake and pkg-config packages carry the first.
+project(refsplat VERSION 0.2.0 LANGUAGES CXX)
+set(REFSPLAT_DRAWLIST_VERSION 1)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -49,8 +53,9 @@ find_package(fmt REQUIRED)
 # suite on an #include against them:
 #   util <- raster, volume <- scene <- splat;  io <- raster, volume, scene;
 #   demo <- raster, splat;  tools <- everything.
+configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
 add_library(refsplat_util STATIC src/util/bulk_allocator.cpp)
-target_include_directories(refsplat_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(refsplat_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 
 add_library(refsplat_raster STATIC
   src/raster/state.cpp
@@ -186,6 +191,11 @@ if(REFSPLAT_GL)
   set_target_properties(refsplat_gl PROPERTIES OUTPUT_NAME refsplat-gl)
   target_link_libraries(refsplat_gl PRIVATE refsplat_glreplay refsplat_io CLI11::CLI11 fmt::fmt)
 endif()
+
+# The installed library (static and shared), headers, tools, CMake and
+# pkg-config packages; and the Python module.
+include(cmake/library.cmake)
+add_subdirectory(python)
 
 if(REFSPLAT_BUILD_TESTS)
   enable_testing()

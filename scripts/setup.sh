@@ -12,6 +12,7 @@ packages=(
   fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6
   libnetcdf-dev netcdf-bin zlib1g-dev libncarg-data clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

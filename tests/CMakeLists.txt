@@ -57,3 +57,12 @@ endif()
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh)
 add_test(NAME pinned_math COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_pinned_math.sh)
 add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_test.sh $<TARGET_FILE:refsplat_cli>)
+
+# The installed package, and the Python module's pytest suite.
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                              "${REFSPLAT_PYTHON_EXECUTABLE}")
+set_tests_properties(install PROPERTIES TIMEOUT 600)
+if(TARGET refsplat_python)
+  add_test(NAME python COMMAND ${REFSPLAT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
+  set_tests_properties(python PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()

@@ -206,8 +206,12 @@ TEST(HairSplats, HairySurfaceDrawsOnlyTheBandAndPushesRootsOntoTheSphere) {
       const glm::dvec3 start = hair.vertices[0];
       const double d = std::fabs(glm::length(start - s.c0) - SphereField::R);
       const bool is_kept = kept.count({start.x, start.y, start.z}) > 0;
-      if (d < p.width * h - tol) EXPECT_TRUE(is_kept) << "a start " << d / h << " grid units from the sphere was dropped";
-      if (d > p.width * h + tol) EXPECT_FALSE(is_kept) << "a start " << d / h << " grid units from the sphere was drawn";
+      if (d < p.width * h - tol) {
+        EXPECT_TRUE(is_kept) << "a start " << d / h << " grid units from the sphere was dropped";
+      }
+      if (d > p.width * h + tol) {
+        EXPECT_FALSE(is_kept) << "a start " << d / h << " grid units from the sphere was drawn";
+      }
       inside += d < p.width * h - tol;
       outside += d > p.width * h + tol;
     }

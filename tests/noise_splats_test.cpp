@@ -52,7 +52,9 @@ TEST(NoiseSplats, ConstructiveGeneratorsPlaceExactlyTheDotsAskedAndRowsArePrefix
         ASSERT_EQ(int(d.size()), t.expected_dots(r)) << to_string(g);
         for (size_t i = 0; i < d.size(); ++i) {
           EXPECT_LT(glm::length(d[i].position), k.support()) << to_string(g);
-          if (r > 0 && i < t.dots(r - 1, c).size()) EXPECT_EQ(d[i].position, t.dots(r - 1, c)[i].position);
+          if (r > 0 && i < t.dots(r - 1, c).size()) {
+            EXPECT_EQ(d[i].position, t.dots(r - 1, c)[i].position);
+          }
         }
       }
     EXPECT_EQ(t.expected_dots(0), 0);
@@ -78,11 +80,17 @@ TEST(NoiseSplats, DotCountsAgainstTheExpectedPerGenerator) {
       }
     std::printf("%-18s %6.1f %%                                %6.1f %%\n", to_string(g), 100 * sum / n, 100 * worst);
     const bool dither = g == NoiseGenerator::DitherThreshold || g == NoiseGenerator::DitherIncrement;
-    if (!dither) EXPECT_EQ(sum, 0.0) << to_string(g);
+    if (!dither) {
+      EXPECT_EQ(sum, 0.0) << to_string(g);
+    }
     // Dithering: as measured (docs/noise-splats.md), the threshold variant
     // loses most of its potential at the footprint's edge.
-    if (g == NoiseGenerator::DitherThreshold) EXPECT_LT(sum / n, 0.9);
-    if (g == NoiseGenerator::DitherIncrement) EXPECT_LT(sum / n, 0.45);
+    if (g == NoiseGenerator::DitherThreshold) {
+      EXPECT_LT(sum / n, 0.9);
+    }
+    if (g == NoiseGenerator::DitherIncrement) {
+      EXPECT_LT(sum / n, 0.45);
+    }
   }
 }
 

@@ -31,6 +31,7 @@
 #include "io/scene_file.h"
 #include "io/volume_file.h"
 #include "raster/renderer.h"
+#include "util/version.h"
 #include "volume/derived.h"
 #include "io/scene_volume.h"
 #include "scene/examples.h"
@@ -232,7 +233,7 @@ Scene load_scene(const std::string& file, const std::string& example) {
 int main(int argc, char** argv) {
   CLI::App app{"refsplat: a deterministic software renderer for splat-based volume visualisation"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "refsplat 0.1.0 (DrawList file version " + std::to_string(kDrawListFileVersion) + ")");
+  app.set_version_flag("--version", "refsplat " REFSPLAT_VERSION " (DrawList file version " + std::to_string(kDrawListFileVersion) + ")");
 
   // render
   auto* render = app.add_subcommand("render", "render a scene file (or a built-in example) to an image");

@@ -2,6 +2,8 @@
 // DrawList, described byte by byte in docs/drawlist-format.md.
 #pragma once
 
+#include "util/version.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,7 +12,7 @@
 
 namespace refsplat {
 
-constexpr uint32_t kDrawListFileVersion = 1;
+constexpr uint32_t kDrawListFileVersion = REFSPLAT_DRAWLIST_VERSION;
 
 std::vector<uint8_t> encode_drawlist(const DrawList& dl);
 // Throws std::runtime_error naming the offset and the problem for any

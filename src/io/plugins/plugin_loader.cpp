@@ -13,10 +13,13 @@ namespace refsplat::detail {
 
 namespace {
 
-// Where a plugin may be: REFSPLAT_PLUGIN_DIR, beside the running program
+// Where a plugin may be: REFSPLAT_PLUGIN_DIR; beside the running program
 // and up to two directories above it (a build tree: build/, build/tests/,
-// build/tests/fuzz/), its ../lib/refsplat (an install), then the loader's
-// own search.
+// build/tests/fuzz/), its ../lib/refsplat (an install); beside the shared
+// library or Python module this code is in, its refsplat/ (lib/refsplat of
+// an installed librefsplat.so) and its parent (a build tree's build/python/);
+// the install's plugin directory (a program linking the static library);
+// then the loader's own search.
 std::vector<std::string> candidates(const std::string& file) {
   std::vector<std::string> out;
   if (const char* d = std::getenv("REFSPLAT_PLUGIN_DIR"); d != nullptr && d[0] != '\0')
@@ -28,6 +31,18 @@ std::vector<std::string> candidates(const std::string& file) {
     out.push_back((dir.parent_path() / "lib" / "refsplat" / file).string());
     for (int up = 0; up < 3 && !dir.empty(); ++up, dir = dir.parent_path()) out.push_back((dir / file).string());
   }
+  Dl_info self{};
+  if (dladdr(reinterpret_cast<void*>(&candidates), &self) != 0 && self.dli_fname != nullptr) {
+    const std::filesystem::path dir = std::filesystem::path(self.dli_fname).parent_path();
+    if (dir != exe.parent_path()) {
+      out.push_back((dir / "refsplat" / file).string());
+      out.push_back((dir / file).string());
+      out.push_back((dir.parent_path() / file).string());
+    }
+  }
+#ifdef REFSPLAT_INSTALL_PLUGIN_DIR
+  out.push_back((std::filesystem::path(REFSPLAT_INSTALL_PLUGIN_DIR) / file).string());
+#endif
   out.push_back(file);
   return out;
 }

@@ -1,0 +1,21 @@
+# The Python module `refsplat` (docs/python.md), with Debian's pybind11 for
+# Debian's python3 (the interpreter its numpy and pytest packages are for).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+option(REFSPLAT_PYTHON "Build the Python module (pybind11)" ${pybind11_FOUND})
+if(NOT REFSPLAT_PYTHON)
+  message(STATUS "refsplat: no Python module (pybind11 or Python's headers not found)")
+  return()
+endif()
+message(STATUS "refsplat: the Python module, for ${Python_EXECUTABLE}")
+pybind11_add_module(refsplat_python refsplat_module.cpp)
+set_target_properties(refsplat_python PROPERTIES OUTPUT_NAME refsplat LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
+                      INSTALL_RPATH "$ORIGIN/../..")
+target_link_libraries(refsplat_python PRIVATE refsplat_shared)
+set(REFSPLAT_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING "where the Python module is installed")
+install(TARGETS refsplat_python LIBRARY DESTINATION ${REFSPLAT_PYTHON_DIR})
+set(REFSPLAT_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
