@@ -97,6 +97,7 @@ add_library(refsplat_scene STATIC
   src/scene/examples.cpp
   src/scene/hair_params.cpp
   src/scene/scene.cpp
+  src/scene/scene_volume_steps.cpp
 )
 target_link_libraries(refsplat_scene PUBLIC refsplat_raster refsplat_volume)
 

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(refsplat_tests
   test_util.cpp
+  random_drawlist.cpp
   texture_env_test.cpp
   texture_sample_test.cpp
   fragment_ops_test.cpp
@@ -34,7 +35,7 @@ gtest_discover_tests(refsplat_tests DISCOVERY_TIMEOUT 60)
 
 # refsplat against a real OpenGL (skipped where no context can be made).
 if(REFSPLAT_GL)
-  add_executable(refsplat_gl_tests gl_conformance_test.cpp test_util.cpp)
+  add_executable(refsplat_gl_tests gl_conformance_test.cpp test_util.cpp random_drawlist.cpp)
   target_link_libraries(refsplat_gl_tests PRIVATE refsplat_glreplay refsplat GTest::gtest GTest::gtest_main)
   target_include_directories(refsplat_gl_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
   gtest_discover_tests(refsplat_gl_tests DISCOVERY_TIMEOUT 60)
@@ -66,3 +67,8 @@ if(TARGET refsplat_python)
   add_test(NAME python COMMAND ${REFSPLAT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
   set_tests_properties(python PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()
+
+# The same bytes on aarch64 (tests/arch_test.sh): cross-built and run under
+# qemu-user; skipped where the cross tools are absent.
+add_test(NAME arch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arch_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/arch)
+set_tests_properties(arch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800)

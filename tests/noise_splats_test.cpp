@@ -311,13 +311,16 @@ TEST(NoiseSplats, SparkleLoopsAndAFixedPatternStays) {
 TEST(NoiseSplats, GoldenExamples) {
   const Scene s = example_scene("tornado-noise");
   const Framebuffer fb = SceneRenderer(s, load_scene_volume(s)).render(0, RasterOptions{});
-  EXPECT_EQ(hex64(hash_framebuffer(fb)), "5283781ce27b3ebd");
+  // ce6c2fb0 (was 5283781c): a dot's x and y are drawn in one order on
+  // every machine (tests/arch_test.sh found them swapped between x86-64
+  // and aarch64: a call's argument order is unspecified).
+  EXPECT_EQ(hex64(hash_framebuffer(fb)), "ce6c2fb0434a687d");
   Scene icons = s;  // 8.4: one vector field and two scalars in one picture
   icons.noise.icons = true;
   icons.noise.color_by = "height";
   icons.size = 16;
   const Framebuffer fi = SceneRenderer(icons, load_scene_volume(icons)).render(0, RasterOptions{});
-  EXPECT_EQ(hex64(hash_framebuffer(fi)), "d2f6dde2a4af893d");
+  EXPECT_EQ(hex64(hash_framebuffer(fi)), "09dceaa6cdbdf65c");  // was d2f6dde2, as above
 }
 
 std::string error_of(const Scene& s) {

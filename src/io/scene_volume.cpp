@@ -4,6 +4,7 @@
 
 #include "io/volume_file.h"
 #include "scene/hair_params.h"
+#include "scene/scene_volume_steps.h"
 #include "volume/procedural.h"
 #include "volume/vertical.h"
 
@@ -18,31 +19,13 @@ VolumeReadOptions read_options(const Scene& s) {
   return o;
 }
 
-// Time-evolving hairs (thesis 7.4) read a vector field and its next time step.
-bool needs_next_step(const Scene& s) { return s.technique == Technique::HairSplats && s.hairs.time_evolving; }
-
-// Adds each vector field of `next` to v as its next step's copy.
-void add_next_step(Volume& v, const Volume& next) {
-  for (const Field& f : next.fields()) {
-    if (f.kind != FieldKind::Vector || !v.has(f.name)) continue;
-    Field copy = f;
-    copy.name = next_step_name(f.name);
-    copy.origin = "the next time step of " + f.name;
-    v.add(std::move(copy));
-  }
-}
-
 }  // namespace
 
 Volume load_scene_volume(const Scene& s, std::vector<std::string>* warnings) {
-  if (s.file.empty()) {
-    Volume v = procedural_volume(s.procedural, s.size, s.time);
-    if (needs_next_step(s)) add_next_step(v, procedural_volume(s.procedural, s.size, s.hairs.next_time.value_or(s.time + 10)));
-    return drawn_volume(std::move(v), s.vertical, s.z_scale, s.z_positive_down.value_or(false));
-  }
+  if (s.file.empty()) return procedural_scene_volume(s);
   VolumeReadOptions o = read_options(s);
   o.time_begin = s.time_step;
-  o.time_end = s.time_step + (needs_next_step(s) ? 2 : 1);
+  o.time_end = s.time_step + (scene_needs_next_step(s) ? 2 : 1);
   const TimeSeries series = read_volume_file(s.file, o);
   if (warnings) warnings->insert(warnings->end(), series.warnings.begin(), series.warnings.end());
   return scene_volume_of_step(s, series, 0);
@@ -69,7 +52,7 @@ Volume scaled_step(const Scene& s, const TimeSeries& series, size_t step) {
 
 Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t step) {
   Volume v = scaled_step(s, series, step);
-  if (needs_next_step(s)) {
+  if (scene_needs_next_step(s)) {
     if (step + 1 >= series.steps.size())
       throw std::runtime_error(
           s.file + ": hairs.time_evolving needs the time step after " + std::to_string(s.time_step) +

@@ -22,8 +22,12 @@ bool classify_texture(const PipelineState& st, const Texture* tex, TexKind& kind
 }
 
 bool cpu_has_simd() {
+#if defined(__x86_64__)
   static const bool avx2 = __builtin_cpu_supports("avx2");
   return avx2;
+#else
+  return false;  // no SIMD tier on other machines: the SIMD path is the scalar tier there
+#endif
 }
 
 StateKernels select_kernels(const PipelineState& st, const Texture* tex, ColorFormat fb_format, RasterPath path) {

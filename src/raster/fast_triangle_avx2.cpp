@@ -14,6 +14,8 @@
 // Texels come from the bilinear tap table: one 32-byte load per pixel (the 8
 // values of its 2x2 LA taps), transposed 8x8 into one register per tap and
 // channel. Gathers measured slower here (PERF-NOTES).
+#if defined(__x86_64__)
+
 #include <immintrin.h>
 
 #include <utility>
@@ -349,3 +351,15 @@ constexpr TriangleKernels make_table(std::index_sequence<I...>) {
 constinit const TriangleKernels kSimdTriangleKernels = make_table(std::make_index_sequence<kTriangleKeys>{});
 
 }  // namespace refsplat::detail
+
+#else  // not x86-64: no AVX2 kernels; every entry empty, so the scalar tier draws (the same bytes)
+
+#include "raster/fast_paths_p.h"
+
+namespace refsplat::detail {
+
+constinit const TriangleKernels kSimdTriangleKernels{};
+
+}  // namespace refsplat::detail
+
+#endif

@@ -10,6 +10,8 @@
 // an end crosses take the scalar polygon clip, lane by lane. Only the kernel
 // carries the avx2 target attribute; it is selected only when the CPU
 // reports AVX2.
+#if defined(__x86_64__)
+
 #include <immintrin.h>
 
 #include <utility>
@@ -257,3 +259,15 @@ constexpr LineKernels make_table(std::index_sequence<I...>) {
 constinit const LineKernels kSimdLineKernels = make_table(std::make_index_sequence<kLineKeys>{});
 
 }  // namespace refsplat::detail
+
+#else  // not x86-64: no AVX2 kernels; every entry empty, so the scalar tier draws (the same bytes)
+
+#include "raster/fast_paths_p.h"
+
+namespace refsplat::detail {
+
+constinit const LineKernels kSimdLineKernels{};
+
+}  // namespace refsplat::detail
+
+#endif

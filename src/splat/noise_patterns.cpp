@@ -15,7 +15,12 @@ namespace {
 // A uniform point of the disc of radius R (rejection from the square).
 glm::dvec2 in_disc(SplatRng& rng, double R) {
   for (;;) {
-    const glm::dvec2 p(rng.symmetric(), rng.symmetric());
+    // Two statements: the order in which a call's arguments are evaluated is
+    // unspecified (GCC takes them right to left on x86-64, left to right on
+    // aarch64), so one draw per statement keeps x first on every machine.
+    const double x = rng.symmetric();
+    const double y = rng.symmetric();
+    const glm::dvec2 p(x, y);
     if (p.x * p.x + p.y * p.y < 1.0) return R * p;
   }
 }

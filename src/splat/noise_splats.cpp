@@ -44,7 +44,8 @@ CombinedNoiseTable::CombinedNoiseTable(const Kernel& k, const IconTableParams& i
       }()) {
   const int F = icons.foreshortening, R = noise_.spec().rows, P = icons.phases, n = icons.resolution;
   textures_.resize(size_t(F) * size_t(R) * size_t(P));
-  tbb::parallel_for(0, F * R * P, [&](int at) {
+  tbb::task_arena arena(resolve_threads(noise_.spec().threads));
+  arena.execute([&] { tbb::parallel_for(0, F * R * P, [&](int at) {
     const int f = at / (R * P), r = at / P % R, p = at % P;
     const std::vector<float>& icon = icons_.intensity(f, p);
     const std::vector<float>& alpha = icons_.opacity(f, p);
@@ -55,7 +56,7 @@ CombinedNoiseTable::CombinedNoiseTable(const Kernel& k, const IconTableParams& i
       b[2 * t + 1] = uint8_t(std::lround(std::clamp(alpha[t], 0.0f, 1.0f) * 255.0f));
     }
     textures_[size_t(at)] = std::make_shared<const Texture>(Texture::from_u8(TexFormat::LuminanceAlpha, n, n, std::move(b)));
-  });
+  }); });
 }
 
 const std::shared_ptr<const Texture>& CombinedNoiseTable::shared_texture(int f, int r, int p) const {
@@ -106,10 +107,14 @@ NoiseSplatTechnique NoiseSplatTechnique::prepare(const TechniqueInputs& in, Sele
     selection.require(*t.vectors_);
     IconTableParams icons = s.icons;
     icons.seed = s.seed;
-    t.combined_ = std::make_shared<const CombinedNoiseTable>(in.kernel, icons, noise_table_spec(t.params_, icons.extent));
+    NoiseTableSpec spec = noise_table_spec(t.params_, icons.extent);
+    spec.threads = s.threads;
+    t.combined_ = std::make_shared<const CombinedNoiseTable>(in.kernel, icons, spec);
     t.extent_ = icons.extent;
   } else {
-    t.table_ = std::make_shared<const NoiseTable>(in.kernel, noise_table_spec(t.params_, s.texture_extent));
+    NoiseTableSpec spec = noise_table_spec(t.params_, s.texture_extent);
+    spec.threads = s.threads;
+    t.table_ = std::make_shared<const NoiseTable>(in.kernel, spec);
     t.extent_ = s.texture_extent;
   }
   return t;

@@ -1,6 +1,7 @@
 #include "splat/noise_table.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "util/pinned_math.h"
+#include "util/threads.h"
 
 namespace refsplat {
 
@@ -121,7 +123,8 @@ NoiseTable::NoiseTable(const Kernel& k, const NoiseTableSpec& s) : spec_(s) {
       const double x = ((i + 0.5) / n * 2 - 1) * s.extent, y = ((j + 0.5) / n * 2 - 1) * s.extent;
       foot[size_t(j) * size_t(n) + size_t(i)] = float(k.footprint(std::sqrt(x * x + y * y)) / peak);
     }
-  tbb::parallel_for(0, s.columns, [&](int c) {
+  tbb::task_arena arena(resolve_threads(s.threads));
+  arena.execute([&] { tbb::parallel_for(0, s.columns, [&](int c) {
     // The progressive generators make the last row's dots once; rows take prefixes.
     std::vector<Dot> all;
     if (has_dots() && s.generator != NoiseGenerator::DitherThreshold && s.generator != NoiseGenerator::DitherIncrement)
@@ -158,7 +161,7 @@ NoiseTable::NoiseTable(const Kernel& k, const NoiseTableSpec& s) : spec_(s) {
       }
       textures_[at_rc] = std::make_shared<const Texture>(Texture::from_u8(TexFormat::LuminanceAlpha, n, n, std::move(b)));
     }
-  });
+  }); });
 }
 
 size_t NoiseTable::at(int row, int column) const {

@@ -27,6 +27,7 @@ struct NoiseTableSpec {
   int resolution = 64;
   double extent = kCrawfisMaxSupport;  // the texture spans [-extent, extent]^2 grid units
   uint64_t seed = 1;
+  int threads = 0;  // worker threads making the table (0 = all cores); the table does not depend on it
 };
 
 // The spec taken from a scene's noise parameters (texture size, extent).
