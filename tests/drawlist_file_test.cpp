@@ -20,6 +20,17 @@ std::string what_of(const std::vector<uint8_t>& bytes) {
   return "";
 }
 
+// The checksum recomputed after a test edits the bytes.
+std::vector<uint8_t> resealed(std::vector<uint8_t> b) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i + 8 < b.size(); ++i) {
+    h ^= b[i];
+    h *= 0x100000001b3ull;
+  }
+  for (int i = 0; i < 8; ++i) b[b.size() - 8 + i] = uint8_t(h >> (8 * i));
+  return b;
+}
+
 TEST(DrawListFile, RoundTripIsExactAndRendersTheSameBytes) {
   const DrawList dl = test::random_drawlist(31, 160, 120, 2000);
   const std::vector<uint8_t> bytes = encode_drawlist(dl);
@@ -59,42 +70,22 @@ TEST(DrawListFile, CorruptionAndBadHeadersHaveClearMessages) {
   EXPECT_NE(what_of(magic).find("magic"), std::string::npos);
 
   // A version from the future, with a valid checksum.
-  auto reseal = [](std::vector<uint8_t> b) {
-    uint64_t h = 0xcbf29ce484222325ull;
-    for (size_t i = 0; i + 8 < b.size(); ++i) {
-      h ^= b[i];
-      h *= 0x100000001b3ull;
-    }
-    for (int i = 0; i < 8; ++i) b[b.size() - 8 + i] = uint8_t(h >> (8 * i));
-    return b;
-  };
   std::vector<uint8_t> version = bytes;
   version.at(8) = 99;
-  EXPECT_NE(what_of(reseal(version)).find("unsupported version 99"), std::string::npos);
+  EXPECT_NE(what_of(resealed(version)).find("unsupported version 99"), std::string::npos);
 
   // An absurd vertex count is refused before anything is allocated.
   std::vector<uint8_t> absurd = bytes;
   for (int i = 0; i < 8; ++i) absurd.at(56 + i) = 0xff;
-  EXPECT_NE(what_of(reseal(absurd)).find("absurd line vertex count"), std::string::npos);
+  EXPECT_NE(what_of(resealed(absurd)).find("absurd line vertex count"), std::string::npos);
 
   // A command that points outside the vertex table.
   std::vector<uint8_t> range = bytes;
   const size_t cmd = range.size() - 8 - 12;  // the last command
   range.at(cmd + 4) = 200;
-  EXPECT_NE(what_of(reseal(range)).find("vertex range out of bounds"), std::string::npos);
+  EXPECT_NE(what_of(resealed(range)).find("vertex range out of bounds"), std::string::npos);
 
   EXPECT_THROW(read_drawlist_file("/nonexistent/refsplat.rsdl"), std::runtime_error);
-}
-
-// The checksum recomputed after a test edits the bytes.
-std::vector<uint8_t> resealed(std::vector<uint8_t> b) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (size_t i = 0; i + 8 < b.size(); ++i) {
-    h ^= b[i];
-    h *= 0x100000001b3ull;
-  }
-  for (int i = 0; i < 8; ++i) b[b.size() - 8 + i] = uint8_t(h >> (8 * i));
-  return b;
 }
 
 TEST(DrawListFile, WhatTheReaderRefusesAndAccepts) {
