@@ -15,7 +15,9 @@ endif()
 option(REFSPLAT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REFSPLAT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(REFSPLAT_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
-option(REFSPLAT_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+# Sanitizer builds (scripts/sanitize.sh): "address" is ASan + UBSan, "thread"
+# is TSan; any report stops the program (no recovery), so a test fails.
+set(REFSPLAT_SANITIZE "" CACHE STRING "Sanitizers: address (ASan + UBSan), thread (TSan) or empty")
 option(REFSPLAT_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
 
 # Determinism: no FMA contraction, no fast-math, on every target (DESIGN.md).
@@ -25,12 +27,20 @@ if(REFSPLAT_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(REFSPLAT_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # The fuzzers share the ASan + UBSan tree: coverage instrumentation on top.
+  if(NOT REFSPLAT_SANITIZE STREQUAL "address")
+    message(FATAL_ERROR "REFSPLAT_FUZZ needs REFSPLAT_SANITIZE=address (scripts/fuzz.sh configures both)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
-if(REFSPLAT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+if(REFSPLAT_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+elseif(REFSPLAT_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT REFSPLAT_SANITIZE STREQUAL "" AND NOT REFSPLAT_SANITIZE STREQUAL "OFF")
+  message(FATAL_ERROR "REFSPLAT_SANITIZE is '${REFSPLAT_SANITIZE}': say address, thread or nothing")
 endif()
 
 find_package(TBB REQUIRED)
@@ -54,7 +64,7 @@ find_package(fmt REQUIRED)
 #   util <- raster, volume <- scene <- splat;  io <- raster, volume, scene;
 #   demo <- raster, splat;  tools <- everything.
 configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
-add_library(refsplat_util STATIC src/util/bulk_allocator.cpp)
+add_library(refsplat_util STATIC src/util/bulk_allocator.cpp src/util/memory_limit.cpp)
 target_include_directories(refsplat_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 
 add_library(refsplat_raster STATIC
@@ -176,10 +186,15 @@ add_library(refsplat INTERFACE)
 target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_scene refsplat_raster refsplat_volume
                       refsplat_util TBB::tbb)
 
-add_executable(refsplat_cli tools/refsplat.cpp tools/gallery.cpp tools/gallery_hairs.cpp tools/gallery_noise.cpp tools/progress.cpp)
+# The command line: its parser and galleries (a library the fuzzer links
+# too) and the program.
+add_library(refsplat_tools STATIC tools/command_line.cpp tools/gallery.cpp tools/gallery_hairs.cpp
+            tools/gallery_noise.cpp tools/progress.cpp)
+target_link_libraries(refsplat_tools PUBLIC refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
+target_include_directories(refsplat_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+add_executable(refsplat_cli tools/refsplat.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)
-target_link_libraries(refsplat_cli PRIVATE refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
-target_include_directories(refsplat_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(refsplat_cli PRIVATE refsplat_tools)
 
 # The GL replayer (GPU validation): on where EGL and desktop GL exist; OSMesa,
 # the fallback context, is loaded at run time.

@@ -49,6 +49,11 @@ foreach(lib refsplat_static refsplat_shared)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/refsplat>)
   target_link_libraries(${lib} PUBLIC glm::glm PRIVATE ${refsplat_private_deps})
 endforeach()
+# The sanitizer trees test the programs, which link the modules: the
+# position-independent copy would only double their build.
+if(REFSPLAT_SANITIZE)
+  set_target_properties(refsplat_shared PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 set_target_properties(refsplat_shared PROPERTIES EXPORT_NAME refsplat)
 set_target_properties(refsplat_static PROPERTIES EXPORT_NAME refsplat_static)
 add_library(refsplat::refsplat ALIAS refsplat_shared)

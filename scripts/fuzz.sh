@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz and runs
-# each reader's target from its corpus (tests/fuzz/corpus/READER: seeds and
-# every input a fuzzer once crashed on, kept as regressions).
+# Builds the libFuzzer targets with clang (ASan + UBSan) in build-asan and runs
+# each from its corpus (tests/fuzz/corpus/TARGET: seeds and every input a
+# fuzzer once crashed on, kept as regressions). The targets: the four volume
+# readers (vtk nrrd raw_json netcdf), the scene parser (scene), the .rsdl
+# reader (drawlist), diff's image reader (image) and the argument vector
+# (command_line); REFSPLAT_FUZZ_TARGETS picks some.
 #
 # Usage: scripts/fuzz.sh --ci       the test suite's run: the corpus, then a
 #                                   fixed number of mutations from seed 1, so
 #                                   every machine runs the same inputs and CI
 #                                   cannot fail on a chance find
 #        scripts/fuzz.sh [SECONDS]  exploration: a random seed, SECONDS per
-#                                   reader (default 60); findings are kept in
-#                                   build-fuzz/artifacts
+#                                   target (default 60), or REFSPLAT_FUZZ_RUNS
+#                                   executions; findings are kept in
+#                                   build-asan/artifacts
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=explore
@@ -20,14 +24,24 @@ case "${1:-}" in
   *) seconds="$1" ;;
 esac
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is not installed (scripts/setup.sh installs it)"; exit 1; }
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DREFSPLAT_FUZZ=ON -DREFSPLAT_BUILD_TESTS=OFF -DREFSPLAT_BUILD_BENCH=OFF -DREFSPLAT_GL=OFF > build-fuzz.log
-cmake --build build-fuzz --target fuzz_vtk fuzz_nrrd fuzz_raw_json fuzz_netcdf >> build-fuzz.log
+# The fuzzers live in the ASan + UBSan tree (scripts/sanitize.sh address
+# builds them with the suite; REFSPLAT_FUZZ_BUILD names a tree built so).
+fuzz_build=${REFSPLAT_FUZZ_BUILD:-build-asan}
+if [ -z "${REFSPLAT_FUZZ_BUILD:-}" ]; then
+  cmake -S . -B "$fuzz_build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    -DREFSPLAT_SANITIZE=address -DREFSPLAT_FUZZ=ON -DREFSPLAT_SANITIZER_JOBS=OFF -DREFSPLAT_BUILD_BENCH=OFF \
+    -DREFSPLAT_PYTHON=OFF > "$fuzz_build.log"
+fi
+cmake --build "$fuzz_build" --target fuzzers >> "$fuzz_build.log"
+# Leaks inside libraries outside refsplat, each with its reason.
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Mutations per reader in CI (a few seconds each on one core).
-declare -A ci_runs=([vtk]=60000 [nrrd]=60000 [raw_json]=60000 [netcdf]=20000)
-for r in vtk nrrd raw_json netcdf; do
+# Mutations per target in CI (a few seconds to a minute each on one core).
+declare -A ci_runs=([vtk]=60000 [nrrd]=60000 [raw_json]=60000 [netcdf]=20000 [scene]=60000 [drawlist]=30000
+                    [image]=10000 [command_line]=30000)
+targets=${REFSPLAT_FUZZ_TARGETS:-"vtk nrrd raw_json netcdf scene drawlist image command_line"}
+for r in $targets; do
   mkdir -p "$work/$r"
   cp tests/fuzz/corpus/$r/* "$work/$r/"
   if [ "$r" = netcdf ]; then
@@ -39,7 +53,8 @@ for r in vtk nrrd raw_json netcdf; do
     echo "fuzz: $r, corpus and ${ci_runs[$r]} mutations from seed 1"
   else
     budget="-max_total_time=$seconds"
-    echo "fuzz: $r for ${seconds}s"
+    [ -n "${REFSPLAT_FUZZ_RUNS:-}" ] && budget="-runs=$REFSPLAT_FUZZ_RUNS"
+    echo "fuzz: $r for ${REFSPLAT_FUZZ_RUNS:-${seconds}s}${REFSPLAT_FUZZ_RUNS:+ runs}"
   fi
   # libnetcdf mallocs large buffers it may never touch: allow large single
   # mallocs there and let the RSS limit catch real blow-ups.
@@ -48,12 +63,14 @@ for r in vtk nrrd raw_json netcdf; do
   status=0
   # An input that takes over 10 s is a hang worth reporting (libFuzzer's own
   # default waits 20 minutes).
-  REFSPLAT_MAX_VOLUME_VALUES=4000000 ./build-fuzz/tests/fuzz/fuzz_$r $budget -rss_limit_mb=2048 -timeout=10 \
+  # The image target writes its inputs to files, in the work folder; the
+  # memory limit keeps any one allocation under the RSS limit below.
+  TMPDIR="$work" REFSPLAT_MEMORY_LIMIT=64M REFSPLAT_MAX_VOLUME_VALUES=4000000 ./"$fuzz_build"/tests/fuzz/fuzz_$r $budget -rss_limit_mb=2048 -timeout=10 \
     $extra -max_len=65536 -artifact_prefix="$work/" "$work/$r" > "$work/$r.log" 2>&1 || status=$?
   grep -E "^#[0-9]+.*DONE|ERROR|SUMMARY" "$work/$r.log" || true
   if [ "$status" -ne 0 ]; then
-    echo "fuzz: $r found a problem (exit $status); inputs kept in build-fuzz/artifacts"
-    mkdir -p build-fuzz/artifacts && cp "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* build-fuzz/artifacts/ 2>/dev/null || true
+    echo "fuzz: $r found a problem (exit $status); inputs kept in ${fuzz_build}/artifacts"
+    mkdir -p "$fuzz_build"/artifacts && cp "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* "$fuzz_build"/artifacts/ 2>/dev/null || true
     tail -30 "$work/$r.log"
     exit 1
   fi

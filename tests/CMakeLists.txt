@@ -28,6 +28,7 @@ add_executable(refsplat_tests
   noise_splats_test.cpp
   gl_rules_test.cpp
   volume_file_test.cpp
+  memory_limit_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
@@ -44,13 +45,16 @@ if(REFSPLAT_GL)
   set_tests_properties(gl_osmesa_fallback PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
-# The readers' fuzzers, built with clang in their own tree and run for a few
-# seconds each from a fixed seed (scripts/fuzz.sh --ci); part of the test
-# suite where clang exists.
+# The sanitizer jobs (scripts/sanitize.sh): ASan + UBSan over the whole suite
+# and the fuzzers' fixed-seed pass, TSan over the GoogleTest suite; each
+# builds its own tree with clang. Off inside those trees themselves.
+option(REFSPLAT_SANITIZER_JOBS "Run the sanitizer builds as part of the test suite" ON)
 find_program(CLANGXX clang++)
-if(CLANGXX)
-  add_test(NAME fuzz_readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --ci WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1800)
+if(CLANGXX AND REFSPLAT_SANITIZER_JOBS)
+  foreach(kind address thread)
+    add_test(NAME sanitize_${kind} COMMAND ${CMAKE_SOURCE_DIR}/scripts/sanitize.sh ${kind} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(sanitize_${kind} PROPERTIES TIMEOUT 3000)
+  endforeach()
 endif()
 
 # Source rules the compiler does not check: the module layering and the
@@ -58,6 +62,11 @@ endif()
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh)
 add_test(NAME pinned_math COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_pinned_math.sh)
 add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_test.sh $<TARGET_FILE:refsplat_cli>)
+# The bad-input catalogue and clean interruption (docs/reliability.md).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME bad_inputs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.py $<TARGET_FILE:refsplat_cli>)
+add_test(NAME interrupt COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.py $<TARGET_FILE:refsplat_cli>)
+set_tests_properties(bad_inputs interrupt PROPERTIES TIMEOUT 600)
 
 # The installed package, and the Python module's pytest suite.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}

@@ -1,9 +1,9 @@
 // The refsplat command line.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -14,12 +14,14 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iostream>
 #include <optional>
 #include <string>
 
 #include "scene/names.h"
 #include "demo/demo_drawlist.h"
 #include "gallery.h"
+#include "command_line.h"
 #include "progress.h"
 #include "io/animation.h"
 #include "io/cf_time.h"
@@ -40,47 +42,9 @@
 using namespace refsplat;
 using refsplat::cli::Progress;
 using refsplat::cli::Stage;
+using namespace refsplat::cli;
 
 namespace {
-
-struct RasterFlags {
-  int threads = 0;
-  int tile = RasterOptions{}.tile_size;
-  size_t batch = RasterOptions{}.batch_primitives;
-  bool reference = false;
-  std::string path;
-  bool alpha = false;
-  bool quiet = false;
-  std::string format;
-
-  void add_to(CLI::App* cmd, bool with_format = true) {
-    cmd->add_flag("-q,--quiet", quiet, "no progress display (it shows on a terminal for work over a second)")
-        ->each([](const std::string&) { cli::set_quiet(true); });
-    cmd->add_option("--threads", threads, "worker threads (0: all cores, or the scene's setting)")->check(CLI::Range(0, 1024));
-    cmd->add_option("--tile", tile, "tile size in pixels")->check(CLI::Range(4, 1024))->capture_default_str();
-    cmd->add_option("--batch", batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28))->capture_default_str();
-    cmd->add_flag("--reference", reference, "force the generic reference raster path (the same as --path reference)");
-    cmd->add_option("--path", path, "raster kernel tier: reference, scalar or simd (default: simd, or REFSPLAT_RASTER_PATH)")
-        ->check(CLI::IsMember({"reference", "scalar", "simd"}));
-    cmd->add_flag("--alpha", alpha, "keep the framebuffer's alpha channel in the image (default: RGB)");
-    if (with_format)
-      cmd->add_option("--framebuffer", format, "colour buffer: float (32-bit) or unorm8 (8-bit, as a GPU read-back)")
-          ->check(CLI::IsMember({"float", "unorm8"}));
-  }
-  RasterOptions options() const {
-    RasterOptions o;
-    o.threads = threads;
-    o.tile_size = tile;
-    o.batch_primitives = batch;
-    if (!path.empty()) o.path = raster_path_from_string(path);
-    if (reference) o.path = RasterPath::Reference;
-    return o;
-  }
-  ColorFormat color_format(ColorFormat def) const {
-    if (format.empty()) return def;
-    return format == "unorm8" ? ColorFormat::Unorm8 : ColorFormat::Float32;
-  }
-};
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -179,21 +143,6 @@ Volume scene_volume_warned(const Scene& scene) {
   return v;
 }
 
-// Every output a command will write, checked before any work: a directory
-// that does not exist or cannot be written to fails now, not after the
-// last frame. Empty paths are skipped.
-void check_outputs(std::initializer_list<std::string> paths) {
-  for (const std::string& out : paths) {
-    if (out.empty()) continue;
-    const std::filesystem::path dir = std::filesystem::path(out).parent_path();
-    const std::string d = dir.empty() ? "." : dir.string();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(d, ec))
-      throw std::runtime_error("cannot write " + out + ": directory " + d + " does not exist");
-    if (::access(d.c_str(), W_OK) != 0) throw std::runtime_error("cannot write " + out + ": " + std::strerror(errno));
-  }
-}
-
 // What a frame draws, in the technique's own terms.
 std::string technique_summary(const Scene& s, const FrameInfo& fi) {
   switch (s.technique) {
@@ -223,146 +172,56 @@ std::string technique_summary(const Scene& s, const FrameInfo& fi) {
                      to_string(s.model));
 }
 
-Scene load_scene(const std::string& file, const std::string& example) {
-  if (!example.empty()) return example_scene(example);
-  return read_scene_file(file);
+Scene load_scene(const SceneSource& src) {
+  if (!src.example.empty()) return example_scene(src.example);
+  return read_scene_file(src.file);
 }
 
 }  // namespace
 
+// Waits for TBB's worker threads at exit (declared first in main, so every
+// arena is gone by then): a process that ends with workers still running
+// leaves them to be torn down mid-task, which LeakSanitizer's exit-time scan
+// tripped over (about one run in eight under ASan).
+struct JoinWorkersAtExit {
+  tbb::task_scheduler_handle handle{tbb::attach{}};
+  ~JoinWorkersAtExit() { tbb::finalize(handle, std::nothrow); }
+};
+
 int main(int argc, char** argv) {
-  CLI::App app{"refsplat: a deterministic software renderer for splat-based volume visualisation"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "refsplat " REFSPLAT_VERSION " (DrawList file version " + std::to_string(kDrawListFileVersion) + ")");
-
-  // render
-  auto* render = app.add_subcommand("render", "render a scene file (or a built-in example) to an image");
-  std::string render_scene, render_example, render_out;
-  int render_frame = 0;
-  RasterFlags render_flags;
-  render->add_option("scene", render_scene, "the scene file (JSON, docs/scene-file.md)")->check(CLI::ExistingFile);
-  render->add_option("--example", render_example, "a built-in scene instead of a file: tornado")
-      ->check(CLI::IsMember(example_names()));
-  render->add_option("-o,--output", render_out, "output image (.png, .exr, .tif)")->required();
-  render->add_option("--frame", render_frame, "frame index (for orbiting cameras)")->check(CLI::NonNegativeNumber);
-  render_flags.add_to(render);
-
-  // record
-  auto* record = app.add_subcommand("record", "write the DrawList a scene draws (.rsdl, docs/drawlist-format.md)");
-  std::string record_scene, record_example, record_out;
-  int record_frame = 0;
-  record->add_option("scene", record_scene, "the scene file")->check(CLI::ExistingFile);
-  record->add_option("--example", record_example, "a built-in scene instead of a file: tornado")
-      ->check(CLI::IsMember(example_names()));
-  record->add_option("-o,--output", record_out, "output DrawList file (.rsdl)")->required();
-  record->add_option("--frame", record_frame, "frame index")->check(CLI::NonNegativeNumber);
-
-  // info
-  auto* info = app.add_subcommand("info", "say what a scene will draw: counts, bounds, memory");
-  std::string info_scene, info_example;
-  info->add_option("scene", info_scene, "a scene file, or a volume file (.nc, .vtk, .nrrd, .nhdr, .json)")
-      ->check(CLI::ExistingFile);
-  info->add_option("--example", info_example, "a built-in scene instead of a file: tornado")
-      ->check(CLI::IsMember(example_names()));
-
-  // animate
-  auto* animate = app.add_subcommand("animate", "render a frame sequence (an orbit, or the icons' time dynamics)");
-  std::string anim_scene, anim_example, anim_out, anim_gif;
-  int anim_frames = 16, anim_jobs = 1;
-  double anim_fps = 10;
-  RasterFlags anim_flags;
-  animate->add_option("scene", anim_scene, "the scene file")->check(CLI::ExistingFile);
-  animate->add_option("--example", anim_example, "a built-in scene instead of a file")->check(CLI::IsMember(example_names()));
-  animate->add_option("--frames", anim_frames, "number of frames")->check(CLI::Range(1, 100000));
-  bool anim_time_series = false;
-  anim_out = "image_%04d.png";
-  animate->add_option("-o,--output", anim_out, "frame file pattern (default image_%04d.png)");
-  animate->add_flag("--time-series", anim_time_series,
-                    "one frame per time step of the scene's data file, with the colour range fixed across steps");
-  animate->add_option("--gif", anim_gif, "also write the frames as one looping animated GIF");
-  animate->add_option("--fps", anim_fps, "GIF frame rate")->check(CLI::Range(0.1, 100.0));
-  animate->add_option("--jobs", anim_jobs, "frames rendered at once (the frames are the same either way)")->check(CLI::Range(1, 256));
-  anim_flags.add_to(animate);
-
-  // diff
-  auto* diff = app.add_subcommand("diff", "compare two images (exit 0 pass, 1 warn, 2 fail, 3 sizes differ, 4 unreadable)");
-  std::string diff_a, diff_b, diff_heat, diff_dl;
-  double diff_fail = 1e-6, diff_warn = 1e-6, diff_failpct = 0, diff_warnpct = 0;
-  diff->add_option("a", diff_a, "first image")->required();
-  diff->add_option("b", diff_b, "second image")->required();
-  diff->add_option("--fail", diff_fail, "a pixel fails when a channel differs by more than this (0..1)");
-  diff->add_option("--warn", diff_warn, "a pixel warns when a channel differs by more than this");
-  diff->add_option("--failpercent", diff_failpct, "fail only when more than this percentage of pixels fail");
-  diff->add_option("--warnpercent", diff_warnpct, "warn only when more than this percentage of pixels warn");
-  diff->add_option("--heatmap", diff_heat, "write a heat map of the differences (PNG)");
-  diff->add_option("--drawlist", diff_dl, "the DrawList both images came from: name the primitives at the worst pixel");
-
-  // gallery
-  auto* gallery = app.add_subcommand("gallery", "contact sheets of a technique's parameter sweeps (thesis figures)");
-  std::string gallery_technique, gallery_dir;
-  int gallery_size = 256, gallery_threads = 0;
-  gallery->add_option("technique", gallery_technique, "line-bundles, textured-splats, hair-splats or noise-splats")->required()->check(CLI::IsMember(gallery_names()));
-  gallery->add_option("-o,--output", gallery_dir, "output directory")->required();
-  gallery->add_option("--panel-size", gallery_size, "panel width and height in pixels")->check(CLI::Range(32, 2048));
-  gallery->add_option("--threads", gallery_threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
-
-  // demo and replay: the raster core on its own
-  auto* demo = app.add_subcommand("demo", "render the built-in raster demo DrawList (no data needed)");
-  std::string demo_out, demo_record;
-  int demo_size = 512;
-  RasterFlags demo_flags;
-  demo->add_option("-o,--output", demo_out, "output image (.png, .exr, .tif)")->required();
-  demo->add_option("--size", demo_size, "image width and height")->check(CLI::Range(16, 16384));
-  demo->add_option("--record", demo_record, "also write the DrawList to this .rsdl file");
-  demo_flags.add_to(demo);
-
-  auto* replay = app.add_subcommand("replay", "render a recorded DrawList (.rsdl) file");
-  std::string replay_in, replay_out;
-  RasterFlags replay_flags;
-  replay->add_option("drawlist", replay_in, "the .rsdl file")->required()->check(CLI::ExistingFile);
-  replay->add_option("-o,--output", replay_out, "output image (.png, .exr, .tif)")->required();
-  replay_flags.add_to(replay);
-
+  const JoinWorkersAtExit join_workers;
   remove_temporaries_on_interrupt();
+  CommandLine cl;
+  if (const auto code = parse_command_line(argc, argv, cl, std::cout, std::cerr)) return *code;
+  const std::string& command = cl.command;
+  auto& an = cl.animate;
+  auto& d = cl.diff;
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-
-  auto need_one = [](const std::string& file, const std::string& example) {
-    if (file.empty() == example.empty()) throw std::runtime_error("give either a scene file or --example NAME");
-  };
-  try {
-    if (*render) {
-      need_one(render_scene, render_example);
-      check_outputs({render_out});
-      Scene scene = load_scene(render_scene, render_example);
-      if (render_flags.threads) scene.threads = render_flags.threads;
-      scene.framebuffer = render_flags.color_format(scene.framebuffer);
+    check_command_line(cl);
+    if (command == "render") {
+      Scene scene = load_scene(cl.render.scene);
+      if (cl.render.flags.threads) scene.threads = cl.render.flags.threads;
+      scene.framebuffer = cl.render.flags.color_format(scene.framebuffer);
       const auto t0 = std::chrono::steady_clock::now();
       std::optional<Stage> stage(std::in_place, "preparing the scene and building the DrawList");
       const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
-      const DrawList dl = sr.draw_list(render_frame, &fi);
+      const DrawList dl = sr.draw_list(cl.render.frame, &fi);
       stage.reset();
       const double t_build = seconds_since(t0);
       fmt::print("{} points, {} selected, {} splats, {} opaque triangles, DrawList built in {:.3f} s\n", fi.points,
                  fi.selected, fi.splats, fi.opaque_triangles, t_build);
-      render_drawlist(dl, render_flags, scene.framebuffer, render_out);
-    } else if (*record) {
-      need_one(record_scene, record_example);
-      check_outputs({record_out});
-      const Scene scene = load_scene(record_scene, record_example);
+      render_drawlist(dl, cl.render.flags, scene.framebuffer, cl.render.out);
+    } else if (command == "record") {
+      const Scene scene = load_scene(cl.record.scene);
       const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
-      const DrawList dl = sr.draw_list(record_frame, &fi);
-      write_drawlist_file(dl, record_out);
-      fmt::print("{}: {} primitives ({} splats), {} states, {} textures\n", record_out, dl.primitive_count(), fi.splats,
+      const DrawList dl = sr.draw_list(cl.record.frame, &fi);
+      write_drawlist_file(dl, cl.record.out);
+      fmt::print("{}: {} primitives ({} splats), {} states, {} textures\n", cl.record.out, dl.primitive_count(), fi.splats,
                  dl.states().size(), dl.textures().size());
-    } else if (*info && info_example.empty() && !info_scene.empty() &&
-               std::filesystem::path(info_scene).extension() != ".json" &&
-               std::filesystem::path(info_scene).extension() != ".JSON") {
+    } else if (command == "info" && info_reads_volume_file(cl)) {
+      const std::string& info_scene = cl.info.scene.file;
       // A volume file: variables, dimensions, ranges, missing values.
       const TimeSeries ts = read_volume_file(info_scene);
       const Grid& g = *ts.grid;
@@ -377,9 +236,8 @@ int main(int argc, char** argv) {
                    ts.times.size() > 1 ? " .. " + cf_time_string(ts.times.back(), ts.time_units, ts.calendar) : "");
       print_fields(ts.steps[0]);
       for (const std::string& w : ts.warnings) fmt::print("  warning: {}\n", w);
-    } else if (*info) {
-      need_one(info_scene, info_example);
-      const Scene scene = load_scene(info_scene, info_example);
+    } else if (command == "info") {
+      const Scene scene = load_scene(cl.info.scene);
       const SceneRenderer sr(scene, scene_volume_warned(scene));
       FrameInfo fi;
       const DrawList dl = sr.draw_list(0, &fi);
@@ -406,14 +264,11 @@ int main(int argc, char** argv) {
       fmt::print("memory: scene {:.1f} MB, DrawList {:.1f} MB ({:.1f} MB as a file), framebuffer {:.1f} MB; "
                  "about {:.1f} MB in all, besides the program's own\n",
                  scene_mb, dl_mb, encode_drawlist(dl).size() / 1e6, fb_mb, scene_mb + dl_mb + fb_mb);
-    } else if (*animate) {
-      need_one(anim_scene, anim_example);
-      Scene scene = load_scene(anim_scene, anim_example);
-      if (anim_flags.threads) scene.threads = anim_flags.threads;
-      scene.framebuffer = anim_flags.color_format(scene.framebuffer);
-      // Check the pattern and every output before any work.
-      check_outputs({frame_path(anim_out, 0), anim_gif});
-      if (anim_time_series) {
+    } else if (command == "animate") {
+      Scene scene = load_scene(an.scene);
+      if (an.flags.threads) scene.threads = an.flags.threads;
+      scene.framebuffer = an.flags.color_format(scene.framebuffer);
+      if (an.time_series) {
         // One frame per time step, the colour range fixed over all of them.
         if (scene.file.empty()) throw std::runtime_error("--time-series needs a scene with a data file");
         const TimeSeries ts = load_scene_time_series(scene);  // read once, drawn step by step
@@ -430,27 +285,27 @@ int main(int argc, char** argv) {
           if (lo > hi) throw std::runtime_error("'" + scene.scalar + "' has no values in any time step");
           scene.range = std::make_pair(lo, hi);
         }
-        anim_frames = int(ts.steps.size());
+        an.frames = int(ts.steps.size());
         // Time-evolving hairs draw each step with the next one: one frame fewer.
         if (scene.technique == Technique::HairSplats && scene.hairs.time_evolving) {
-          if (--anim_frames < 1) throw std::runtime_error(scene.file + ": time-evolving hairs need two time steps, the file has one");
+          if (--an.frames < 1) throw std::runtime_error(scene.file + ": time-evolving hairs need two time steps, the file has one");
         }
         std::vector<Framebuffer> steps;  // kept for the GIF only
-        for (int f = 0; f < anim_frames; ++f) {
+        for (int f = 0; f < an.frames; ++f) {
           Scene step = scene;
           step.time_step = f;
           const SceneRenderer sr(step, scene_volume_of_step(step, ts, size_t(f)));
           FrameInfo fi;
-          Framebuffer fb = sr.render(0, anim_flags.options(), &fi);
+          Framebuffer fb = sr.render(0, an.flags.options(), &fi);
           warn_if_culled(fi.culled, fi.primitives);
-          write_image(fb, frame_path(anim_out, f), anim_flags.alpha);
-          fmt::print("{}: time {}, hash {}\n", frame_path(anim_out, f),
+          write_image(fb, frame_path(an.out, f), an.flags.alpha);
+          fmt::print("{}: time {}, hash {}\n", frame_path(an.out, f),
                      cf_time_string(ts.times[size_t(f)], ts.time_units, ts.calendar), hex64(hash_framebuffer(fb)));
-          if (!anim_gif.empty()) steps.push_back(std::move(fb));
+          if (!an.gif.empty()) steps.push_back(std::move(fb));
         }
-        if (!anim_gif.empty()) {
-          write_gif(steps, anim_fps, anim_gif);
-          fmt::print("{}: {} frames\n", anim_gif, anim_frames);
+        if (!an.gif.empty()) {
+          write_gif(steps, an.fps, an.gif);
+          fmt::print("{}: {} frames\n", an.gif, an.frames);
         }
         return 0;
       }
@@ -458,20 +313,20 @@ int main(int argc, char** argv) {
       const SceneRenderer sr(scene, scene_volume_warned(scene));
       preparing.reset();
       std::vector<Framebuffer> frames;
-      frames.reserve(size_t(anim_frames));
-      for (int f = 0; f < anim_frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);
-      std::vector<std::pair<uint64_t, uint64_t>> culled(static_cast<size_t>(anim_frames));  // (culled, primitives) per frame
+      frames.reserve(size_t(an.frames));
+      for (int f = 0; f < an.frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);
+      std::vector<std::pair<uint64_t, uint64_t>> culled(static_cast<size_t>(an.frames));  // (culled, primitives) per frame
       std::optional<Progress> bar(std::in_place, "frames");
       std::atomic<int> done{0};
       const auto t0 = std::chrono::steady_clock::now();
-      tbb::task_arena arena(anim_jobs);
+      tbb::task_arena arena(an.jobs);
       arena.execute([&] {
-        tbb::parallel_for(0, anim_frames, [&](int f) {
+        tbb::parallel_for(0, an.frames, [&](int f) {
           FrameInfo fi;
-          frames[size_t(f)] = sr.render(f, anim_flags.options(), &fi);
+          frames[size_t(f)] = sr.render(f, an.flags.options(), &fi);
           culled[size_t(f)] = {fi.culled, fi.primitives};
-          write_image(frames[size_t(f)], frame_path(anim_out, f), anim_flags.alpha);
-          (*bar)(uint64_t(++done), uint64_t(anim_frames));
+          write_image(frames[size_t(f)], frame_path(an.out, f), an.flags.alpha);
+          (*bar)(uint64_t(++done), uint64_t(an.frames));
         });
       });
       bar.reset();  // clears its line before the list
@@ -480,67 +335,65 @@ int main(int argc, char** argv) {
           warn_if_culled(c, p);  // once, for the first such frame
           break;
         }
-      for (int f = 0; f < anim_frames; ++f)
-        fmt::print("{}: hash {}\n", frame_path(anim_out, f), hex64(hash_framebuffer(frames[size_t(f)])));
-      if (!anim_gif.empty()) {
-        write_gif(frames, anim_fps, anim_gif);
-        fmt::print("{}: {} frames\n", anim_gif, anim_frames);
+      for (int f = 0; f < an.frames; ++f)
+        fmt::print("{}: hash {}\n", frame_path(an.out, f), hex64(hash_framebuffer(frames[size_t(f)])));
+      if (!an.gif.empty()) {
+        write_gif(frames, an.fps, an.gif);
+        fmt::print("{}: {} frames\n", an.gif, an.frames);
       }
-      fmt::print("{} frames in {:.2f} s\n", anim_frames, seconds_since(t0));
-    } else if (*diff) {
+      fmt::print("{} frames in {:.2f} s\n", an.frames, seconds_since(t0));
+    } else if (command == "diff") {
       ImageF a, b;
       try {
-        a = read_image(diff_a);
-        b = read_image(diff_b);
+        a = read_image(d.a);
+        b = read_image(d.b);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "refsplat: error: %s\n", e.what());
         return 4;
       }
-      const CompareResult fr = compare_images(a, b, diff_fail);
+      const CompareResult fr = compare_images(a, b, d.fail);
       if (fr.size_mismatch) {
         fmt::print("FAIL: sizes differ ({}x{} vs {}x{})\n", a.width, a.height, b.width, b.height);
         return 3;
       }
-      const CompareResult wr = compare_images(a, b, diff_warn);
+      const CompareResult wr = compare_images(a, b, d.warn);
       fmt::print("mean error {:.6g}, RMS {:.6g}, PSNR {:.2f} dB, max error {:.6g} at pixel ({}, {}) channel {}\n",
                  fr.mean_error, fr.rms_error, fr.psnr, fr.max_error, fr.max_x, fr.max_y, "RGBA"[fr.max_channel]);
       const double fail_pct = 100.0 * double(fr.pixels_over) / double(fr.pixels);
       const double warn_pct = 100.0 * double(wr.pixels_over) / double(wr.pixels);
       fmt::print("{} pixels ({:.4f}%) over the fail threshold {:g}, {} ({:.4f}%) over the warn threshold {:g}\n",
-                 fr.pixels_over, fail_pct, diff_fail, wr.pixels_over, warn_pct, diff_warn);
-      if (!diff_heat.empty()) write_heat_map(a, b, std::max(fr.max_error, 1e-6), diff_heat);
-      if (!diff_dl.empty() && fr.max_error > 0) {
-        const DrawList dl = read_drawlist_file(diff_dl);
+                 fr.pixels_over, fail_pct, d.fail, wr.pixels_over, warn_pct, d.warn);
+      if (!d.heatmap.empty()) write_heat_map(a, b, std::max(fr.max_error, 1e-6), d.heatmap);
+      if (!d.drawlist.empty() && fr.max_error > 0) {
+        const DrawList dl = read_drawlist_file(d.drawlist);
         const int gy = dl.height() - 1 - fr.max_y;  // the DrawList's rows are bottom-up
         const auto prims = primitives_covering(dl, fr.max_x, gy, 10);
         fmt::print("primitives at the worst pixel ({}, {} in window coordinates): {}\n", fr.max_x, gy,
                    prims.empty() ? std::string("none") : fmt::format("{}", fmt::join(prims, "; ")));
       }
-      if (fr.pixels_over > 0 && fail_pct > diff_failpct) {
+      if (fr.pixels_over > 0 && fail_pct > d.fail_percent) {
         fmt::print("FAIL\n");
         return 2;
       }
-      if (wr.pixels_over > 0 && warn_pct > diff_warnpct) {
+      if (wr.pixels_over > 0 && warn_pct > d.warn_percent) {
         fmt::print("WARNING\n");
         return 1;
       }
       fmt::print("PASS\n");
-    } else if (*gallery) {
-      for (const std::string& f : write_gallery(gallery_technique, gallery_dir, gallery_size, gallery_threads))
+    } else if (command == "gallery") {
+      for (const std::string& f : write_gallery(cl.gallery.technique, cl.gallery.dir, cl.gallery.panel_size, cl.gallery.threads))
         fmt::print("{}\n", f);
-    } else if (*demo) {
-      check_outputs({demo_out, demo_record});
-      const DrawList dl = make_demo_drawlist(demo_size, demo_size);
-      if (!demo_record.empty()) write_drawlist_file(dl, demo_record);
-      render_drawlist(dl, demo_flags, demo_flags.color_format(ColorFormat::Float32), demo_out);
-    } else if (*replay) {
-      check_outputs({replay_out});
-      render_drawlist(read_drawlist_file(replay_in), replay_flags, replay_flags.color_format(ColorFormat::Float32),
-                      replay_out);
+    } else if (command == "demo") {
+      const DrawList dl = make_demo_drawlist(cl.demo.size, cl.demo.size);
+      if (!cl.demo.record.empty()) write_drawlist_file(dl, cl.demo.record);
+      render_drawlist(dl, cl.demo.flags, cl.demo.flags.color_format(ColorFormat::Float32), cl.demo.out);
+    } else if (command == "replay") {
+      render_drawlist(read_drawlist_file(cl.replay.in), cl.replay.flags,
+                      cl.replay.flags.color_format(ColorFormat::Float32), cl.replay.out);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "refsplat: error: %s\n", e.what());
-    return 1;
+    return command == "diff" ? 4 : 1;  // diff's 1 means "warn"
   }
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "util/memory_limit.h"
 #include "volume/field.h"
 
 namespace refsplat::io_detail {
@@ -126,6 +127,7 @@ inline void check_dims(const std::string& name, int64_t nx, int64_t ny, int64_t 
   if (double(nx) * double(ny) * double(nz) * double(components) > max_volume_values())
     fail(name, "the grid is too large (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) +
                    " x " + std::to_string(components) + " values; REFSPLAT_MAX_VOLUME_VALUES raises the limit)");
+  check_memory(4.0 * double(nx) * double(ny) * double(nz) * double(components), name + ": the grid's values");
 }
 
 // A file with one time step.

@@ -1,5 +1,7 @@
 #include "raster/drawlist.h"
 
+#include "util/memory_limit.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -165,6 +167,12 @@ void DrawList::quad(const Vertex& a, const Vertex& b, const Vertex& c, const Ver
 }
 
 void DrawList::reserve_more(size_t vertices, size_t line_vertices) {
+  // The generators reserve a frame's primitives here: the place to refuse a
+  // DrawList over the memory limit before it is built.
+  check_memory(double(vertices_.size() + vertices) * sizeof(Vertex) +
+                   double(line_vertices_.size() + line_vertices) * sizeof(LineVertex),
+               "the frame's DrawList (" + std::to_string(vertices_.size() + vertices) + " vertices, " +
+                   std::to_string(line_vertices_.size() + line_vertices) + " line vertices)");
   vertices_.reserve(vertices_.size() + vertices);
   line_vertices_.reserve(line_vertices_.size() + line_vertices);
 }

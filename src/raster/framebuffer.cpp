@@ -1,5 +1,7 @@
 #include "raster/framebuffer.h"
 
+#include "util/memory_limit.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -34,6 +36,8 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format) : width_(wid
     throw std::invalid_argument("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " is outside 1.." + std::to_string(kMaxSize));
   const size_t n = size_t(width) * size_t(height);
+  check_memory(double(n) * double(format == ColorFormat::Float32 ? 16 + 4 : 4 + 4),
+               "a " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer");
   if (format == ColorFormat::Float32)
     f32_.assign(n * 4, 0.0f);
   else

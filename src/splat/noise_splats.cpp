@@ -15,6 +15,7 @@
 #include "splat/textured_splats.h"
 #include "util/bulk_allocator.h"
 #include "util/pinned_math.h"
+#include "util/memory_limit.h"
 #include "util/threads.h"
 
 namespace refsplat {
@@ -43,6 +44,9 @@ CombinedNoiseTable::CombinedNoiseTable(const Kernel& k, const IconTableParams& i
         return noise;
       }()) {
   const int F = icons.foreshortening, R = noise_.spec().rows, P = icons.phases, n = icons.resolution;
+  check_memory(32.0 * n * n * F * R * P, "a combined icon and noise table of " + std::to_string(F) + " x " +
+                                             std::to_string(R) + " x " + std::to_string(P) + " textures of " +
+                                             std::to_string(n) + "^2 texels");
   textures_.resize(size_t(F) * size_t(R) * size_t(P));
   tbb::task_arena arena(resolve_threads(noise_.spec().threads));
   arena.execute([&] { tbb::parallel_for(0, F * R * P, [&](int at) {

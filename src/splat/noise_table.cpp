@@ -9,6 +9,7 @@
 #include <string>
 
 #include "util/pinned_math.h"
+#include "util/memory_limit.h"
 #include "util/threads.h"
 
 namespace refsplat {
@@ -110,6 +111,9 @@ std::vector<Dot> generate_dots(const Kernel& k, const NoiseTableSpec& s, int row
 
 NoiseTable::NoiseTable(const Kernel& k, const NoiseTableSpec& s) : spec_(s) {
   check_noise_table_spec(s, k.support());
+  check_memory(32.0 * s.resolution * s.resolution * s.rows * s.columns,
+               "a noise table of " + std::to_string(s.rows) + " x " + std::to_string(s.columns) + " textures of " +
+                   std::to_string(s.resolution) + "^2 texels");
   const size_t cells = size_t(s.rows) * size_t(s.columns);
   textures_.resize(cells);
   dots_.resize(cells);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "splat/splat_rng.h"
+#include "util/memory_limit.h"
 #include "util/pinned_math.h"
 
 namespace refsplat {
@@ -40,6 +41,10 @@ IconTable::IconTable(const Kernel& kernel, const IconTableParams& spec, IconText
   if (n % phases != 0) throw std::invalid_argument("icon texture size must be a multiple of the phase count");
   if (!(spec.extent > 0.1) || !(spec.max_length >= spec.min_length) || spec.min_length < 0)
     throw std::invalid_argument("bad icon table parameters");
+  // About 32 bytes a texel with the samplers' float copies: refuse a table
+  // over the memory limit before it is made (1024^2 x 256 x 256 is 2 TiB).
+  check_memory(32.0 * n * n * rows * phases, "an icon table of " + std::to_string(rows) + " x " + std::to_string(phases) +
+                                                 " textures of " + std::to_string(n) + "^2 texels");
   // The footprint on the texel grid.
   footprint_.resize(size_t(n) * n);
   const double peak = kernel.footprint(0);

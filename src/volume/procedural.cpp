@@ -1,5 +1,7 @@
 #include "volume/procedural.h"
 
+#include "util/memory_limit.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -101,6 +103,9 @@ Volume sines_volume(int n, const SinesParams& params) {
 
 Volume procedural_volume(const std::string& name, int n, double time) {
   if (n < 2 || n > 1024) throw std::invalid_argument("data.size must be in 2..1024");
+  // A vector and its magnitude, and the octree's share: about 24 bytes a point.
+  check_memory(24.0 * double(n) * double(n) * double(n),
+               "a procedural " + name + " volume of " + std::to_string(n) + "^3 points");
   if (name == "tornado") return tornado_volume(n, time);
   if (name == "gravity") return gravity_volume(n);
   if (name == "sines") return sines_volume(n);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "io/plugins/plugin_api_p.h"
+#include "util/memory_limit.h"
 
 namespace refsplat::detail {
 
@@ -52,11 +53,22 @@ ImageF read_image(const std::string& path) {
   // Keep straight alpha as stored (no premultiplication on read).
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) throw std::runtime_error("cannot read " + path + ": " + OIIO::geterror());
+  // The reader the extension names, opened as that format only: a file that
+  // is not what its name says is refused rather than tried against every
+  // format OpenImageIO knows (which took 30 ms a file; a name with no
+  // known extension still gets the probe).
+  auto in = OIIO::ImageInput::create(path, false, &config);
+  OIIO::ImageSpec opened;
+  if (in ? !in->open(path, opened, config) : !(in = OIIO::ImageInput::open(path, &config))) {
+    const std::string why = in ? in->geterror() : OIIO::geterror();
+    throw std::runtime_error("cannot read " + path + ": " + (why.empty() ? std::string("unreadable") : why));
+  }
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.width > 65536 || spec.height > 65536)
     throw std::runtime_error("cannot read " + path + ": bad image size");
+  check_memory(double(spec.width) * spec.height * (double(spec.nchannels) + 4) * 4,
+               "reading " + path + " (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
+                   std::to_string(spec.nchannels) + " channels)");
   std::vector<float> raw(size_t(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, raw.data()))
     throw std::runtime_error("cannot read " + path + ": " + in->geterror());

@@ -1,0 +1,70 @@
+// The memory limit (util/memory_limit.h): sizes as people write them, and a
+// request over the limit refused with its size and the limit named.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "raster/framebuffer.h"
+#include "util/memory_limit.h"
+#include "volume/procedural.h"
+
+namespace refsplat {
+namespace {
+
+// Sets REFSPLAT_MEMORY_LIMIT for one test and restores it after.
+class ScopedLimit {
+ public:
+  explicit ScopedLimit(const char* v) {
+    if (const char* old = std::getenv("REFSPLAT_MEMORY_LIMIT")) old_ = old, had_ = true;
+    ::setenv("REFSPLAT_MEMORY_LIMIT", v, 1);
+  }
+  ~ScopedLimit() {
+    if (had_)
+      ::setenv("REFSPLAT_MEMORY_LIMIT", old_.c_str(), 1);
+    else
+      ::unsetenv("REFSPLAT_MEMORY_LIMIT");
+  }
+
+ private:
+  std::string old_;
+  bool had_ = false;
+};
+
+TEST(MemoryLimit, SizesParseWithBinarySuffixes) {
+  EXPECT_EQ(parse_memory_size("1048576"), 1048576u);
+  EXPECT_EQ(parse_memory_size("512M"), 512ull << 20);
+  EXPECT_EQ(parse_memory_size("8G"), 8ull << 30);
+  EXPECT_EQ(parse_memory_size("8GiB"), 8ull << 30);
+  EXPECT_EQ(parse_memory_size("2t"), 2ull << 40);
+  EXPECT_EQ(parse_memory_size("3kb"), 3ull << 10);
+  for (const char* bad : {"", "0", "-1", "G", "1.5G", "8X", "8G ", "99999999999999999999", "20000000000T"})
+    EXPECT_FALSE(parse_memory_size(bad)) << bad;
+}
+
+TEST(MemoryLimit, RequestsOverTheLimitAreRefusedByName) {
+  const ScopedLimit limit("1M");
+  EXPECT_NO_THROW(check_memory(1 << 20, "exactly the limit"));
+  try {
+    check_memory((1 << 20) + 1.0, "one byte more");
+    FAIL() << "not refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("one byte more needs 1.0 MiB, over the memory limit of 1.0 MiB", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(check_memory(1e30, "huge"), std::runtime_error);
+  EXPECT_THROW(check_memory(std::numeric_limits<double>::quiet_NaN(), "NaN"), std::runtime_error);
+  // The places that allocate by the user's numbers check before allocating.
+  EXPECT_THROW(Framebuffer(1024, 1024, ColorFormat::Float32), std::runtime_error);  // 20 MiB
+  EXPECT_NO_THROW(Framebuffer(64, 64, ColorFormat::Float32));
+  EXPECT_THROW(procedural_volume("tornado", 64, 0.0), std::runtime_error);  // 6 MiB
+}
+
+TEST(MemoryLimit, AMalformedLimitIsAnErrorNotTheDefault) {
+  const ScopedLimit limit("lots");
+  EXPECT_THROW(memory_limit_bytes(), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace refsplat
