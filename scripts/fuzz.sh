@@ -37,9 +37,11 @@ cmake --build "$fuzz_build" --target fuzzers >> "$fuzz_build.log"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Mutations per target in CI (a few seconds to a minute each on one core).
+# Mutations per target in CI (a few seconds each on one core; the image
+# reader runs at about 20 a second under ASan, OpenImageIO allocating a
+# large fresh buffer for every read).
 declare -A ci_runs=([vtk]=60000 [nrrd]=60000 [raw_json]=60000 [netcdf]=20000 [scene]=60000 [drawlist]=30000
-                    [image]=10000 [command_line]=30000)
+                    [image]=500 [command_line]=30000)
 targets=${REFSPLAT_FUZZ_TARGETS:-"vtk nrrd raw_json netcdf scene drawlist image command_line"}
 for r in $targets; do
   mkdir -p "$work/$r"

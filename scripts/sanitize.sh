@@ -66,7 +66,8 @@ say "built in $((SECONDS - start)) s"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp"
+# (TSan sleeps a second at exit by default: the interruption test times exits.)
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:atexit_sleep_ms=0:suppressions=$PWD/tests/sanitizers/tsan.supp"
 t0=$SECONDS
 if [ "$kind" = address ]; then
   # Everything but what builds its own trees (the architecture and install

@@ -67,6 +67,8 @@ for name in jobs:
         problems = []
         if p.returncode == 0:
             pass  # finished before the signal came: then everything must be there
+        elif p.returncode == -sig.value and at < 0.2 and not got:
+            pass  # the signal came before main set its handler (a slow start, as under TSan): nothing was begun
         elif p.returncode != 128 + sig.value:
             problems.append(f"exit {p.returncode}, expected {128 + sig.value}")
         if took > 1.0:
