@@ -33,6 +33,7 @@
 #include "io/scene_file.h"
 #include "io/volume_file.h"
 #include "raster/renderer.h"
+#include "util/memory_limit.h"
 #include "util/version.h"
 #include "volume/derived.h"
 #include "io/scene_volume.h"
@@ -312,9 +313,14 @@ int main(int argc, char** argv) {
       std::optional<Stage> preparing(std::in_place, "preparing the scene");
       const SceneRenderer sr(scene, scene_volume_warned(scene));
       preparing.reset();
-      std::vector<Framebuffer> frames;
-      frames.reserve(size_t(an.frames));
-      for (int f = 0; f < an.frames; ++f) frames.emplace_back(scene.width, scene.height, scene.framebuffer);
+      // Each frame is written as it is done and only its hash kept, so memory
+      // does not grow with the frame count; the GIF alone needs every frame.
+      const bool gif = !an.gif.empty();
+      if (gif)
+        check_memory(double(an.frames) * scene.width * scene.height * (scene.framebuffer == ColorFormat::Float32 ? 20 : 8),
+                     fmt::format("the GIF's {} frames of {}x{}", an.frames, scene.width, scene.height));
+      std::vector<std::optional<Framebuffer>> kept(gif ? size_t(an.frames) : 0);
+      std::vector<uint64_t> hashes(size_t(an.frames));
       std::vector<std::pair<uint64_t, uint64_t>> culled(static_cast<size_t>(an.frames));  // (culled, primitives) per frame
       std::optional<Progress> bar(std::in_place, "frames");
       std::atomic<int> done{0};
@@ -323,9 +329,11 @@ int main(int argc, char** argv) {
       arena.execute([&] {
         tbb::parallel_for(0, an.frames, [&](int f) {
           FrameInfo fi;
-          frames[size_t(f)] = sr.render(f, an.flags.options(), &fi);
+          Framebuffer fb = sr.render(f, an.flags.options(), &fi);
           culled[size_t(f)] = {fi.culled, fi.primitives};
-          write_image(frames[size_t(f)], frame_path(an.out, f), an.flags.alpha);
+          write_image(fb, frame_path(an.out, f), an.flags.alpha);
+          hashes[size_t(f)] = hash_framebuffer(fb);
+          if (gif) kept[size_t(f)].emplace(std::move(fb));
           (*bar)(uint64_t(++done), uint64_t(an.frames));
         });
       });
@@ -335,9 +343,11 @@ int main(int argc, char** argv) {
           warn_if_culled(c, p);  // once, for the first such frame
           break;
         }
-      for (int f = 0; f < an.frames; ++f)
-        fmt::print("{}: hash {}\n", frame_path(an.out, f), hex64(hash_framebuffer(frames[size_t(f)])));
-      if (!an.gif.empty()) {
+      for (int f = 0; f < an.frames; ++f) fmt::print("{}: hash {}\n", frame_path(an.out, f), hex64(hashes[size_t(f)]));
+      if (gif) {
+        std::vector<Framebuffer> frames;
+        frames.reserve(kept.size());
+        for (auto& k : kept) frames.push_back(std::move(*k));
         write_gif(frames, an.fps, an.gif);
         fmt::print("{}: {} frames\n", an.gif, an.frames);
       }
