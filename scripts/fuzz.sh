@@ -34,7 +34,8 @@ if [ -z "${REFSPLAT_FUZZ_BUILD:-}" ]; then
 fi
 cmake --build "$fuzz_build" --target fuzzers >> "$fuzz_build.log"
 # Leaks inside libraries outside refsplat, each with its reason.
-export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+# (intercept_tls_get_addr=0: see scripts/sanitize.sh.)
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # Mutations per target in CI (a few seconds each on one core; the image

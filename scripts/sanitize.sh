@@ -63,8 +63,13 @@ say "built in $((SECONDS - start)) s"
 
 # Reports stop the program with a non-zero exit; the suppressions name
 # libraries outside refsplat only, each with its reason.
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
-export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+export ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
+# intercept_tls_get_addr=0: with LeakSanitizer's __tls_get_addr
+# interceptor on, clang 14's exit-time leak scan crashed ("Tracer caught
+# signal 11", the dynamic-TLS walk) in 11 of 16 EXR renders here, and in
+# none of 16 with it off. Dynamic TLS is then not scanned for pointers, which
+# can only add leak reports, never hide one.
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # (TSan sleeps a second at exit by default: the interruption test times exits.)
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:atexit_sleep_ms=0:suppressions=$PWD/tests/sanitizers/tsan.supp"

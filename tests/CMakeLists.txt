@@ -53,7 +53,8 @@ find_program(CLANGXX clang++)
 if(CLANGXX AND REFSPLAT_SANITIZER_JOBS)
   foreach(kind address thread)
     add_test(NAME sanitize_${kind} COMMAND ${CMAKE_SOURCE_DIR}/scripts/sanitize.sh ${kind} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(sanitize_${kind} PROPERTIES TIMEOUT 3000)
+    # The longest tests start first (a clean clone has no timing history).
+    set_tests_properties(sanitize_${kind} PROPERTIES TIMEOUT 3000 COST 10000)
   endforeach()
 endif()
 
@@ -80,4 +81,4 @@ endif()
 # The same bytes on aarch64 (tests/arch_test.sh): cross-built and run under
 # qemu-user; skipped where the cross tools are absent.
 add_test(NAME arch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arch_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/arch)
-set_tests_properties(arch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800)
+set_tests_properties(arch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800 COST 5000)

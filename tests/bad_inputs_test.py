@@ -221,7 +221,7 @@ cases = [
     ("diff-text-as-png", ["diff", path("a.png"), path("text.png")], 4, "cannot read " + path("text.png")),
     ("diff-png-100000^2", ["diff", path("a.png"), path("huge.png")], 4, "cannot read " + path("huge.png")),
     ("diff-png-over-memory-limit", ["--memory-limit", "1G", "diff", path("a.png"), path("big.png")], 4,
-     "reading " + path("big.png") + " (65536x65536, 3 channels) needs 112.0 GiB, over the memory limit"),
+     "reading " + path("big.png") + " (65536x65536, 3 channels) needs 60.0 GiB, over the memory limit"),
     ("diff-sizes-differ", ["diff", path("a.png"), path("b48.png")], 3, None),
     ("diff-heatmap-missing-dir", ["diff", path("a.png"), path("a.png"), "--heatmap", O("no/h.png")], 4,
      "cannot write " + O("no/h.png")),

@@ -8,7 +8,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "demo/demo_drawlist.h"
 #include "io/atomic_file.h"
@@ -60,6 +63,32 @@ TEST(ImageIo, FailedWritesLeaveNothing) {
   fs::create_directories(dir);
   EXPECT_THROW(write_image(fb, (dir / "x.bmpx").string()), std::runtime_error);
   EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+// Found by the image fuzzer: a text chunk whose length field says 1.7 GB.
+// libpng only warns about a chunk over its limit and then allocates it, so
+// `diff` used 1.8 GB and 19 s on a 355-byte file. The rule: a chunk over
+// 8 MiB is an error, before anything is allocated for it.
+TEST(ImageIo, APngChunkClaimingGigabytesIsRefusedWithoutAllocatingIt) {
+  const fs::path dir = fs::temp_directory_path() / "refsplat_image_io_chunk";
+  fs::create_directories(dir);
+  const std::string good = (dir / "good.png").string(), bad = (dir / "bad.png").string();
+  write_image(Framebuffer(8, 6), good);
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // After the signature (8) and IHDR (25): tEXt, 0x67640000 bytes long.
+  const std::string text_chunk = std::string("\x67\x64\x00\x00tEXtComment", 15) + std::string(16, 'x');
+  std::ofstream(bad, std::ios::binary) << bytes.substr(0, 33) + text_chunk + bytes.substr(33);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    read_image(bad);
+    FAIL() << "the chunk was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("chunk data is too large"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  EXPECT_NO_THROW(read_image(good));
   fs::remove_all(dir);
 }
 

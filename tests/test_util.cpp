@@ -1,7 +1,6 @@
 #include "test_util.h"
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -163,21 +162,3 @@ std::string compare_tiers(const DrawList& dl, ColorFormat format, const std::str
 }
 
 }  // namespace refsplat::test
-
-namespace {
-
-// Joins TBB's worker threads after the last test, as the command line does
-// at exit (tools/refsplat.cpp): workers torn down mid-task at exit tripped
-// LeakSanitizer's exit-time scan.
-class JoinTbbWorkers : public ::testing::Environment {
- public:
-  void TearDown() override { tbb::finalize(handle_, std::nothrow); }
-
- private:
-  tbb::task_scheduler_handle handle_{tbb::attach{}};
-};
-
-[[maybe_unused]] ::testing::Environment* const g_join_tbb_workers =
-    ::testing::AddGlobalTestEnvironment(new JoinTbbWorkers);
-
-}  // namespace

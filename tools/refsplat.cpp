@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -180,17 +179,7 @@ Scene load_scene(const SceneSource& src) {
 
 }  // namespace
 
-// Waits for TBB's worker threads at exit (declared first in main, so every
-// arena is gone by then): a process that ends with workers still running
-// leaves them to be torn down mid-task, which LeakSanitizer's exit-time scan
-// tripped over (about one run in eight under ASan).
-struct JoinWorkersAtExit {
-  tbb::task_scheduler_handle handle{tbb::attach{}};
-  ~JoinWorkersAtExit() { tbb::finalize(handle, std::nothrow); }
-};
-
 int main(int argc, char** argv) {
-  const JoinWorkersAtExit join_workers;
   remove_temporaries_on_interrupt();
   CommandLine cl;
   if (const auto code = parse_command_line(argc, argv, cl, std::cout, std::cerr)) return *code;

@@ -1,12 +1,18 @@
 #include "io/image_io.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/image_channels_p.h"
 #include "io/plugins/plugin_api_p.h"
+#include "io/png_decode.h"
 #include "io/png_encode.h"
+#include "util/memory_limit.h"
 
 namespace refsplat {
 
@@ -76,6 +82,25 @@ void write_rgba8_image(const std::vector<uint8_t>& rgba, int width, int height, 
   write_pixels(path, width, height, false, rgba.data(), alpha);
 }
 
-ImageF read_image(const std::string& path) { return detail::image_plugin().read_image(path); }
+ImageF read_image(const std::string& path) {
+  if (lower_extension(path) != ".png") return detail::image_plugin().read_image(path);
+  // PNG through libpng here, with its limits set (io/png_decode.h).
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw std::runtime_error("cannot read " + path + ": " + ec.message());
+  check_memory(double(size), "reading " + path);
+  std::vector<uint8_t> bytes(size);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
+    throw std::runtime_error("cannot read " + path + ": the file could not be read whole");
+  const detail::DecodedPng png = detail::decode_png(bytes.data(), bytes.size(), path);
+  ImageF img;
+  img.width = png.width;
+  img.height = png.height;
+  img.rgba.resize(size_t(png.width) * png.height * 4);
+  detail::expand_to_rgba(png.values.data(), png.channels, size_t(png.width) * png.height, img.rgba.data());
+  return img;
+}
 
 }  // namespace refsplat

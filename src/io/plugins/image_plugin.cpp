@@ -10,6 +10,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "io/image_channels_p.h"
 #include "io/plugins/plugin_api_p.h"
 #include "util/memory_limit.h"
 
@@ -76,15 +77,7 @@ ImageF read_image(const std::string& path) {
   img.width = spec.width;
   img.height = spec.height;
   img.rgba.resize(size_t(spec.width) * spec.height * 4);
-  const int nc = spec.nchannels;
-  for (size_t i = 0; i < size_t(spec.width) * spec.height; ++i) {
-    const float* s = &raw[i * nc];
-    float* d = &img.rgba[i * 4];
-    d[0] = s[0];
-    d[1] = nc >= 3 ? s[1] : s[0];
-    d[2] = nc >= 3 ? s[2] : s[0];
-    d[3] = nc == 4 ? s[3] : (nc == 2 ? s[1] : 1.0f);
-  }
+  detail::expand_to_rgba(raw.data(), spec.nchannels, size_t(spec.width) * spec.height, img.rgba.data());
   return img;
 }
 
