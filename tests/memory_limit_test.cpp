@@ -2,12 +2,15 @@
 // request over the limit refused with its size and the limit named.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "raster/framebuffer.h"
+#include "splat/kernels.h"
+#include "splat/vector_icons.h"
 #include "util/memory_limit.h"
 #include "volume/procedural.h"
 
@@ -59,6 +62,26 @@ TEST(MemoryLimit, RequestsOverTheLimitAreRefusedByName) {
   EXPECT_THROW(Framebuffer(1024, 1024, ColorFormat::Float32), std::runtime_error);  // 20 MiB
   EXPECT_NO_THROW(Framebuffer(64, 64, ColorFormat::Float32));
   EXPECT_THROW(procedural_volume("tornado", 64, 0.0), std::runtime_error);  // 6 MiB
+}
+
+// Found by the bad-input catalogue: an icon table of 1024^2 texels x 256
+// foreshortening rows x 256 phases (2 TiB) was accepted and built for
+// minutes. The rule: a table over the limit is refused before it is made.
+TEST(MemoryLimit, AnIconTableOverTheLimitIsRefusedBeforeItIsBuilt) {
+  const ScopedLimit limit("16G");
+  IconTableParams p;
+  p.resolution = 1024;
+  p.foreshortening = 256;
+  p.phases = 256;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    IconTable(Kernel(KernelKind::CrawfisMax), p, IconTextureKind::IconsAndFootprint);
+    FAIL() << "not refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("an icon table of 256 x 256 textures of 1024^2 texels needs 2.0 TiB", 0), 0u)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
 }
 
 TEST(MemoryLimit, AMalformedLimitIsAnErrorNotTheDefault) {
