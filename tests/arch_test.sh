@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The same bytes on x86-64 and aarch64 (docs/raster.md): builds the core and
-# tests/arch/arch_hashes.cpp natively and with Debian's aarch64 cross
-# toolchain, runs the second under qemu-user, and compares every golden
-# case's hash (all techniques, every raster tier, float and 8-bit). Exit 77
-# (skipped) when the cross tools are absent; scripts/setup.sh installs them.
+# The same bytes across compilers, -march levels and architectures
+# (docs/raster.md): builds the core and tests/arch/arch_hashes.cpp with GCC
+# for -march=x86-64 (the baseline), with GCC for -march=native (AVX-512 on
+# machines that have it), with clang, and with Debian's aarch64 cross
+# toolchain (run under qemu-user), and compares every golden case's hash
+# (all techniques, every raster tier, float and 8-bit). Exit 77 (skipped)
+# when the cross tools are absent; scripts/setup.sh installs them.
 # Usage: arch_test.sh SOURCE_DIR WORK_DIR
 set -euo pipefail
 src=$1 work=$2
@@ -22,7 +24,9 @@ build() {  # build DIR [cmake args]: configure and build the driver
     { tail -30 "$dir.log"; echo "arch: FAIL: building $dir"; exit 1; }
 }
 mkdir -p "$work"
-build "$work/x86_64"
+build "$work/x86_64" -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS=-march=x86-64
+build "$work/x86_64-native" -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS=-march=native
+command -v clang++ >/dev/null && build "$work/x86_64-clang" -DCMAKE_CXX_COMPILER=clang++
 build "$work/aarch64" -DCMAKE_TOOLCHAIN_FILE="$src/cmake/aarch64-linux-gnu.cmake"
 file "$work/aarch64/arch_hashes" | grep -q "ARM aarch64" || { echo "arch: FAIL: the cross build is not aarch64"; exit 1; }
 "$work/x86_64/arch_hashes" >"$work/x86_64.txt"
@@ -33,9 +37,20 @@ if ! diff -u "$work/x86_64.txt" "$work/aarch64.txt"; then
   echo "arch: FAIL: the hashes above differ between x86-64 and aarch64"
   exit 1
 fi
+variants="aarch64"
+for v in x86_64-native x86_64-clang; do
+  [ -x "$work/$v/arch_hashes" ] || continue
+  "$work/$v/arch_hashes" >"$work/$v.txt"
+  if ! diff -u "$work/x86_64.txt" "$work/$v.txt"; then
+    echo "arch: FAIL: the hashes above differ between GCC -march=x86-64 and $v"
+    exit 1
+  fi
+  variants+=", $v"
+done
 # Every tier agrees within each architecture too.
 if awk '{k = $1 " " $3; if (k in h && h[k] != $4) bad = 1; h[k] = $4} END {exit !bad}' "$work/x86_64.txt"; then
   echo "arch: FAIL: the tiers disagree"
   exit 1
 fi
-echo "arch: $cases cases, identical bytes on x86-64 and aarch64 (qemu), every tier"
+native=$(grep -o -m1 'avx512f' /proc/cpuinfo || echo "no AVX-512")
+echo "arch: $cases cases, identical bytes for GCC -march=x86-64 and $variants (this CPU: $native), every tier"

@@ -143,6 +143,23 @@ TEST(SmoothLine, ColourInterpolatesAlongTheSegment) {
   }
 }
 
+// Found by the DrawList fuzzer: a smooth line whose rectangle has an edge a
+// denormal apart in y. That edge's slope overflows to infinity, so the row's
+// x range came out infinite and was converted to int (undefined; UBSan
+// stopped there). The rule: the row span stays inside the line's box, and
+// the line draws as its exact coverage says, the same on every tier.
+TEST(SmoothLine, AnEdgeADenormalApartInYDrawsWithinItsBox) {
+  DrawList dl(8, 12);
+  dl.set_state(counting(1, true));
+  // Nearly vertical from x = 1e-39: hy = ux * hw is about -5e-41, so the
+  // corners at y = 0 are 1e-40 apart and their edge's slope is 1e40 -> inf.
+  dl.line(L(1e-39f, 0), L(0, 10));
+  EXPECT_EQ(test::compare_tiers(dl, ColorFormat::Float32, "denormal_edge"), "");
+  const Framebuffer fb = test::render(dl);
+  for (const auto& [x, y] : hits(fb)) EXPECT_LE(x, 1) << x << "," << y;  // the line is at x = 0, width 1
+  EXPECT_GT(fb.color(0, 5)[3], 0.4f);
+}
+
 TEST(Points, SizesAndCentres) {
   DrawList dl(16, 16);
   PipelineState st = counting();

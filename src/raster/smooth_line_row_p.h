@@ -46,6 +46,13 @@ REFSPLAT_INLINE bool smooth_row_range(const LineSetup& l, int py, int& lo, int& 
       xmax = max2(xmax, x);
     }
   }
+  // An edge a denormal apart in y has a slope that overflows, and x turns
+  // infinite or NaN (found by the DrawList fuzzer: int(-inf) is undefined).
+  // The line's pixels lie in its box anyway: keep the span inside it, which
+  // changes nothing for any other line (coverage is exact per pixel).
+  const float bx0 = float(l.box.x0) - 1.0f, bx1 = float(l.box.x1) + 1.0f;
+  if (!(xmin >= bx0)) xmin = bx0;
+  if (!(xmax <= bx1)) xmax = bx1;
   if (xmin > xmax) return false;
   // A little slack, growing with |x| as the corners' float rounding does:
   // coverage is computed exactly, so extra pixels cost only time.
