@@ -39,7 +39,7 @@ if [ "$kind" = thread ]; then
     rm -rf "$tbb" && mkdir -p "$tbb/lists/partial"
     cp tests/sanitizers/debian-source.sources "$tbb/source.sources"
     apt_opts=(-o Dir::Etc::SourceList="$tbb/source.sources" -o Dir::Etc::SourceParts=/dev/null
-              -o Dir::State::Lists="$tbb/lists" -o APT::Sandbox::User=root)
+              -o Dir::State::Lists="$tbb/lists" -o APT::Sandbox::User="$(id -un)")
     (cd "$tbb" && apt-get "${apt_opts[@]}" update -qq && apt-get "${apt_opts[@]}" source -qq --download-only "onetbb=$version") \
       >>"$log" 2>&1 || fail "could not fetch Debian's onetbb $version source (network, or the archive no longer has it)"
     (cd "$tbb" && dpkg-source -x onetbb_*.dsc src) >>"$log" 2>&1 ||
@@ -76,8 +76,9 @@ export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:atexit_sleep_ms=0:s
 t0=$SECONDS
 if [ "$kind" = address ]; then
   # Everything but what builds its own trees (the architecture and install
-  # checks) or needs an instrumented Python.
-  ctest --test-dir "$dir" --output-on-failure -j2 -E '^(arch|install|python)$' >>"$log" 2>&1 || fail "the suite under ASan + UBSan"
+  # checks) or needs an instrumented Python, and the interruption test (its
+  # reference renders took 196 s under ASan; TSan runs it).
+  ctest --test-dir "$dir" --output-on-failure -j2 -E '^(arch|install|python|interrupt)$' >>"$log" 2>&1 || fail "the suite under ASan + UBSan"
   say "suite in $((SECONDS - t0)) s"
   t0=$SECONDS
   REFSPLAT_FUZZ_BUILD="$dir" scripts/fuzz.sh --ci >>"$log" 2>&1 || fail "the fuzzers' fixed-seed pass"
