@@ -61,15 +61,18 @@ for r in $targets; do
   fi
   # libnetcdf mallocs large buffers it may never touch: allow large single
   # mallocs there and let the RSS limit catch real blow-ups.
-  extra=""
+  extra="" max_len=65536
   [ "$r" = netcdf ] && extra="-malloc_limit_mb=65536 -rss_limit_mb=4096"
+  # Argument vectors of tens of KiB found nothing new and slowed the
+  # parser's fuzzing from 8,000 to a few hundred inputs a second.
+  [ "$r" = command_line ] && max_len=4096
   status=0
   # An input that takes over 10 s is a hang worth reporting (libFuzzer's own
   # default waits 20 minutes).
   # The image target writes its inputs to files, in the work folder; the
   # memory limit keeps any one allocation under the RSS limit below.
   TMPDIR="$work" REFSPLAT_MEMORY_LIMIT=64M REFSPLAT_MAX_VOLUME_VALUES=4000000 ./"$fuzz_build"/tests/fuzz/fuzz_$r $budget -rss_limit_mb=2048 -timeout=10 \
-    $extra -max_len=65536 -artifact_prefix="$work/" "$work/$r" > "$work/$r.log" 2>&1 || status=$?
+    $extra -max_len=$max_len -artifact_prefix="$work/" "$work/$r" > "$work/$r.log" 2>&1 || status=$?
   grep -E "^#[0-9]+.*DONE|ERROR|SUMMARY" "$work/$r.log" || true
   if [ "$status" -ne 0 ]; then
     echo "fuzz: $r found a problem (exit $status); inputs kept in ${fuzz_build}/artifacts"
