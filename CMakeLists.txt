@@ -146,6 +146,7 @@ add_library(refsplat_io STATIC
   src/io/nrrd.cpp
   src/io/raw_json.cpp
   src/io/netcdf_host.cpp
+  src/io/exr_header_check.cpp
   src/io/png_decode.cpp
   src/io/png_encode.cpp
   src/io/cf_time.cpp

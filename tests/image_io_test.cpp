@@ -92,6 +92,33 @@ TEST(ImageIo, APngChunkClaimingGigabytesIsRefusedWithoutAllocatingIt) {
   fs::remove_all(dir);
 }
 
+// Found by the image fuzzer: an EXR whose string attribute claims 2 GB.
+// OpenEXR allocates attributes at their claimed size. The rule: every
+// attribute of the header must fit in the file, checked before OpenEXR
+// reads it.
+TEST(ImageIo, AnExrAttributeLargerThanTheFileIsRefusedBeforeOpenExrReadsIt) {
+  const fs::path dir = fs::temp_directory_path() / "refsplat_image_io_exr";
+  fs::create_directories(dir);
+  const std::string good = (dir / "good.exr").string(), bad = (dir / "bad.exr").string();
+  write_image(Framebuffer(8, 6), good);
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The first attribute: name and type after the 8-byte preamble, then its size.
+  size_t at = 8;
+  for (int terminators = 0; terminators < 2; ++at)
+    if (bytes[at] == '\0') ++terminators;
+  bytes.replace(at, 4, std::string("\xff\xff\xff\x7f", 4));
+  std::ofstream(bad, std::ios::binary) << bytes;
+  try {
+    read_image(bad);
+    FAIL() << "the attribute was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("claims 2147483647 bytes"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(read_image(good));
+  fs::remove_all(dir);
+}
+
 // Ctrl-C in the middle of a write: the temporary file goes, the target never
 // appears, the status says interrupted. Run in a child, which the handler exits.
 TEST(ImageIo, InterruptedWriteLeavesNothing) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/exr_header_check.h"
 #include "io/image_channels_p.h"
 #include "io/plugins/plugin_api_p.h"
 #include "io/png_decode.h"
@@ -83,8 +84,8 @@ void write_rgba8_image(const std::vector<uint8_t>& rgba, int width, int height, 
 }
 
 ImageF read_image(const std::string& path) {
-  if (lower_extension(path) != ".png") return detail::image_plugin().read_image(path);
-  // PNG through libpng here, with its limits set (io/png_decode.h).
+  const std::string ext = lower_extension(path);
+  if (ext != ".png" && ext != ".exr") return detail::image_plugin().read_image(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
   std::error_code ec;
@@ -94,6 +95,12 @@ ImageF read_image(const std::string& path) {
   std::vector<uint8_t> bytes(size);
   if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
     throw std::runtime_error("cannot read " + path + ": the file could not be read whole");
+  if (ext == ".exr") {
+    // OpenEXR through the plugin, once its header is known to fit the file.
+    detail::check_exr_header(bytes.data(), bytes.size(), path);
+    return detail::image_plugin().read_image(path);
+  }
+  // PNG through libpng here, with its limits set (io/png_decode.h).
   const detail::DecodedPng png = detail::decode_png(bytes.data(), bytes.size(), path);
   ImageF img;
   img.width = png.width;
