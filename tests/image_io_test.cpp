@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 
 #include "demo/demo_drawlist.h"
@@ -66,30 +67,40 @@ TEST(ImageIo, FailedWritesLeaveNothing) {
   fs::remove_all(dir);
 }
 
+// A good 8x6 image written as `ext`, its bytes edited by `damage`, read
+// back: the read must fail within a second with `words` in the message,
+// and the good file must still read. Returns nothing; failures are EXPECTs.
+void expect_damaged_read_refused(const std::string& ext, const std::function<void(std::string&)>& damage,
+                                 const std::string& words) {
+  const fs::path dir = fs::temp_directory_path() / ("refsplat_image_io_damaged" + ext);
+  fs::create_directories(dir);
+  const std::string good = (dir / ("good" + ext)).string(), bad = (dir / ("bad" + ext)).string();
+  write_image(Framebuffer(8, 6), good);
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  damage(bytes);
+  std::ofstream(bad, std::ios::binary) << bytes;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    read_image(bad);
+    ADD_FAILURE() << "the damaged " << ext << " was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  EXPECT_NO_THROW(read_image(good));
+  fs::remove_all(dir);
+}
+
 // Found by the image fuzzer: a text chunk whose length field says 1.7 GB.
 // libpng only warns about a chunk over its limit and then allocates it, so
 // `diff` used 1.8 GB and 19 s on a 355-byte file. The rule: a chunk over
 // 8 MiB is an error, before anything is allocated for it.
 TEST(ImageIo, APngChunkClaimingGigabytesIsRefusedWithoutAllocatingIt) {
-  const fs::path dir = fs::temp_directory_path() / "refsplat_image_io_chunk";
-  fs::create_directories(dir);
-  const std::string good = (dir / "good.png").string(), bad = (dir / "bad.png").string();
-  write_image(Framebuffer(8, 6), good);
-  std::ifstream in(good, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // After the signature (8) and IHDR (25): tEXt, 0x67640000 bytes long.
-  const std::string text_chunk = std::string("\x67\x64\x00\x00tEXtComment", 15) + std::string(16, 'x');
-  std::ofstream(bad, std::ios::binary) << bytes.substr(0, 33) + text_chunk + bytes.substr(33);
-  const auto t0 = std::chrono::steady_clock::now();
-  try {
-    read_image(bad);
-    FAIL() << "the chunk was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("chunk data is too large"), std::string::npos) << e.what();
-  }
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
-  EXPECT_NO_THROW(read_image(good));
-  fs::remove_all(dir);
+  expect_damaged_read_refused(".png", [](std::string& bytes) {
+    // After the signature (8) and IHDR (25): tEXt, 0x67640000 bytes long.
+    bytes.insert(33, std::string("\x67\x64\x00\x00tEXtComment", 15) + std::string(16, 'x'));
+  }, "chunk data is too large");
 }
 
 // Found by the image fuzzer: an EXR whose string attribute claims 2 GB.
@@ -97,26 +108,13 @@ TEST(ImageIo, APngChunkClaimingGigabytesIsRefusedWithoutAllocatingIt) {
 // attribute of the header must fit in the file, checked before OpenEXR
 // reads it.
 TEST(ImageIo, AnExrAttributeLargerThanTheFileIsRefusedBeforeOpenExrReadsIt) {
-  const fs::path dir = fs::temp_directory_path() / "refsplat_image_io_exr";
-  fs::create_directories(dir);
-  const std::string good = (dir / "good.exr").string(), bad = (dir / "bad.exr").string();
-  write_image(Framebuffer(8, 6), good);
-  std::ifstream in(good, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // The first attribute: name and type after the 8-byte preamble, then its size.
-  size_t at = 8;
-  for (int terminators = 0; terminators < 2; ++at)
-    if (bytes[at] == '\0') ++terminators;
-  bytes.replace(at, 4, std::string("\xff\xff\xff\x7f", 4));
-  std::ofstream(bad, std::ios::binary) << bytes;
-  try {
-    read_image(bad);
-    FAIL() << "the attribute was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("claims 2147483647 bytes"), std::string::npos) << e.what();
-  }
-  EXPECT_NO_THROW(read_image(good));
-  fs::remove_all(dir);
+  expect_damaged_read_refused(".exr", [](std::string& bytes) {
+    // The first attribute: name and type after the 8-byte preamble, then its size.
+    size_t at = 8;
+    for (int terminators = 0; terminators < 2; ++at)
+      if (bytes[at] == '\0') ++terminators;
+    bytes.replace(at, 4, std::string("\xff\xff\xff\x7f", 4));
+  }, "claims 2147483647 bytes");
 }
 
 // Ctrl-C in the middle of a write: the temporary file goes, the target never
