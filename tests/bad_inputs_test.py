@@ -286,8 +286,9 @@ for case in cases:
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     os.chmod(out, 0o777)
-    env = dict(os.environ, **opt.get("env", {}))
-    env.pop("REFSPLAT_MEMORY_LIMIT", None) if "env" not in opt else None
+    env = dict(os.environ)
+    env.pop("REFSPLAT_MEMORY_LIMIT", None)  # the machine's default, unless the case sets one
+    env.update(opt.get("env", {}))
     mount = None
     if opt.get("tmpfs"):
         mount = os.path.join(work, "tmpfs")
@@ -315,8 +316,6 @@ for case in cases:
     except subprocess.TimeoutExpired:
         failures.append(f"{cid}: hung (no exit within 60 s)")
         continue
-    finally:
-        pass
     got = first_error_line(r.stderr, want_code == USAGE)
     left = sorted(os.listdir(mount if mount else (opt.get("dir") or out)))
     if mount:
