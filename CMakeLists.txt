@@ -183,6 +183,22 @@ target_link_libraries(refsplat_netcdf_plugin PRIVATE refsplat_volume PkgConfig::
 add_library(refsplat_demo STATIC src/demo/demo_drawlist.cpp)
 target_link_libraries(refsplat_demo PUBLIC refsplat_raster PRIVATE refsplat_splat)
 
+# The conformance kit (docs/conformance.md): the suite's cases, its
+# manifest, checking images against it and the reports.
+add_library(refsplat_conformance STATIC
+  src/conformance/suite_gl_cases.cpp
+  src/conformance/suite_technique_cases.cpp
+  src/conformance/gl_state_used.cpp
+  src/conformance/tolerance.cpp
+  src/conformance/manifest.cpp
+  src/conformance/suite_export.cpp
+  src/conformance/suite_check.cpp
+  src/conformance/primitives_covering.cpp
+  src/conformance/report.cpp
+)
+target_link_libraries(refsplat_conformance PUBLIC refsplat_io refsplat_splat refsplat_raster
+                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
 # Everything, for programs that use the whole library.
 add_library(refsplat INTERFACE)
 target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_scene refsplat_raster refsplat_volume
@@ -191,8 +207,8 @@ target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_sce
 # The command line: its parser and galleries (a library the fuzzer links
 # too) and the program.
 add_library(refsplat_tools STATIC tools/command_line.cpp tools/gallery.cpp tools/gallery_hairs.cpp
-            tools/gallery_noise.cpp tools/progress.cpp)
-target_link_libraries(refsplat_tools PUBLIC refsplat refsplat_demo CLI11::CLI11 fmt::fmt)
+            tools/gallery_noise.cpp tools/progress.cpp tools/suite_command.cpp)
+target_link_libraries(refsplat_tools PUBLIC refsplat refsplat_demo refsplat_conformance CLI11::CLI11 fmt::fmt)
 target_include_directories(refsplat_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 add_executable(refsplat_cli tools/refsplat.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)

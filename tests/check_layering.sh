@@ -14,6 +14,7 @@ declare -A allowed=(
   [io]="io scene splat raster volume util"
   [demo]="demo splat raster util"
   [glreplay]="glreplay raster util"
+  [conformance]="conformance io scene splat raster volume util"
 )
 status=0
 for dir in src/*/; do

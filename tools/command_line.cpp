@@ -133,6 +133,31 @@ CommandLineParser::CommandLineParser(CommandLine& cl)
   replay->add_option("-o,--output", cl.replay.out, "output image (.png, .exr, .tif)")->required();
   add_raster_flags(replay, cl.replay.flags);
 
+  auto* suite = app.add_subcommand("suite", "the conformance kit: export a suite, replay it through OpenGL, check "
+                                            "any renderer's images (docs/conformance.md)");
+  suite->require_subcommand(1);
+  auto& su = cl.suite;
+  auto* sx = suite->add_subcommand("export", "write the suite's DrawLists, scenes, reference images and manifest");
+  sx->add_option("dir", su.dir, "the suite folder (made if absent)")->required();
+  sx->add_option("--set", su.set, "core (the GL rules), techniques (typical frames) or all")
+      ->check(CLI::IsMember({"core", "techniques", "all"}))
+      ->capture_default_str();
+  sx->add_option("--threads", su.threads, "worker threads (0: all cores; the files are the same either way)")
+      ->check(CLI::Range(0, 1024));
+  auto* sr = suite->add_subcommand("run", "replay every case through OpenGL (refsplat-gl) and check the read-backs "
+                                          "(exit 0 pass, 1 warn, 2 fail, 4 a damaged suite)");
+  sr->add_option("dir", su.dir, "the suite folder")->required();
+  sr->add_flag("--gl", su.gl, "replay through OpenGL in a headless context")->required();
+  sr->add_option("--context", su.context, "egl, osmesa, or auto (EGL, else OSMesa)")
+      ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
+      ->capture_default_str();
+  sr->add_option("-o,--output", su.out, "folder for the read-backs, report.html and junit.xml (default DIR/gl-CONTEXT)");
+  auto* sc = suite->add_subcommand("check", "check another renderer's images, named <case id>.png (or .exr, .tif), "
+                                            "against the suite (exit 0 pass, 1 warn, 2 fail, 4 a damaged suite)");
+  sc->add_option("dir", su.dir, "the suite folder")->required();
+  sc->add_option("--images", su.images, "the folder of the images to check")->required();
+  sc->add_option("-o,--output", su.out, "folder for report.html and junit.xml (default: the images' folder)");
+  for (CLI::App* sub : {sx, sr, sc}) sub->callback([&su, sub] { su.action = sub->get_name(); });
 }
 
 CommandLineParser::~CommandLineParser() = default;
@@ -211,6 +236,8 @@ void check_command_line(const CommandLine& cl) {
     check_outputs({cl.demo.out, cl.demo.record});
   } else if (c == "replay") {
     check_outputs({cl.replay.out});
+  } else if (c == "suite" && cl.suite.action == "check") {
+    check_outputs({(std::filesystem::path(cl.suite.out.empty() ? cl.suite.images : cl.suite.out) / "report.html").string()});
   }
 }
 

@@ -80,6 +80,12 @@ struct CommandLine {
     std::string in, out;
     RasterFlags flags;
   } replay;
+  struct {
+    std::string action;  // export, run or check
+    std::string dir, set = "all", images, out, context = "auto";
+    bool gl = false;
+    int threads = 0;
+  } suite;
 };
 
 // The exit codes (docs/reliability.md): 0 done; 1 an error (bad input, a

@@ -22,6 +22,8 @@
 #include "gallery.h"
 #include "command_line.h"
 #include "progress.h"
+#include "suite_command.h"
+#include "conformance/primitives_covering.h"
 #include "io/animation.h"
 #include "io/cf_time.h"
 #include "io/atomic_file.h"
@@ -74,44 +76,6 @@ void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat f
   fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", out, dl.width(), dl.height(),
              st.primitives, st.culled, st.fragments, secs, hex64(hash_framebuffer(fb)));
   warn_if_culled(st.culled, st.primitives);
-}
-
-// Primitives of dl whose window-space bounds hold pixel (x, y) (bottom-up),
-// as "Kind #n (command c)", the first `most` of them.
-std::vector<std::string> primitives_covering(const DrawList& dl, int x, int y, size_t most) {
-  std::vector<std::string> out;
-  uint32_t state = 0;
-  uint64_t n = 0;
-  for (size_t ci = 0; ci < dl.commands().size() && out.size() < most; ++ci) {
-    const Command& c = dl.commands()[ci];
-    if (c.op == Op::SetState) state = c.index;
-    const PipelineState& st = dl.states()[state];
-    auto check = [&](float x0, float y0, float x1, float y1, const char* kind, uint64_t index) {
-      if (x + 1 > x0 && x < x1 && y + 1 > y0 && y < y1 && out.size() < most)
-        out.push_back(fmt::format("{} #{} (command {}, state {})", kind, index, ci, state));
-    };
-    if (c.op == Op::Triangles || c.op == Op::Quads) {
-      const uint32_t per = c.op == Op::Triangles ? 3 : 4;
-      for (uint32_t i = 0; i < c.count; i += per, ++n) {
-        float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
-        for (uint32_t k = 0; k < per; ++k) {
-          const Vertex& v = dl.vertices()[c.index + i + k];
-          x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
-        }
-        check(x0, y0, x1, y1, per == 3 ? "triangle" : "quad", n);
-      }
-    } else if (c.op == Op::Lines || c.op == Op::Points) {
-      const uint32_t per = c.op == Op::Lines ? 2 : 1;
-      const float r = 0.5f * (c.op == Op::Lines ? st.line_width : st.point_size) + 1.0f;
-      for (uint32_t i = 0; i < c.count; i += per, ++n) {
-        const LineVertex& a = dl.line_vertices()[c.index + i];
-        const LineVertex& b = dl.line_vertices()[c.index + i + per - 1];
-        check(std::min(a.x, b.x) - r, std::min(a.y, b.y) - r, std::max(a.x, b.x) + r, std::max(a.y, b.y) + r,
-              per == 2 ? "line" : "point", n);
-      }
-    }
-  }
-  return out;
 }
 
 // One line per field: kind, value range, missing points.
@@ -366,7 +330,7 @@ int main(int argc, char** argv) {
       if (!d.drawlist.empty() && fr.max_error > 0) {
         const DrawList dl = read_drawlist_file(d.drawlist);
         const int gy = dl.height() - 1 - fr.max_y;  // the DrawList's rows are bottom-up
-        const auto prims = primitives_covering(dl, fr.max_x, gy, 10);
+        const auto prims = conformance::primitives_covering(dl, fr.max_x, gy, 10);
         fmt::print("primitives at the worst pixel ({}, {} in window coordinates): {}\n", fr.max_x, gy,
                    prims.empty() ? std::string("none") : fmt::format("{}", fmt::join(prims, "; ")));
       }
@@ -386,6 +350,13 @@ int main(int argc, char** argv) {
       const DrawList dl = make_demo_drawlist(cl.demo.size, cl.demo.size);
       if (!cl.demo.record.empty()) write_drawlist_file(dl, cl.demo.record);
       render_drawlist(dl, cl.demo.flags, cl.demo.flags.color_format(ColorFormat::Float32), cl.demo.out);
+    } else if (command == "suite") {
+      try {
+        return run_suite_command(cl);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "refsplat: error: %s\n", e.what());
+        return cl.suite.action == "export" ? 1 : 4;  // run and check: 1 and 2 mean warn and fail
+      }
     } else if (command == "replay") {
       render_drawlist(read_drawlist_file(cl.replay.in), cl.replay.flags,
                       cl.replay.flags.color_format(ColorFormat::Float32), cl.replay.out);

@@ -12,7 +12,7 @@ CompareResult compare_images(const ImageF& a, const ImageF& b, double threshold)
   return detail::image_plugin().compare_images(a, b, threshold);
 }
 
-void write_heat_map(const ImageF& a, const ImageF& b, double scale, const std::string& path) {
+std::vector<uint8_t> heat_map_rgba8(const ImageF& a, const ImageF& b, double scale) {
   if (a.width != b.width || a.height != b.height) throw std::invalid_argument("images differ in size");
   const ColorMap cmap = ColorMap::named("cold-to-hot");
   std::vector<uint8_t> rgba(size_t(a.width) * a.height * 4);
@@ -23,7 +23,11 @@ void write_heat_map(const ImageF& a, const ImageF& b, double scale, const std::s
     for (int c = 0; c < 3; ++c) rgba[p * 4 + c] = uint8_t(std::lround(col[c] * 255));
     rgba[p * 4 + 3] = 255;
   }
-  write_rgba8_image(rgba, a.width, a.height, path, false);
+  return rgba;
+}
+
+void write_heat_map(const ImageF& a, const ImageF& b, double scale, const std::string& path) {
+  write_rgba8_image(heat_map_rgba8(a, b, scale), a.width, a.height, path, false);
 }
 
 }  // namespace refsplat

@@ -24,6 +24,7 @@ CompareResult compare_images(const ImageF& a, const ImageF& b, double threshold)
 
 // A heat map of the per-pixel maximum channel error, scaled so that `scale`
 // is full red; written as an RGB PNG.
+std::vector<uint8_t> heat_map_rgba8(const ImageF& a, const ImageF& b, double scale);  // top-down RGBA8
 void write_heat_map(const ImageF& a, const ImageF& b, double scale, const std::string& path);
 
 }  // namespace refsplat

@@ -83,6 +83,11 @@ void write_rgba8_image(const std::vector<uint8_t>& rgba, int width, int height, 
   write_pixels(path, width, height, false, rgba.data(), alpha);
 }
 
+std::vector<uint8_t> encode_png_rgba8(const std::vector<uint8_t>& rgba, int width, int height, bool alpha) {
+  if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("encode_png_rgba8: size mismatch");
+  return detail::encode_png(rgba.data(), width, height, alpha, "an inline PNG");
+}
+
 ImageF read_image(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".png" && ext != ".exr") return detail::image_plugin().read_image(path);
@@ -106,6 +111,7 @@ ImageF read_image(const std::string& path) {
   img.width = png.width;
   img.height = png.height;
   img.rgba.resize(size_t(png.width) * png.height * 4);
+  img.file_channels = png.channels;
   detail::expand_to_rgba(png.values.data(), png.channels, size_t(png.width) * png.height, img.rgba.data());
   return img;
 }

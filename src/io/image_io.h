@@ -25,11 +25,16 @@ void write_image(const Framebuffer& fb, const std::string& path, bool alpha = fa
 void write_rgba8_image(const std::vector<uint8_t>& rgba, int width, int height, const std::string& path,
                        bool alpha = true);
 
+// Top-down RGBA8 pixels as PNG bytes (RGB when !alpha), for pages that
+// carry their images inline.
+std::vector<uint8_t> encode_png_rgba8(const std::vector<uint8_t>& rgba, int width, int height, bool alpha = true);
+
 // Reads any image OpenImageIO can read as top-down float RGBA (missing
 // channels: colour from the first channel, alpha 1).
 struct ImageF {
   int width = 0, height = 0;
   std::vector<float> rgba;
+  int file_channels = 4;  // the file's own: 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA (alpha 1 where it had none)
 };
 ImageF read_image(const std::string& path);
 

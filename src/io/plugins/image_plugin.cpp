@@ -77,6 +77,7 @@ ImageF read_image(const std::string& path) {
   img.width = spec.width;
   img.height = spec.height;
   img.rgba.resize(size_t(spec.width) * spec.height * 4);
+  img.file_channels = std::min(spec.nchannels, 4);
   detail::expand_to_rgba(raw.data(), spec.nchannels, size_t(spec.width) * spec.height, img.rgba.data());
   return img;
 }

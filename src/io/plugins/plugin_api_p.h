@@ -22,7 +22,7 @@
 
 namespace refsplat::detail {
 
-constexpr int kPluginApiVersion = 1;
+constexpr int kPluginApiVersion = 2;  // 2: ImageF::file_channels
 
 using WriteBytesFn = void (*)(const std::string& path, std::span<const uint8_t> bytes);
 
