@@ -29,8 +29,9 @@ add_executable(refsplat_tests
   gl_rules_test.cpp
   volume_file_test.cpp
   memory_limit_test.cpp
+  conformance_test.cpp
 )
-target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
+target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo refsplat_conformance PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 gtest_discover_tests(refsplat_tests DISCOVERY_TIMEOUT 60)
 

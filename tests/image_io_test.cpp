@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -55,6 +56,24 @@ TEST(ImageIo, PngAndExrRoundTrip) {
   for (const auto& entry : fs::directory_iterator(dir)) files += entry.is_regular_file();
   EXPECT_EQ(files, 2);
   fs::remove_all(dir);
+}
+
+// OpenImageIO stamps an EXR with the time of the write (its capDate
+// attribute) unless told a date: refsplat gives an empty one, so the same
+// frame written a second later is the same bytes.
+TEST(ImageIo, AnExrCarriesNoDateSoTheSameFrameIsTheSameBytes) {
+  const fs::path path = fs::temp_directory_path() / "refsplat_no_date.exr";
+  Framebuffer fb(8, 8, ColorFormat::Float32);
+  write_image(fb, path.string(), true);
+  const std::vector<uint8_t> bytes = read_file_bytes(path.string());
+  const std::string text(bytes.begin(), bytes.end());
+  const std::string attr("capDate\0string\0", 15);
+  const size_t at = text.find(attr);
+  ASSERT_NE(at, std::string::npos) << "no capDate attribute at all";
+  ASSERT_LE(at + attr.size() + 4, bytes.size());
+  uint32_t size = 0;
+  std::memcpy(&size, bytes.data() + at + attr.size(), 4);
+  EXPECT_EQ(size, 0u) << "capDate holds " << text.substr(at + attr.size() + 4, size);
 }
 
 TEST(ImageIo, FailedWritesLeaveNothing) {

@@ -38,6 +38,9 @@ std::vector<uint8_t> encode_pixels(const std::string& path, int width, int heigh
   return encode(path, [&](OIIO::ImageOutput& out) {
     OIIO::ImageSpec spec(width, height, alpha ? 4 : 3, type);
     spec.attribute("Software", "refsplat");
+    // No date: OpenImageIO stamps an EXR (capDate) with the time of the
+    // write when none is given, and the same frame must be the same bytes.
+    spec.attribute("DateTime", "");
     // The framebuffer holds GL colours with straight (unassociated) alpha;
     // without this OpenImageIO would un-premultiply them on the way out.
     spec.attribute("oiio:UnassociatedAlpha", 1);
