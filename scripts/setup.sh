@@ -9,7 +9,7 @@ packages=(
   libopenimageio-dev openimageio-tools libglm-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libhwy-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
-  fonts-dejavu-core
+  fonts-dejavu-core chromium
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6
   libnetcdf-dev netcdf-bin zlib1g-dev libncarg-data clang libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest

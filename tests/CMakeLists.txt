@@ -44,6 +44,12 @@ if(REFSPLAT_GL)
   add_test(NAME gl_osmesa_fallback COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gl_fallback_test.sh
                                            $<TARGET_FILE:refsplat_cli> $<TARGET_FILE:refsplat_gl>)
   set_tests_properties(gl_osmesa_fallback PROPERTIES SKIP_RETURN_CODE 77)
+  # The conformance kit end to end: Mesa through EGL and OSMesa, a wrong
+  # blend, the report in headless Chromium, damaged suites.
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME conformance_kit COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/conformance_kit_test.py
+                                        $<TARGET_FILE:refsplat_cli>)
+  set_tests_properties(conformance_kit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 # The sanitizer jobs (scripts/sanitize.sh): ASan + UBSan over the whole suite

@@ -363,7 +363,8 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "refsplat: error: %s\n", e.what());
-    return command == "diff" ? 4 : 1;  // diff's 1 means "warn"
+    // diff's and suite check's 1 means "warn": their errors are 4.
+    return command == "diff" || (command == "suite" && cl.suite.action != "export") ? 4 : 1;
   }
   return 0;
 }
