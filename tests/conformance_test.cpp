@@ -103,7 +103,7 @@ TEST(ConformanceSuite, ExportIsTheSameBytesForAnyThreadCountAndCasesKeepTheirIma
   EXPECT_EQ(files, 1 + 3 * ma.cases.size() + suite_cases("techniques").size());  // manifest, rsdl + png + exr, scenes
   std::string all;
   for (const CaseEntry& c : ma.cases) all += c.id + c.unorm8_hash + c.float_hash + c.file_hashes.at(c.id + ".rsdl");
-  EXPECT_EQ(hex64(hash_bytes(reinterpret_cast<const uint8_t*>(all.data()), all.size())), "13775798ecd14e89");
+  EXPECT_EQ(hex64(hash_bytes(reinterpret_cast<const uint8_t*>(all.data()), all.size())), "1e3bd1684efb449f");
 }
 
 TEST(ConformanceSuite, TheReferencesPassAgainstThemselvesAsPngAndAsExr) {
@@ -147,8 +147,8 @@ TEST(ConformanceSuite, AWrongBlendFailsExactlyThatCaseAndTheReportsNameItFirst) 
 }
 
 // texture-rgba-modulate-linear's class allows no pixel off by more than 3
-// steps, and up to 8 % off by more than 1 (a warning above 5.1 %): 2 steps
-// on 819 of its 16,384 pixels (5.0 %) pass, on 1,000 (6.1 %) warn, on
+// steps, and up to 8 % off by more than 1 (a warning above 4.4 %): 2 steps
+// on 704 of its 16,384 pixels (4.3 %) pass, on 1,000 (6.1 %) warn, on
 // 1,500 (9.2 %) fail, and 4 steps on one pixel fails.
 TEST(ConformanceSuite, ToleranceLimitsPassWarnAndFailWhereTheManifestSays) {
   const std::string id = "texture-rgba-modulate-linear";
@@ -167,7 +167,8 @@ TEST(ConformanceSuite, ToleranceLimitsPassWarnAndFailWhereTheManifestSays) {
     EXPECT_EQ(r.passed + 1 >= r.cases.size(), true);
     return result_of(r, id).verdict;
   };
-  EXPECT_EQ(verdict_with(819, 2), Verdict::Pass);
+  EXPECT_EQ(verdict_with(704, 2), Verdict::Pass);
+  EXPECT_EQ(verdict_with(730, 2), Verdict::Warn);  // 4.46 %
   EXPECT_EQ(verdict_with(1000, 2), Verdict::Warn);
   EXPECT_EQ(verdict_with(1500, 2), Verdict::Fail);
   EXPECT_EQ(verdict_with(1, 4), Verdict::Fail);

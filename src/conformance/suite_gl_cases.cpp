@@ -53,7 +53,10 @@ Texture random_texture(CaseRng& rng, TexFormat fmt, int size) {
   return Texture::from_u8(fmt, size, size, std::move(texels));
 }
 
-// 40 textured, coloured, blended squares of random size and place.
+// 40 textured, coloured, blended squares of random size and place, the
+// wrap modes taking turns and every other square's texture coordinates
+// running from -0.5 to 1.5, so that every format x filter x environment
+// case also covers every wrap mode.
 DrawList textured_quads(TexFormat fmt, TexEnvMode mode, TexFilter filter, uint64_t seed) {
   CaseRng rng{seed};
   DrawList dl(128, 128);
@@ -64,11 +67,15 @@ DrawList textured_quads(TexFormat fmt, TexEnvMode mode, TexFilter filter, uint64
   st.env_mode = mode;
   st.env_color = {0.9f, 0.4f, 0.1f, 0.7f};
   st.min_filter = st.mag_filter = filter;
-  dl.set_state(st);
+  st.border_color = {1.0f, 0.5f, 0.0f, 0.8f};
   for (int i = 0; i < 40; ++i) {
+    st.wrap_s = st.wrap_t = TexWrap(i % 3);
+    dl.set_state(st);
     const float x = rng.range(-10, 110), y = rng.range(-10, 110), s = rng.range(8, 40);
+    const float lo = i % 2 ? -0.5f : 0.0f, hi = i % 2 ? 1.5f : 1.0f;
     const Rgba c{rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0.3f, 1)};
-    dl.quad(V(x, y, 0.5f, c, 0, 0), V(x + s, y, 0.5f, c, 1, 0), V(x + s, y + s, 0.5f, c, 1, 1), V(x, y + s, 0.5f, c, 0, 1));
+    dl.quad(V(x, y, 0.5f, c, lo, lo), V(x + s, y, 0.5f, c, hi, lo), V(x + s, y + s, 0.5f, c, hi, hi),
+            V(x, y + s, 0.5f, c, lo, hi));
   }
   return dl;
 }
@@ -249,7 +256,7 @@ std::vector<SuiteCase> gl_rule_cases() {
         const uint64_t seed = uint64_t(fmt) * 10 + uint64_t(mode) + 100 * uint64_t(filter);
         add("texture-" + slug(to_string(fmt)) + "-" + slug(to_string(mode)) + "-" + slug(to_string(filter)),
             std::string("a ") + to_string(fmt) + " texture, " + to_string(filter) + " filter, " + to_string(mode) +
-                " environment (GL 1.5 3.8.8, 3.8.13), on blended coloured squares",
+                " environment, each wrap mode (GL 1.5 3.8.7, 3.8.8, 3.8.13), on blended coloured squares",
             filter == TexFilter::Linear ? "texture-linear" : "texture-nearest",
             [=] { return textured_quads(fmt, mode, filter, seed); });
       }

@@ -15,12 +15,12 @@ const char* kSource = "refsplat suite run --gl, suite version 1, Mesa 22.3.6 llv
 std::vector<ToleranceClass> make_classes() {
   return {
       {"texture-linear", "LINEAR filter weights and the texture environment's arithmetic may be fixed point (llvmpipe lerps with 8-bit weights)",
-       {{3, 0, 0}, {1, 8, 5.1}},
-       {{"llvmpipe", 3, 5.029, 0.000}, {"softpipe", 1, 0.000, 0.000}},
+       {{3, 0, 0}, {1, 8, 4.4}},
+       {{"llvmpipe", 3, 4.315, 0.000}, {"softpipe", 1, 0.000, 0.000}},
        kSource},
       {"texture-nearest", "where s or t falls on a texel boundary the interpolated coordinate's precision picks either texel (GL 1.5 3.8.8); the environment's arithmetic as for LINEAR",
-       {{1, 7.5, 5}, {3, 5, 3.5}},
-       {{"llvmpipe", 237, 4.932, 0.911}, {"softpipe", 237, 3.429, 3.429}},
+       {{1, 7.5, 5.1}, {3, 5, 3.5}},
+       {{"llvmpipe", 237, 5.078, 0.911}, {"softpipe", 237, 3.429, 3.429}},
        kSource},
       {"blend", "blending may be done in fixed point; the result is within a rounding step (GL 1.5 4.1.8)",
        {{1, 0, 0}},
