@@ -76,9 +76,11 @@ export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:atexit_sleep_ms=0:s
 t0=$SECONDS
 if [ "$kind" = address ]; then
   # Everything but what builds its own trees (the architecture and install
-  # checks) or needs an instrumented Python, and the interruption test (its
-  # reference renders took 196 s under ASan; TSan runs it).
-  ctest --test-dir "$dir" --output-on-failure -j2 -E '^(arch|install|python|interrupt)$' >>"$log" 2>&1 || fail "the suite under ASan + UBSan"
+  # checks) or needs an instrumented Python, the interruption test (its
+  # reference renders took 196 s under ASan; TSan runs it) and the
+  # conformance kit's end-to-end run (231 Mesa replays in child processes;
+  # the kit's own code runs here in the ConformanceSuite unit tests).
+  ctest --test-dir "$dir" --output-on-failure -j2 -E '^(arch|install|python|interrupt|conformance_kit)$' >>"$log" 2>&1 || fail "the suite under ASan + UBSan"
   say "suite in $((SECONDS - t0)) s"
   t0=$SECONDS
   REFSPLAT_FUZZ_BUILD="$dir" scripts/fuzz.sh --ci >>"$log" 2>&1 || fail "the fuzzers' fixed-seed pass"

@@ -63,6 +63,22 @@ for driver, context in (("llvmpipe", "egl"), ("llvmpipe", "osmesa"), ("softpipe"
     r = results(out)
     check(r["summary"]["passed"] == len(ids) and driver in r["renderer"] and f"({context})" in r["renderer"],
           f"{driver} through {context}: {r['summary']} ({r['renderer']})")
+    # The manifest's measured numbers are this driver's worst case per
+    # class, on the Mesa they were measured on: measured, not guessed.
+    if "Mesa 22.3.6" in r["renderer"]:
+        worst = {}
+        for c in r["cases"]:
+            w = worst.setdefault(c["tolerance"], [0, 0.0, 0.0])
+            w[:] = [max(w[0], c["max_lsb"]), max(w[1], c["over1_percent"]), max(w[2], c["over3_percent"])]
+        off = []
+        for name, w in worst.items():
+            rec = manifest["tolerance_classes"][name]["measured"][driver]
+            if (rec["max_lsb"], round(rec["over1_percent"], 3), round(rec["over3_percent"], 3)) != \
+                    (w[0], round(w[1], 3), round(w[2], 3)):
+                off.append(f"{name}: recorded {rec}, measured {w}")
+        check(not off, f"{driver}: the manifest's numbers are what this run measured {off}")
+    else:
+        print(f"note: not Mesa 22.3.6 ({r['renderer']}): the recorded numbers are not compared")
 
 # 2. One wrong blend: blend-src-dst-color drawn with SRC_COLOR instead.
 cand = os.path.join(work, "candidates")

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <set>
 
+#include <unistd.h>
+
 #include "conformance/manifest.h"
 #include "conformance/report.h"
 #include "conformance/suite.h"
@@ -25,8 +27,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// This process's own folder (ctest runs the tests as parallel processes),
+// removed when the process ends.
+const fs::path& process_dir() {
+  static const struct Root {
+    fs::path path = fs::path(testing::TempDir()) / ("refsplat_conformance_" + std::to_string(::getpid()));
+    ~Root() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } root;
+  return root.path;
+}
+
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) / ("refsplat_conformance_" + name);
+  const fs::path d = process_dir() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -103,7 +118,7 @@ TEST(ConformanceSuite, ExportIsTheSameBytesForAnyThreadCountAndCasesKeepTheirIma
   EXPECT_EQ(files, 1 + 3 * ma.cases.size() + suite_cases("techniques").size());  // manifest, rsdl + png + exr, scenes
   std::string all;
   for (const CaseEntry& c : ma.cases) all += c.id + c.unorm8_hash + c.float_hash + c.file_hashes.at(c.id + ".rsdl");
-  EXPECT_EQ(hex64(hash_bytes(reinterpret_cast<const uint8_t*>(all.data()), all.size())), "1e3bd1684efb449f");
+  EXPECT_EQ(hex64(hash_bytes(reinterpret_cast<const uint8_t*>(all.data()), all.size())), "da5fc02b26bc4da0");
 }
 
 TEST(ConformanceSuite, TheReferencesPassAgainstThemselvesAsPngAndAsExr) {

@@ -7,6 +7,7 @@
 
 #include "conformance/suite_cases.h"
 #include "raster/texture.h"
+#include "util/pinned_math.h"
 
 namespace refsplat::conformance {
 namespace {
@@ -183,7 +184,7 @@ DrawList random_lines(bool smooth, float width, uint64_t seed) {
   for (int i = 0; i < 60; ++i) {
     const float x = rng.range(10, 118), y = rng.range(10, 118), a = rng.range(0, 6.283f), l = rng.range(5, 40);
     dl.line({x, y, 0, 1, rng.range(0, 1), 0.5f, 1},
-            {x + l * std::cos(a), y + l * std::sin(a), 0, 0.2f, 1, rng.range(0, 1), 1});
+            {x + l * pm::cos(a), y + l * pm::sin(a), 0, 0.2f, 1, rng.range(0, 1), 1});
   }
   return dl;
 }
