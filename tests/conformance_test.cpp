@@ -118,7 +118,7 @@ TEST(ConformanceSuite, ExportIsTheSameBytesForAnyThreadCountAndCasesKeepTheirIma
   EXPECT_EQ(files, 1 + 3 * ma.cases.size() + suite_cases("techniques").size());  // manifest, rsdl + png + exr, scenes
   std::string all;
   for (const CaseEntry& c : ma.cases) all += c.id + c.unorm8_hash + c.float_hash + c.file_hashes.at(c.id + ".rsdl");
-  EXPECT_EQ(hex64(hash_bytes(reinterpret_cast<const uint8_t*>(all.data()), all.size())), "da5fc02b26bc4da0");
+  EXPECT_EQ(hex64(hash_bytes(reinterpret_cast<const uint8_t*>(all.data()), all.size())), "19f54447c158982f");
 }
 
 TEST(ConformanceSuite, TheReferencesPassAgainstThemselvesAsPngAndAsExr) {

@@ -182,9 +182,11 @@ DrawList random_lines(bool smooth, float width, uint64_t seed) {
   st.line_width = width;
   dl.set_state(st);
   for (int i = 0; i < 60; ++i) {
+    // Each draw in its own statement: the order in which a call's
+    // arguments are evaluated is unspecified (GCC and clang differ).
     const float x = rng.range(10, 118), y = rng.range(10, 118), a = rng.range(0, 6.283f), l = rng.range(5, 40);
-    dl.line({x, y, 0, 1, rng.range(0, 1), 0.5f, 1},
-            {x + l * pm::cos(a), y + l * pm::sin(a), 0, 0.2f, 1, rng.range(0, 1), 1});
+    const float g0 = rng.range(0, 1), b1 = rng.range(0, 1);
+    dl.line({x, y, 0, 1, g0, 0.5f, 1}, {x + l * pm::cos(a), y + l * pm::sin(a), 0, 0.2f, 1, b1, 1});
   }
   return dl;
 }
@@ -229,8 +231,11 @@ DrawList shaded_triangles(ShadeModel model) {
   dl.set_state(st);
   std::vector<Vertex> v;
   for (int i = 0; i < 12; ++i)
-    for (int k = 0; k < 3; ++k)
-      v.push_back(V(rng.range(-4, 68), rng.range(-4, 68), 0.5f, {rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), 1}));
+    for (int k = 0; k < 3; ++k) {
+      const float x = rng.range(-4, 68), y = rng.range(-4, 68);
+      const Rgba c{rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), 1};  // a braced list is evaluated in order
+      v.push_back(V(x, y, 0.5f, c));
+    }
   dl.triangles(v);
   return dl;
 }
