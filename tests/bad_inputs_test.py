@@ -255,6 +255,19 @@ cases = [
     ("out-animate-disk-full", ["animate", *EX, "--frames", "2", "-o", O("f%02d.png")], 1, "cannot write " + O("f00.png"),
      {"fsize": 16}),
     ("out-disk-full-tmpfs", ["render", *EX, "-o", "TMPFS/x.png"], 1, "cannot write TMPFS/x.png", {"tmpfs": True}),
+    # the conformance kit (suite run and check: 4 for a damaged suite)
+    ("suite-no-action", ["suite"], USAGE, "A subcommand is required"),
+    ("suite-set-unknown", ["suite", "export", O("kit"), "--set", "most"], USAGE, "--set: most not in {core,techniques,all}"),
+    ("suite-run-without-gl", ["suite", "run", fx], USAGE, "--gl is required"),
+    ("suite-check-not-a-suite", ["suite", "check", fx, "--images", fx], 4, fx + " is not a suite: it has no manifest.json"),
+    ("suite-check-report-missing-dir", ["suite", "check", fx, "--images", fx, "-o", O("no")], 4,
+     "cannot write " + O("no/report.html") + ": directory"),
+    ("suite-export-read-only-dir", ["suite", "export", os.path.join(ro, "kit")], 1,
+     "cannot make the suite folder " + os.path.join(ro, "kit"), {"nobody": as_nobody, "dir": ro}),
+    ("suite-export-disk-full-ulimit", ["suite", "export", O("kit"), "--set", "core"], 1, "cannot write " + O("kit/"),
+     {"fsize": 16}),
+    ("suite-export-disk-full-tmpfs", ["suite", "export", "TMPFS/kit", "--set", "core"], 1, "cannot write TMPFS/kit/",
+     {"tmpfs": True}),
 ]
 if have_ncgen:
     cases += [

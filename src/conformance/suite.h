@@ -15,7 +15,9 @@ namespace refsplat::conformance {
 // if absent): <id>.rsdl, <id>.json for technique cases, <id>.png (8-bit
 // framebuffer, RGBA) and <id>.exr (float), then manifest.json. The bytes do
 // not depend on the machine or the thread count (0 = all cores). progress,
-// if set, is called after each case with (done, total).
+// if set, is called after each case with (done, total). A failed export
+// (a full disk) removes the suite's files it reached, and the folder if it
+// made it, and throws: no half suite is left behind.
 Manifest export_suite(const std::string& dir, const std::string& set, int threads = 0,
                       const std::function<void(size_t, size_t)>& progress = {});
 

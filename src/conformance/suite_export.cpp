@@ -29,14 +29,8 @@ Framebuffer render_reference(const DrawList& dl, ColorFormat format, int threads
   return fb;
 }
 
-}  // namespace
-
-Manifest export_suite(const std::string& dir, const std::string& set, int threads,
-                      const std::function<void(size_t, size_t)>& progress) {
-  const std::vector<SuiteCase> cases = suite_cases(set);  // checks the set's name first
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw std::runtime_error("cannot make the suite folder " + dir + ": " + ec.message());
+Manifest export_cases(const std::string& dir, const std::string& set, const std::vector<SuiteCase>& cases, int threads,
+                      const std::function<void(size_t, size_t)>& progress, std::vector<std::string>& written) {
   Manifest m;
   m.version = kSuiteVersion;
   m.refsplat_version = REFSPLAT_VERSION;
@@ -52,16 +46,20 @@ Manifest export_suite(const std::string& dir, const std::string& set, int thread
       e.file_hashes[name] = file_hash((fs::path(dir) / name).string());
     };
     const std::string base = (fs::path(dir) / c.id).string();
+    written.push_back(base + ".rsdl");  // before the write: a failed write removes its own temporary only
     write_drawlist_file(dl, base + ".rsdl");
     put("drawlist", c.id + ".rsdl");
     if (!c.scene_json.empty()) {
+      written.push_back(base + ".json");
       write_bytes_atomically(base + ".json", {reinterpret_cast<const uint8_t*>(c.scene_json.data()), c.scene_json.size()});
       put("scene", c.id + ".json");
     }
     const Framebuffer u8 = render_reference(dl, ColorFormat::Unorm8, threads);
+    written.push_back(base + ".png");
     write_image(u8, base + ".png", true);
     put("png", c.id + ".png");
     const Framebuffer f32 = render_reference(dl, ColorFormat::Float32, threads);
+    written.push_back(base + ".exr");
     write_image(f32, base + ".exr", true);
     put("exr", c.id + ".exr");
     e.unorm8_hash = hex64(hash_framebuffer(u8));
@@ -76,9 +74,31 @@ Manifest export_suite(const std::string& dir, const std::string& set, int thread
     for (const std::string& u : used_classes)
       if (u == t.name) m.classes.push_back(t);
   const std::string text = manifest_json(m);
+  written.push_back((fs::path(dir) / "manifest.json").string());
   write_bytes_atomically((fs::path(dir) / "manifest.json").string(),
                          {reinterpret_cast<const uint8_t*>(text.data()), text.size()});
   return m;
+}
+
+}  // namespace
+
+Manifest export_suite(const std::string& dir, const std::string& set, int threads,
+                      const std::function<void(size_t, size_t)>& progress) {
+  const std::vector<SuiteCase> cases = suite_cases(set);  // checks the set's name first
+  std::error_code ec;
+  const bool existed = fs::exists(dir, ec);
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw std::runtime_error("cannot make the suite folder " + dir + ": " + ec.message());
+  // A failed export (a full disk, a bad case) takes back what it wrote:
+  // half a suite is not left looking like one.
+  std::vector<std::string> written;
+  try {
+    return export_cases(dir, set, cases, threads, progress, written);
+  } catch (...) {
+    for (const std::string& f : written) fs::remove(f, ec);
+    if (!existed) fs::remove(dir, ec);
+    throw;
+  }
 }
 
 Manifest read_suite(const std::string& dir) {
