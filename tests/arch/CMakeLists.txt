@@ -22,6 +22,6 @@ configure_file(${root}/src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/
 file(GLOB core CONFIGURE_DEPENDS ${root}/src/util/*.cpp ${root}/src/raster/*.cpp ${root}/src/volume/*.cpp
      ${root}/src/scene/*.cpp ${root}/src/splat/*.cpp)
 add_executable(arch_hashes arch_hashes.cpp ${core} ${root}/src/demo/demo_drawlist.cpp ${root}/src/io/image_hash.cpp
-               ${root}/tests/random_drawlist.cpp)
+               ${root}/tests/random_drawlist.cpp ${root}/src/conformance/suite_gl_cases.cpp)
 target_include_directories(arch_hashes PRIVATE ${root}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(arch_hashes PRIVATE TBB::tbb glm::glm)

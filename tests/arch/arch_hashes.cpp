@@ -8,6 +8,7 @@
 #include <exception>
 #include <string>
 
+#include "conformance/suite_cases.h"
 #include "demo/demo_drawlist.h"
 #include "io/image_hash.h"
 #include "raster/renderer.h"
@@ -58,6 +59,9 @@ int main() {
     print_hashes("tornado-noise-icons", SceneRenderer(icons, procedural_scene_volume(icons)).draw_list(1));
     print_hashes("demo", make_demo_drawlist(128, 128));
     print_hashes("random-stream", test::random_drawlist(42, 96, 64, 1500));
+    // The conformance suite's GL-rule cases: the suite must be the same
+    // bytes on any machine (docs/conformance.md).
+    for (const conformance::SuiteCase& c : conformance::gl_rule_cases()) print_hashes("suite-" + c.id, c.drawlist());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arch_hashes: %s\n", e.what());
     return 1;
