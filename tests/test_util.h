@@ -9,20 +9,12 @@
 #include "raster/drawlist.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
+#include "util/splitmix64.h"
 
 namespace refsplat::test {
 
-// SplitMix64: a tiny specified generator, so test inputs are the same on
-// every platform (std distributions are implementation-defined).
-struct Rng {
-  uint64_t s;
-  uint64_t next_u64() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return double(next_u64() >> 11) * (1.0 / 9007199254740992.0); }
+// Random test inputs, the same on every platform (util/splitmix64.h).
+struct Rng : SplitMix64 {
   float range(float lo, float hi) { return lo + float(uniform()) * (hi - lo); }
   int index(int n) { return int(next_u64() % uint64_t(n)); }
   bool coin(double p = 0.5) { return uniform() < p; }

@@ -8,20 +8,14 @@
 #include "conformance/suite_cases.h"
 #include "raster/texture.h"
 #include "util/pinned_math.h"
+#include "util/splitmix64.h"
 
 namespace refsplat::conformance {
 namespace {
 
-// splitmix64: small, fixed, and the same everywhere (std:: distributions are not).
-struct CaseRng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  float unit() { return float(next() >> 40) * (1.0f / 16777216.0f); }  // [0, 1), 24 bits
+// 24-bit floats from the fixed generator: every machine draws the same.
+struct CaseRng : SplitMix64 {
+  float unit() { return float(next_u64() >> 40) * (1.0f / 16777216.0f); }  // [0, 1)
   float range(float lo, float hi) { return lo + (hi - lo) * unit(); }
 };
 
@@ -50,7 +44,7 @@ PipelineState over_blend() {
 
 Texture random_texture(CaseRng& rng, TexFormat fmt, int size) {
   std::vector<uint8_t> texels(size_t(size) * size * size_t(channel_count(fmt)));
-  for (auto& t : texels) t = uint8_t(rng.next() >> 56);
+  for (auto& t : texels) t = uint8_t(rng.next_u64() >> 56);
   return Texture::from_u8(fmt, size, size, std::move(texels));
 }
 
