@@ -17,6 +17,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree
 import zlib
 
 REFSPLAT = os.path.abspath(sys.argv[1])
@@ -91,6 +92,10 @@ failed = [c["id"] for c in results(cand)["cases"] if c["verdict"] != "pass"]
 check(failed == ["blend-src-dst-color"], f"only the wrong blend fails: {failed}")
 check("FAIL blend-src-dst-color:" in p.stdout, "the summary on stdout names it")
 junit = open(os.path.join(cand, "junit.xml")).read()
+suites = xml.etree.ElementTree.fromstring(junit)  # well-formed, as a CI system reads it
+check(suites.tag == "testsuites" and len(suites.findall("./testsuite/testcase")) == len(ids)
+      and [t.get("name") for t in suites.iter("testcase") if t.find("failure") is not None] == ["blend-src-dst-color"],
+      "junit.xml parses: a test case per suite case, the one failure")
 check(junit.count("<failure") == 1 and 'name="blend-src-dst-color"><' in junit.replace(">\n", "><").replace("  ", ""),
       "junit.xml has one failure, that case's")
 
