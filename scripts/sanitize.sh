@@ -80,7 +80,8 @@ if [ "$kind" = address ]; then
   # reference renders took 196 s under ASan; TSan runs it) and the
   # conformance kit's end-to-end run (231 Mesa replays in child processes;
   # the kit's own code runs here in the ConformanceSuite unit tests).
-  ctest --test-dir "$dir" --output-on-failure -j2 -E '^(arch|install|python|interrupt|conformance_kit)$' >>"$log" 2>&1 || fail "the suite under ASan + UBSan"
+  ctest --test-dir "$dir" --output-on-failure -j2 --timeout 900 -E '^(arch|install|python|interrupt|conformance_kit)$' \
+    >>"$log" 2>&1 || fail "the suite under ASan + UBSan"
   say "suite in $((SECONDS - t0)) s"
   t0=$SECONDS
   REFSPLAT_FUZZ_BUILD="$dir" scripts/fuzz.sh --ci >>"$log" 2>&1 || fail "the fuzzers' fixed-seed pass"
@@ -88,8 +89,14 @@ if [ "$kind" = address ]; then
 else
   # The GoogleTest suite: every threaded path (raster tiles, generators,
   # traversal, noise tables) runs there at several thread counts. The
-  # OpenGL replays are left out: Mesa's own threads are not instrumented.
-  ctest --test-dir "$dir" --output-on-failure -j2 -E '^(arch|install|python|layering|pinned_math|cli_outputs|gl_.*|.*GlConformance.*)$' \
+  # OpenGL replays (and the conformance kit's, end to end) are left out:
+  # Mesa's own threads are not instrumented. So are the kit's unit tests:
+  # they write and read some hundred EXRs, whose OpenEXR locks made TSan's
+  # deadlock detector fail its own check and hang in its report; the kit
+  # has no threads of its own, and the raster it calls is covered here.
+  # A test that hangs fails after 15 minutes rather than holding CI.
+  ctest --test-dir "$dir" --output-on-failure -j2 --timeout 900 \
+    -E '^(arch|install|python|layering|pinned_math|cli_outputs|conformance_kit|gl_.*|.*GlConformance.*|ConformanceSuite\..*)$' \
     >>"$log" 2>&1 || fail "the suite under TSan"
   say "suite in $((SECONDS - t0)) s"
 fi
