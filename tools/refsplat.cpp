@@ -351,12 +351,7 @@ int main(int argc, char** argv) {
       if (!cl.demo.record.empty()) write_drawlist_file(dl, cl.demo.record);
       render_drawlist(dl, cl.demo.flags, cl.demo.flags.color_format(ColorFormat::Float32), cl.demo.out);
     } else if (command == "suite") {
-      try {
-        return run_suite_command(cl);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "refsplat: error: %s\n", e.what());
-        return cl.suite.action == "export" ? 1 : 4;  // run and check: 1 and 2 mean warn and fail
-      }
+      return run_suite_command(cl);  // its errors: the catch below
     } else if (command == "replay") {
       render_drawlist(read_drawlist_file(cl.replay.in), cl.replay.flags,
                       cl.replay.flags.color_format(ColorFormat::Float32), cl.replay.out);
