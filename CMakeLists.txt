@@ -199,6 +199,35 @@ add_library(refsplat_conformance STATIC
 target_link_libraries(refsplat_conformance PUBLIC refsplat_io refsplat_splat refsplat_raster
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
+# Cluster jobs (docs/clusters.md): frame shards and their manifests, the
+# job's ranks, bricked rendering. MPI is optional: without it a job runs as
+# one rank, or as shards a scheduler starts (--shard K/N).
+set(MPI_CXX_SKIP_MPICXX TRUE)  # the C API only, from C++
+find_package(MPI COMPONENTS CXX)
+# AUTO builds them when MPI is found, so that installing MPI later and
+# configuring again picks it up; ON requires MPI.
+set(REFSPLAT_MPI AUTO CACHE STRING "Build the MPI parts (mpirun jobs): AUTO, ON or OFF")
+set(REFSPLAT_WITH_MPI OFF)
+if(REFSPLAT_MPI STREQUAL "AUTO")
+  set(REFSPLAT_WITH_MPI ${MPI_CXX_FOUND})
+elseif(REFSPLAT_MPI)
+  set(REFSPLAT_WITH_MPI ON)
+endif()
+add_library(refsplat_cluster STATIC src/cluster/shard.cpp src/cluster/frame_manifest.cpp src/cluster/comm.cpp)
+target_link_libraries(refsplat_cluster PUBLIC refsplat_io refsplat_splat refsplat_raster
+                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+if(REFSPLAT_WITH_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "REFSPLAT_MPI is on but CMake found no MPI (Debian: libopenmpi-dev)")
+  endif()
+  target_sources(refsplat_cluster PRIVATE src/cluster/comm_mpi.cpp)
+  target_link_libraries(refsplat_cluster PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(refsplat_cluster PRIVATE REFSPLAT_HAVE_MPI)
+  message(STATUS "refsplat: MPI found (${MPI_CXX_LIBRARIES}): mpirun jobs are built")
+else()
+  message(STATUS "refsplat: no MPI (Debian: libopenmpi-dev): mpirun jobs are not built; --shard K/N works without")
+endif()
+
 # Everything, for programs that use the whole library.
 add_library(refsplat INTERFACE)
 target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_scene refsplat_raster refsplat_volume
@@ -207,8 +236,9 @@ target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_sce
 # The command line: its parser and galleries (a library the fuzzer links
 # too) and the program.
 add_library(refsplat_tools STATIC tools/command_line.cpp tools/gallery.cpp tools/gallery_hairs.cpp
-            tools/gallery_noise.cpp tools/progress.cpp tools/suite_command.cpp)
-target_link_libraries(refsplat_tools PUBLIC refsplat refsplat_demo refsplat_conformance CLI11::CLI11 fmt::fmt)
+            tools/gallery_noise.cpp tools/progress.cpp tools/suite_command.cpp
+            tools/animate_command.cpp tools/scene_commands.cpp)
+target_link_libraries(refsplat_tools PUBLIC refsplat refsplat_demo refsplat_conformance refsplat_cluster CLI11::CLI11 fmt::fmt)
 target_include_directories(refsplat_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 add_executable(refsplat_cli tools/refsplat.cpp)
 set_target_properties(refsplat_cli PROPERTIES OUTPUT_NAME refsplat)

@@ -13,6 +13,7 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6
   libnetcdf-dev netcdf-bin zlib1g-dev libncarg-data clang libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
+  libopenmpi-dev openmpi-bin
   g++-aarch64-linux-gnu qemu-user libtbb-dev:arm64
 )
 # The architecture check (tests/arch_test.sh) cross-builds for aarch64 with

@@ -75,6 +75,15 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME bad_inputs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.py $<TARGET_FILE:refsplat_cli>)
 add_test(NAME interrupt COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.py $<TARGET_FILE:refsplat_cli>)
 set_tests_properties(bad_inputs interrupt PROPERTIES TIMEOUT 600)
+# Frame jobs in shards and under mpirun, killed and resumed (docs/clusters.md).
+if(REFSPLAT_WITH_MPI)
+  set(with_mpi 1)
+else()
+  set(with_mpi 0)
+endif()
+add_test(NAME frame_jobs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame_jobs_test.py
+         $<TARGET_FILE:refsplat_cli> ${with_mpi})
+set_tests_properties(frame_jobs PROPERTIES TIMEOUT 900)
 
 # The installed package, and the Python module's pytest suite.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}

@@ -15,6 +15,7 @@ declare -A allowed=(
   [demo]="demo splat raster util"
   [glreplay]="glreplay raster util"
   [conformance]="conformance io scene splat raster volume util"
+  [cluster]="cluster io scene splat raster volume util"
 )
 status=0
 for dir in src/*/; do

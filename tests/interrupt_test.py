@@ -7,6 +7,7 @@ fixed list, so every machine tries the same ones.
 
 Usage: interrupt_test.py REFSPLAT
 """
+import json
 import os
 import shutil
 import signal
@@ -74,6 +75,15 @@ for name in jobs:
         if took > 1.0:
             problems.append(f"took {took:.2f} s to stop")
         for f, data in got.items():
+            if f.endswith("_manifest.jsonl") and f in reference:
+                # A frame job's manifest names the frames finished so far:
+                # its lines are the uninterrupted run's, fewer, in any order.
+                lines, full = data.splitlines(), reference[f].splitlines()
+                if not lines or lines[0] != full[0] or not set(lines[1:]) <= set(full[1:]):
+                    problems.append(f"{f} is not part of the uninterrupted run's manifest")
+                elif [x for x in lines[1:] if json.loads(x)["file"] not in got]:
+                    problems.append(f"{f} names a frame that is not there")
+                continue
             if f not in reference:
                 problems.append(f"left {f} (not an output of the command: a temporary?)")
             elif data != reference[f]:

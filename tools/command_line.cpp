@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "gallery.h"
+#include "cluster/shard.h"
 #include "io/animation.h"
 #include "io/drawlist_file.h"
 #include "progress.h"
@@ -100,6 +101,12 @@ CommandLineParser::CommandLineParser(CommandLine& cl)
   animate->add_option("--gif", an.gif, "also write the frames as one looping animated GIF");
   animate->add_option("--fps", an.fps, "GIF frame rate")->check(CLI::Range(0.1, 100.0));
   animate->add_option("--jobs", an.jobs, "frames rendered at once (the frames are the same either way)")->check(CLI::Range(1, 256));
+  animate->add_option("--shard", an.shard,
+                      "render only shard K of N (counted from 0): frames f with f mod N = K, for a scheduler's job "
+                      "array (under mpirun each rank is a shard by itself)");
+  animate->add_flag("--resume", an.resume,
+                    "keep the frames an earlier run of the same job finished (checked by hash against its manifest) "
+                    "and render the rest");
   add_raster_flags(animate, an.flags);
 
   auto* diff = app.add_subcommand("diff", "compare two images (exit 0 pass, 1 warn, 2 fail, 3 sizes differ, 4 unreadable)");
@@ -230,6 +237,7 @@ void check_command_line(const CommandLine& cl) {
     need_one(cl.animate.scene);
     // The pattern and every output, before any work.
     check_outputs({frame_path(cl.animate.out, 0), cl.animate.gif});
+    if (!cl.animate.shard.empty()) parse_shard(cl.animate.shard);
   } else if (c == "diff") {
     check_outputs({cl.diff.heatmap});
   } else if (c == "demo") {

@@ -61,6 +61,8 @@ struct CommandLine {
     int frames = 16, jobs = 1;
     double fps = 10;
     bool time_series = false;
+    std::string shard;  // "K/N"
+    bool resume = false;
     RasterFlags flags;
   } animate;
   struct {

@@ -23,6 +23,8 @@
 #include "command_line.h"
 #include "progress.h"
 #include "suite_command.h"
+#include "animate_command.h"
+#include "scene_commands.h"
 #include "conformance/primitives_covering.h"
 #include "io/animation.h"
 #include "io/cf_time.h"
@@ -50,17 +52,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Most primitives outside the image is a camera that misses the volume
-// (an eye inside a stretched volume, a far target): say so.
-void warn_if_culled(uint64_t culled, uint64_t primitives) {
-  if (primitives > 0 && double(culled) > 0.05 * double(primitives))
-    std::fprintf(stderr,
-                 "refsplat: warning: %llu of %llu primitives (%.0f%%) were culled (outside the image or degenerate); "
-                 "the camera may not frame the volume (camera.eye, camera.target, data.z_scale)\n",
-                 static_cast<unsigned long long>(culled), static_cast<unsigned long long>(primitives),
-                 100.0 * double(culled) / double(primitives));
 }
 
 void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat format, const std::string& out) {
@@ -99,14 +90,6 @@ void print_fields(const Volume& v) {
   }
 }
 
-// The scene's volume, with what its reader noticed shown as warnings.
-Volume scene_volume_warned(const Scene& scene) {
-  std::vector<std::string> warnings;
-  Volume v = load_scene_volume(scene, &warnings);
-  for (const std::string& w : warnings) std::fprintf(stderr, "refsplat: warning: %s\n", w.c_str());
-  return v;
-}
-
 // What a frame draws, in the technique's own terms.
 std::string technique_summary(const Scene& s, const FrameInfo& fi) {
   switch (s.technique) {
@@ -136,11 +119,6 @@ std::string technique_summary(const Scene& s, const FrameInfo& fi) {
                      to_string(s.model));
 }
 
-Scene load_scene(const SceneSource& src) {
-  if (!src.example.empty()) return example_scene(src.example);
-  return read_scene_file(src.file);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -148,7 +126,6 @@ int main(int argc, char** argv) {
   CommandLine cl;
   if (const auto code = parse_command_line(argc, argv, cl, std::cout, std::cerr)) return *code;
   const std::string& command = cl.command;
-  auto& an = cl.animate;
   auto& d = cl.diff;
   try {
     check_command_line(cl);
@@ -219,92 +196,7 @@ int main(int argc, char** argv) {
                  "about {:.1f} MB in all, besides the program's own\n",
                  scene_mb, dl_mb, encode_drawlist(dl).size() / 1e6, fb_mb, scene_mb + dl_mb + fb_mb);
     } else if (command == "animate") {
-      Scene scene = load_scene(an.scene);
-      if (an.flags.threads) scene.threads = an.flags.threads;
-      scene.framebuffer = an.flags.color_format(scene.framebuffer);
-      if (an.time_series) {
-        // One frame per time step, the colour range fixed over all of them.
-        if (scene.file.empty()) throw std::runtime_error("--time-series needs a scene with a data file");
-        const TimeSeries ts = load_scene_time_series(scene);  // read once, drawn step by step
-        for (const std::string& w : ts.warnings) std::fprintf(stderr, "refsplat: warning: %s\n", w.c_str());
-        if (!scene.range) {
-          float lo = INFINITY, hi = -INFINITY;
-          for (const Volume& v : ts.steps) {
-            // A derived scalar (wind_magnitude) is made on a copy of the step.
-            std::optional<Volume> derived;
-            if (!v.has(scene.scalar)) derived.emplace(v);
-            const Field& f = derived ? field_or_derived(*derived, scene.scalar) : v.field(scene.scalar);
-            if (const auto r = value_range(f)) lo = std::min(lo, r->first), hi = std::max(hi, r->second);
-          }
-          if (lo > hi) throw std::runtime_error("'" + scene.scalar + "' has no values in any time step");
-          scene.range = std::make_pair(lo, hi);
-        }
-        an.frames = int(ts.steps.size());
-        // Time-evolving hairs draw each step with the next one: one frame fewer.
-        if (scene.technique == Technique::HairSplats && scene.hairs.time_evolving) {
-          if (--an.frames < 1) throw std::runtime_error(scene.file + ": time-evolving hairs need two time steps, the file has one");
-        }
-        std::vector<Framebuffer> steps;  // kept for the GIF only
-        for (int f = 0; f < an.frames; ++f) {
-          Scene step = scene;
-          step.time_step = f;
-          const SceneRenderer sr(step, scene_volume_of_step(step, ts, size_t(f)));
-          FrameInfo fi;
-          Framebuffer fb = sr.render(0, an.flags.options(), &fi);
-          warn_if_culled(fi.culled, fi.primitives);
-          write_image(fb, frame_path(an.out, f), an.flags.alpha);
-          fmt::print("{}: time {}, hash {}\n", frame_path(an.out, f),
-                     cf_time_string(ts.times[size_t(f)], ts.time_units, ts.calendar), hex64(hash_framebuffer(fb)));
-          if (!an.gif.empty()) steps.push_back(std::move(fb));
-        }
-        if (!an.gif.empty()) {
-          write_gif(steps, an.fps, an.gif);
-          fmt::print("{}: {} frames\n", an.gif, an.frames);
-        }
-        return 0;
-      }
-      std::optional<Stage> preparing(std::in_place, "preparing the scene");
-      const SceneRenderer sr(scene, scene_volume_warned(scene));
-      preparing.reset();
-      // Each frame is written as it is done and only its hash kept, so memory
-      // does not grow with the frame count; the GIF alone needs every frame.
-      const bool gif = !an.gif.empty();
-      if (gif)
-        check_memory(double(an.frames) * scene.width * scene.height * (scene.framebuffer == ColorFormat::Float32 ? 20 : 8),
-                     fmt::format("the GIF's {} frames of {}x{}", an.frames, scene.width, scene.height));
-      std::vector<std::optional<Framebuffer>> kept(gif ? size_t(an.frames) : 0);
-      std::vector<uint64_t> hashes(size_t(an.frames));
-      std::vector<std::pair<uint64_t, uint64_t>> culled(static_cast<size_t>(an.frames));  // (culled, primitives) per frame
-      std::optional<Progress> bar(std::in_place, "frames");
-      std::atomic<int> done{0};
-      const auto t0 = std::chrono::steady_clock::now();
-      tbb::task_arena arena(an.jobs);
-      arena.execute([&] {
-        tbb::parallel_for(0, an.frames, [&](int f) {
-          FrameInfo fi;
-          Framebuffer fb = sr.render(f, an.flags.options(), &fi);
-          culled[size_t(f)] = {fi.culled, fi.primitives};
-          write_image(fb, frame_path(an.out, f), an.flags.alpha);
-          hashes[size_t(f)] = hash_framebuffer(fb);
-          if (gif) kept[size_t(f)].emplace(std::move(fb));
-          (*bar)(uint64_t(++done), uint64_t(an.frames));
-        });
-      });
-      bar.reset();  // clears its line before the list
-      for (const auto& [c, p] : culled)
-        if (double(c) > 0.05 * double(p)) {
-          warn_if_culled(c, p);  // once, for the first such frame
-          break;
-        }
-      for (int f = 0; f < an.frames; ++f) fmt::print("{}: hash {}\n", frame_path(an.out, f), hex64(hashes[size_t(f)]));
-      if (gif) {
-        std::vector<Framebuffer> frames;
-        frames.reserve(kept.size());
-        for (auto& k : kept) frames.push_back(std::move(*k));
-        write_gif(frames, an.fps, an.gif);
-        fmt::print("{}: {} frames\n", an.gif, an.frames);
-      }
-      fmt::print("{} frames in {:.2f} s\n", an.frames, seconds_since(t0));
+      return run_animate_command(cl);  // reports its own errors, once for all ranks
     } else if (command == "diff") {
       ImageF a, b;
       try {
