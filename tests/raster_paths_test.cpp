@@ -25,12 +25,13 @@ DrawList fast_path_stream(uint64_t seed, int n) {
   }
   const std::pair<BlendFactor, BlendFactor> blends[] = {{BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha},
                                                         {BlendFactor::One, BlendFactor::OneMinusSrcAlpha},
-                                                        {BlendFactor::One, BlendFactor::One}};
+                                                        {BlendFactor::One, BlendFactor::One},
+                                                        {BlendFactor::Zero, BlendFactor::OneMinusSrcAlpha}};
   for (int i = 0; i < n; ++i) {
     if (i % 7 == 0) {
       PipelineState st;
       st.blend_enable = rng.coin(0.85);
-      std::tie(st.blend_src, st.blend_dst) = blends[rng.index(3)];
+      std::tie(st.blend_src, st.blend_dst) = blends[rng.index(4)];
       st.depth_test = rng.coin(0.7);
       st.depth_func = CompareFunc::Less;
       st.depth_write = rng.coin(0.3);
@@ -122,13 +123,14 @@ TEST(RasterPaths, SmoothLinesFastEqualsReference) {
   dl.clear({{0.1f, 0.2f, 0.3f, 0.5f}, 0.6f, true, true});
   const std::pair<BlendFactor, BlendFactor> blends[] = {{BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha},
                                                         {BlendFactor::One, BlendFactor::OneMinusSrcAlpha},
-                                                        {BlendFactor::One, BlendFactor::One}};
+                                                        {BlendFactor::One, BlendFactor::One},
+                                                        {BlendFactor::Zero, BlendFactor::OneMinusSrcAlpha}};
   for (int i = 0; i < 6000; ++i) {
     if (i % 50 == 0) {
       PipelineState st;
       st.line_smooth = true;
       st.blend_enable = rng.coin(0.85);
-      std::tie(st.blend_src, st.blend_dst) = blends[rng.index(3)];
+      std::tie(st.blend_src, st.blend_dst) = blends[rng.index(4)];
       st.depth_test = rng.coin(0.7);
       st.depth_func = CompareFunc::Less;
       st.depth_write = rng.coin(0.3);

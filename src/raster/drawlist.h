@@ -131,6 +131,9 @@ class DrawList {
   uint32_t add_clear_entry(const ClearValues& c);
   uint32_t add_texture_entry(std::shared_ptr<const Texture> t);
   VertexTable& mutable_vertices() { return vertices_; }
+  // For renderers that draw one DrawList twice with other blending (the
+  // layers of src/cluster/bricks.h): the states, to change in place.
+  std::vector<PipelineState, BulkAllocator<PipelineState>>& mutable_states() { return states_; }
   LineVertexTable& mutable_line_vertices() { return line_vertices_; }
 
  private:

@@ -273,6 +273,8 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
               if constexpr (BL == Blend::PremultipliedOver)
                 out = _mm256_add_ps(_mm256_mul_ps(c[k], one), _mm256_mul_ps(d, na));
               if constexpr (BL == Blend::Add) out = _mm256_add_ps(_mm256_mul_ps(c[k], one), _mm256_mul_ps(d, one));
+              if constexpr (BL == Blend::Absorb)
+                out = _mm256_add_ps(_mm256_mul_ps(c[k], _mm256_setzero_ps()), _mm256_mul_ps(d, na));
             }
             const __m256 q = _mm256_add_ps(_mm256_mul_ps(clamp01_v(out), _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f));
             const __m256i result = _mm256_cvttps_epi32(q);
@@ -310,6 +312,8 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
             if constexpr (BL == Blend::PremultipliedOver)
               out = _mm256_add_ps(_mm256_mul_ps(c[k], one), _mm256_mul_ps(d, na));
             if constexpr (BL == Blend::Add) out = _mm256_add_ps(_mm256_mul_ps(c[k], one), _mm256_mul_ps(d, one));
+            if constexpr (BL == Blend::Absorb)
+              out = _mm256_add_ps(_mm256_mul_ps(c[k], _mm256_setzero_ps()), _mm256_mul_ps(d, na));
             if (full)
               _mm256_storeu_ps(plane[k] + pixel, out);
             else

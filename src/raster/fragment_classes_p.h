@@ -1,5 +1,5 @@
 // The per-fragment state classes the fast paths specialise on (private
-// header): four blend setups and three depth modes, with alpha testing off.
+// header): five blend setups and three depth modes, with alpha testing off.
 // write_fragment<B, D> is fragment_ops() with the state folded into
 // constants: the same float operations in the same order.
 #pragma once
@@ -8,7 +8,9 @@
 
 namespace refsplat::detail {
 
-enum class BlendKind { None, Over, PremultipliedOver, Add, Count };
+// Absorb is (ZERO, ONE_MINUS_SRC_ALPHA): absorption-only splats, and the
+// `keep` pass of a brick's layer (src/cluster/bricks.h).
+enum class BlendKind { None, Over, PremultipliedOver, Add, Absorb, Count };
 enum class DepthKind { Off, LessNoWrite, LessWrite, Count };
 
 // False for states outside the classes (alpha test, other factors or funcs).
@@ -22,6 +24,8 @@ inline bool classify_fragment_state(const PipelineState& st, BlendKind& bk, Dept
     bk = BlendKind::PremultipliedOver;
   else if (st.blend_src == BlendFactor::One && st.blend_dst == BlendFactor::One)
     bk = BlendKind::Add;
+  else if (st.blend_src == BlendFactor::Zero && st.blend_dst == BlendFactor::OneMinusSrcAlpha)
+    bk = BlendKind::Absorb;
   else
     return false;
   if (!st.depth_test)
@@ -59,6 +63,7 @@ REFSPLAT_INLINE void blend_store(Framebuffer& fb, size_t pixel, const float c[4]
       if constexpr (BK == BlendKind::Over) out[k] = blend_channel(c[k], c[3], dst[k], 1.0f - c[3]);
       if constexpr (BK == BlendKind::PremultipliedOver) out[k] = blend_channel(c[k], 1.0f, dst[k], 1.0f - c[3]);
       if constexpr (BK == BlendKind::Add) out[k] = blend_channel(c[k], 1.0f, dst[k], 1.0f);
+      if constexpr (BK == BlendKind::Absorb) out[k] = blend_channel(c[k], 0.0f, dst[k], 1.0f - c[3]);
     }
     store_color(fb, pixel, out);
   }

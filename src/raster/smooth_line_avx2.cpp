@@ -219,6 +219,8 @@ __attribute__((target("avx2"))) uint64_t raster_smooth_float_avx2(const LineSetu
           if constexpr (BL == BlendKind::PremultipliedOver)
             out = _mm256_add_ps(_mm256_mul_ps(c[ch], one), _mm256_mul_ps(d, na));
           if constexpr (BL == BlendKind::Add) out = _mm256_add_ps(_mm256_mul_ps(c[ch], one), _mm256_mul_ps(d, one));
+          if constexpr (BL == BlendKind::Absorb)
+            out = _mm256_add_ps(_mm256_mul_ps(c[ch], _mm256_setzero_ps()), _mm256_mul_ps(d, na));
           _mm256_maskstore_ps(plane[ch] + pixel, store, out);
         }
       }
