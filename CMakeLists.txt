@@ -213,7 +213,8 @@ if(REFSPLAT_MPI STREQUAL "AUTO")
 elseif(REFSPLAT_MPI)
   set(REFSPLAT_WITH_MPI ON)
 endif()
-add_library(refsplat_cluster STATIC src/cluster/shard.cpp src/cluster/frame_manifest.cpp src/cluster/comm.cpp)
+add_library(refsplat_cluster STATIC src/cluster/shard.cpp src/cluster/frame_manifest.cpp src/cluster/comm.cpp
+            src/cluster/bricks.cpp src/cluster/bricked_frame.cpp)
 target_link_libraries(refsplat_cluster PUBLIC refsplat_io refsplat_splat refsplat_raster
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 if(REFSPLAT_WITH_MPI)
@@ -237,7 +238,7 @@ target_link_libraries(refsplat INTERFACE refsplat_io refsplat_splat refsplat_sce
 # too) and the program.
 add_library(refsplat_tools STATIC tools/command_line.cpp tools/gallery.cpp tools/gallery_hairs.cpp
             tools/gallery_noise.cpp tools/progress.cpp tools/suite_command.cpp
-            tools/animate_command.cpp tools/scene_commands.cpp)
+            tools/animate_command.cpp tools/bricks_command.cpp tools/scene_commands.cpp)
 target_link_libraries(refsplat_tools PUBLIC refsplat refsplat_demo refsplat_conformance refsplat_cluster CLI11::CLI11 fmt::fmt)
 target_include_directories(refsplat_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 add_executable(refsplat_cli tools/refsplat.cpp)

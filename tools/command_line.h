@@ -45,6 +45,7 @@ struct CommandLine {
     SceneSource scene;
     std::string out;
     int frame = 0;
+    int bricks = 0;  // 0: not bricked
     RasterFlags flags;
   } render;
   struct {

@@ -24,6 +24,7 @@
 #include "progress.h"
 #include "suite_command.h"
 #include "animate_command.h"
+#include "bricks_command.h"
 #include "scene_commands.h"
 #include "conformance/primitives_covering.h"
 #include "io/animation.h"
@@ -129,7 +130,9 @@ int main(int argc, char** argv) {
   auto& d = cl.diff;
   try {
     check_command_line(cl);
-    if (command == "render") {
+    if (command == "render" && render_is_bricked(cl)) {
+      return run_bricked_render(cl);
+    } else if (command == "render") {
       Scene scene = load_scene(cl.render.scene);
       if (cl.render.flags.threads) scene.threads = cl.render.flags.threads;
       scene.framebuffer = cl.render.flags.color_format(scene.framebuffer);

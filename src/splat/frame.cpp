@@ -156,7 +156,7 @@ Camera SceneRenderer::camera(int frame) const {
   return cam;
 }
 
-DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
+DrawList SceneRenderer::opaque_draw_list(int frame) const {
   const Camera cam = camera(frame);
   DrawList dl(scene_.width, scene_.height);
   dl.clear({scene_.background, 1.0f, true, true});
@@ -165,7 +165,23 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
     emit_plane(dl, cam, p);
   }
   if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, iso_->color);
-  const std::vector<uint32_t> order = back_to_front(*octree_, cam, selection_, scene_.order, scene_.threads);
+  return dl;
+}
+
+std::vector<uint32_t> SceneRenderer::draw_order(int frame) const {
+  return back_to_front(*octree_, camera(frame), selection_, scene_.order, scene_.threads);
+}
+
+DrawList SceneRenderer::splat_draw_list(int frame, std::span<const uint32_t> points) const {
+  DrawList dl(scene_.width, scene_.height);
+  emit(technique_->technique, dl, FrameInputs{camera(frame), SplatPoints(volume_->grid(), points), frame, scene_.threads});
+  return dl;
+}
+
+DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
+  const Camera cam = camera(frame);
+  DrawList dl = opaque_draw_list(frame);
+  const std::vector<uint32_t> order = draw_order(frame);
   const SplatPoints points(volume_->grid(), order);
   const size_t splats = emit(technique_->technique, dl, FrameInputs{cam, points, frame, scene_.threads});
   if (info) {

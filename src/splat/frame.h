@@ -9,6 +9,8 @@
 
 #include <memory>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "raster/renderer.h"
 #include "scene/scene.h"
@@ -49,6 +51,14 @@ class SceneRenderer {
   // z axis remapped as volume/vertical.h draws it).
   glm::dvec3 drawn_point(glm::dvec3 data_point) const;
   DrawList draw_list(int frame, FrameInfo* info = nullptr) const;
+  // The parts of draw_list(), for renderers that split a frame (bricks,
+  // src/cluster/): the clear and the opaque geometry; the selected points
+  // in drawing order; the splats of some of those points, with no clear.
+  // draw_list() is the first followed by the last of all the points.
+  DrawList opaque_draw_list(int frame) const;
+  std::vector<uint32_t> draw_order(int frame) const;
+  DrawList splat_draw_list(int frame, std::span<const uint32_t> points) const;
+  const Octree& octree() const { return *octree_; }
   Framebuffer render(int frame, const RasterOptions& options, FrameInfo* info = nullptr) const;
   // Bytes held by the prepared scene (fields, octree, mesh).
   size_t memory_bytes() const;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -226,6 +227,15 @@ void back_to_front(const Octree& octree, const Camera& camera, const Selection& 
     });
     for (size_t n = 0; n < keys.size(); ++n) out[n] = keys[n].index;
   }
+}
+
+std::vector<std::array<int, 3>> nodes_back_to_front(const Octree& octree, const Camera& camera, int level) {
+  if (level < 0 || level > octree.top_level()) throw std::invalid_argument("nodes_back_to_front: no such level");
+  const Selection everything;
+  const Walker w(octree, camera, everything);
+  std::vector<std::array<int, 3>> nodes;
+  w.collect(level, octree.top_level(), 0, 0, 0, nodes);
+  return nodes;
 }
 
 }  // namespace refsplat

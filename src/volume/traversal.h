@@ -17,6 +17,7 @@
 // less for large footprints (thesis 3.6, 5.4).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,5 +36,10 @@ std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, 
 // avoids reallocating (and page-faulting) tens of megabytes per frame.
 void back_to_front(const Octree& octree, const Camera& camera, const Selection& selection, DrawOrder order,
                    int threads, std::vector<uint32_t>& out);
+
+// The octree's nodes of one level, farthest first in the walk's order: a
+// visibility order of their boxes (bricks, src/cluster/), whatever the
+// selection. The result depends on the camera alone.
+std::vector<std::array<int, 3>> nodes_back_to_front(const Octree& octree, const Camera& camera, int level);
 
 }  // namespace refsplat

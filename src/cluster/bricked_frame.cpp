@@ -1,0 +1,183 @@
+#include "cluster/bricked_frame.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+#include "cluster/bricks.h"
+
+namespace refsplat {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+template <class T>
+void put(Bytes& b, const T* data, size_t n) {
+  const auto* p = reinterpret_cast<const uint8_t*>(data);
+  b.insert(b.end(), p, p + n * sizeof(T));
+}
+
+class Reader {
+ public:
+  explicit Reader(const Bytes& b) : b_(b) {}
+  bool done() const { return at_ == b_.size(); }
+  template <class T>
+  void get(T* out, size_t n) {
+    if (b_.size() - at_ < n * sizeof(T)) throw std::runtime_error("bricks: a truncated message from another rank");
+    std::memcpy(out, b_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+  }
+
+ private:
+  const Bytes& b_;
+  size_t at_ = 0;
+};
+
+// Band r of n: rows [h r / n, h (r + 1) / n).
+int band_start(int h, int r, int n) { return int(int64_t(h) * r / n); }
+
+// A layer's piece inside rows [y0, y1), appended to a message.
+void put_piece(Bytes& out, const Layer& l, int y0, int y1) {
+  const PixelRect r = intersect(l.rect, PixelRect{l.rect.x0, y0, l.rect.x1, y1});
+  if (r.empty()) return;
+  const int32_t head[5] = {l.brick, r.x0, r.y0, r.x1, r.y1};
+  put(out, head, 5);
+  const size_t lw = size_t(l.rect.width()), plane = l.rect.pixels();
+  for (const std::vector<float>* v : {&l.add, &l.keep})
+    for (int k = 0; k < 4; ++k)
+      for (int y = r.y0; y < r.y1; ++y)
+        put(out, v->data() + size_t(k) * plane + size_t(y - l.rect.y0) * lw, lw);
+}
+
+Layer get_piece(Reader& in) {
+  int32_t head[5];
+  in.get(head, 5);
+  Layer l;
+  l.brick = head[0];
+  l.rect = {head[1], head[2], head[3], head[4]};
+  if (l.rect.empty()) throw std::runtime_error("bricks: an empty piece from another rank");
+  l.add.resize(4 * l.rect.pixels());
+  l.keep.resize(4 * l.rect.pixels());
+  in.get(l.add.data(), l.add.size());
+  in.get(l.keep.data(), l.keep.size());
+  return l;
+}
+
+Framebuffer in_format(Framebuffer f32, ColorFormat format) {
+  if (format == ColorFormat::Float32) return f32;
+  Framebuffer out(f32.width(), f32.height(), format);
+  const size_t n = f32.pixel_count();
+  for (int k = 0; k < 4; ++k) {
+    const float* src = f32.plane_f32(k);
+    uint8_t* dst = out.plane_u8(k);
+    for (size_t i = 0; i < n; ++i) dst[i] = float_to_unorm8(src[i]);
+  }
+  std::copy_n(f32.depth_data(), n, out.depth_data());
+  return out;
+}
+
+}  // namespace
+
+std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int frame, int bricks, Comm& comm,
+                                          const RasterOptions& options, BrickedReport* report) {
+  const int me = comm.rank(), ranks = comm.size();
+  const Scene& scene = renderer.scene();
+  const int w = scene.width, h = scene.height;
+  RankReport mine;
+  std::vector<int> position;  // of each brick in the visibility order
+  std::vector<Layer> layers;
+  std::optional<Framebuffer> base;
+  int with_points = 0;
+  std::string error;
+  auto t0 = Clock::now();
+  try {
+    const BrickSet set = make_bricks(renderer.octree(), bricks);
+    const std::vector<uint32_t> order = renderer.draw_order(frame);
+    const std::vector<std::vector<uint32_t>> points = split_by_brick(set, renderer.volume().grid(), order);
+    std::vector<uint64_t> cost;
+    for (const auto& p : points) cost.push_back(p.size()), with_points += !p.empty();
+    const std::vector<int> owner = assign_bricks(cost, ranks);
+    const std::vector<int> visible = brick_order(set, renderer.octree(), renderer.camera(frame));
+    position.assign(set.nodes.size(), 0);
+    for (size_t i = 0; i < visible.size(); ++i) position[size_t(visible[i])] = int(i);
+    // The opaque part, on every rank: its depth is what the splats test
+    // against, its colour what the bands fold over.
+    base.emplace(w, h, ColorFormat::Float32);
+    rasterize(renderer.opaque_draw_list(frame), *base, options);
+    Framebuffer scratch(w, h, ColorFormat::Float32);
+    for (size_t b = 0; b < points.size(); ++b) {
+      if (owner[b] != me || points[b].empty()) continue;
+      DrawList dl = renderer.splat_draw_list(frame, points[b]);
+      layers.push_back(render_layer(int(b), dl, *base, scratch, options));
+      ++mine.bricks;
+      mine.splat_points += points[b].size();
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  error = comm.first_error(error);
+  if (!error.empty()) throw std::runtime_error(error);
+  mine.render_seconds = seconds_since(t0);
+
+  // Direct-send: each layer's piece of band r goes to rank r.
+  t0 = Clock::now();
+  std::vector<Bytes> send(static_cast<size_t>(ranks));
+  for (int r = 0; r < ranks; ++r)
+    for (const Layer& l : layers) put_piece(send[size_t(r)], l, band_start(h, r, ranks), band_start(h, r + 1, ranks));
+  for (int r = 0; r < ranks; ++r)
+    if (r != me) mine.bytes_sent += send[size_t(r)].size();
+  layers.clear();
+  const std::vector<Bytes> received = comm.exchange(send);
+  send.clear();
+  mine.exchange_seconds = seconds_since(t0);
+
+  // The fold of this rank's band, in visibility order.
+  t0 = Clock::now();
+  std::vector<Layer> pieces;
+  for (int r = 0; r < ranks; ++r) {
+    if (r != me) mine.bytes_received += received[size_t(r)].size();
+    Reader in(received[size_t(r)]);
+    while (!in.done()) pieces.push_back(get_piece(in));
+  }
+  std::vector<const Layer*> folded;
+  for (const Layer& l : pieces) folded.push_back(&l);
+  std::sort(folded.begin(), folded.end(),
+            [&](const Layer* a, const Layer* b) { return position[size_t(a->brick)] < position[size_t(b->brick)]; });
+  const int y0 = band_start(h, me, ranks), y1 = band_start(h, me + 1, ranks);
+  fold_layers(*base, folded, y0, y1);
+  mine.fold_seconds = seconds_since(t0);
+
+  // Rank 0 gathers the bands (and the reports).
+  Bytes band;
+  const int32_t rows[2] = {y0, y1};
+  put(band, rows, 2);
+  for (int k = 0; k < 4; ++k) put(band, base->plane_f32(k) + size_t(y0) * size_t(w), size_t(y1 - y0) * size_t(w));
+  const std::vector<Bytes> bands = comm.gather(band);
+  Bytes rep;
+  put(rep, &mine, 1);
+  const std::vector<Bytes> reports = comm.gather(rep);
+  if (me != 0) return std::nullopt;
+  for (const Bytes& b : bands) {
+    Reader in(b);
+    int32_t r[2];
+    in.get(r, 2);
+    for (int k = 0; k < 4; ++k) in.get(base->plane_f32(k) + size_t(r[0]) * size_t(w), size_t(r[1] - r[0]) * size_t(w));
+  }
+  if (report) {
+    report->bricks = with_points;
+    report->ranks.clear();
+    for (const Bytes& b : reports) {
+      RankReport r;
+      Reader in(b);
+      in.get(&r, 1);
+      report->ranks.push_back(r);
+    }
+  }
+  return in_format(std::move(*base), scene.framebuffer);
+}
+
+}  // namespace refsplat

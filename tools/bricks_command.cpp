@@ -1,0 +1,70 @@
+#include "bricks_command.h"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+
+#include "cluster/bricked_frame.h"
+#include "cluster/comm.h"
+#include "io/image_hash.h"
+#include "io/image_io.h"
+#include "io/scene_volume.h"
+#include "scene_commands.h"
+
+namespace refsplat::cli {
+
+bool render_is_bricked(const CommandLine& cl) { return cl.render.bricks > 0 || launcher_ranks() > 1; }
+
+int run_bricked_render(const CommandLine& cl) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::unique_ptr<Comm> comm = job_comm();
+  const bool lead = comm->rank() == 0;
+  auto fail = [&](const std::string& why) {
+    if (lead) std::fprintf(stderr, "refsplat: error: %s\n", why.c_str());
+    return 1;
+  };
+  if (cl.render.bricks == 0)
+    return fail(fmt::format("{} ranks would each draw the whole frame: give --bricks K to split it among them",
+                            comm->size()));
+  // Every rank reads the scene and its data; the ranks agree on the outcome
+  // before drawing, so one rank's unreadable file stops them all.
+  std::optional<SceneRenderer> sr;
+  std::string error;
+  try {
+    Scene scene = load_scene(cl.render.scene);
+    if (cl.render.flags.threads) scene.threads = cl.render.flags.threads;
+    scene.framebuffer = cl.render.flags.color_format(scene.framebuffer);
+    sr.emplace(scene, lead ? scene_volume_warned(scene) : load_scene_volume(scene));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  error = comm->first_error(error);
+  if (!error.empty()) return fail(error);
+  BrickedReport report;
+  std::optional<Framebuffer> fb;
+  try {
+    RasterOptions opt = cl.render.flags.options();
+    if (opt.threads == 0) opt.threads = sr->scene().threads;
+    fb = render_bricked(*sr, cl.render.frame, cl.render.bricks, *comm, opt, &report);
+  } catch (const std::exception& e) {
+    return fail(e.what());  // the same message on every rank
+  }
+  if (!lead) return 0;
+  write_image(*fb, cl.render.out, cl.render.flags.alpha);  // its failure: main's catch, exit 1
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("{}: {}x{}, {} bricks ({} with points) on {} rank{}, {:.3f} s, hash {}\n", cl.render.out, fb->width(),
+             fb->height(), cl.render.bricks, report.bricks, comm->size(), comm->size() == 1 ? "" : "s", secs,
+             hex64(hash_framebuffer(*fb)));
+  for (size_t r = 0; r < report.ranks.size(); ++r) {
+    const RankReport& x = report.ranks[r];
+    fmt::print("  rank {}: {} bricks, {} points; render {:.3f} s, exchange {:.3f} s, fold {:.3f} s; sent {:.2f} MB, "
+               "received {:.2f} MB\n",
+               r, x.bricks, x.splat_points, x.render_seconds, x.exchange_seconds, x.fold_seconds, x.bytes_sent / 1e6,
+               x.bytes_received / 1e6);
+  }
+  return 0;
+}
+
+}  // namespace refsplat::cli
