@@ -30,7 +30,7 @@ fuzz_build=${REFSPLAT_FUZZ_BUILD:-build-asan}
 if [ -z "${REFSPLAT_FUZZ_BUILD:-}" ]; then
   cmake -S . -B "$fuzz_build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DREFSPLAT_SANITIZE=address -DREFSPLAT_FUZZ=ON -DREFSPLAT_SANITIZER_JOBS=OFF -DREFSPLAT_BUILD_BENCH=OFF \
-    -DREFSPLAT_PYTHON=OFF > "$fuzz_build.log"
+    -DREFSPLAT_PYTHON=OFF -DREFSPLAT_MPI=OFF > "$fuzz_build.log"
 fi
 cmake --build "$fuzz_build" --target fuzzers >> "$fuzz_build.log"
 # Leaks inside libraries outside refsplat, each with its reason.

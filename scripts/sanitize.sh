@@ -57,6 +57,7 @@ fi
 say "building in $dir"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DREFSPLAT_SANITIZE="$kind" -DREFSPLAT_SANITIZER_JOBS=OFF -DREFSPLAT_BUILD_BENCH=OFF -DREFSPLAT_PYTHON=OFF \
+  -DREFSPLAT_MPI=OFF \
   "${extra[@]}" >>"$log" 2>&1 || fail "configuring"
 cmake --build "$dir" >>"$log" 2>&1 || fail "building"
 say "built in $((SECONDS - start)) s"
@@ -79,8 +80,12 @@ if [ "$kind" = address ]; then
   # checks) or needs an instrumented Python, the interruption test (its
   # reference renders took 196 s under ASan; TSan runs it) and the
   # conformance kit's end-to-end run (231 Mesa replays in child processes;
-  # the kit's own code runs here in the ConformanceSuite unit tests).
-  ctest --test-dir "$dir" --output-on-failure -j2 --timeout 900 -E '^(arch|install|python|interrupt|conformance_kit)$' \
+  # the kit's own code runs here in the ConformanceSuite unit tests), and
+  # the frame jobs' kill-and-resume runs (some 50 frames; the bricks'
+  # exchange and fold run here in the Bricks unit tests, whose ranks are
+  # threads). MPI itself is not instrumented: these builds are without it.
+  ctest --test-dir "$dir" --output-on-failure -j2 --timeout 900 \
+    -E '^(arch|install|python|interrupt|conformance_kit|frame_jobs)$' \
     >>"$log" 2>&1 || fail "the suite under ASan + UBSan"
   say "suite in $((SECONDS - t0)) s"
   t0=$SECONDS
@@ -96,7 +101,7 @@ else
   # has no threads of its own, and the raster it calls is covered here.
   # A test that hangs fails after 15 minutes rather than holding CI.
   ctest --test-dir "$dir" --output-on-failure -j2 --timeout 900 \
-    -E '^(arch|install|python|layering|pinned_math|cli_outputs|conformance_kit|gl_.*|.*GlConformance.*|ConformanceSuite\..*)$' \
+    -E '^(arch|install|python|layering|pinned_math|cli_outputs|conformance_kit|frame_jobs|gl_.*|.*GlConformance.*|ConformanceSuite\..*)$' \
     >>"$log" 2>&1 || fail "the suite under TSan"
   say "suite in $((SECONDS - t0)) s"
 fi

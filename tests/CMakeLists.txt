@@ -30,8 +30,9 @@ add_executable(refsplat_tests
   volume_file_test.cpp
   memory_limit_test.cpp
   conformance_test.cpp
+  bricks_test.cpp
 )
-target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo refsplat_conformance PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
+target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo refsplat_conformance refsplat_cluster PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 gtest_discover_tests(refsplat_tests DISCOVERY_TIMEOUT 60)
 
@@ -84,6 +85,11 @@ endif()
 add_test(NAME frame_jobs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame_jobs_test.py
          $<TARGET_FILE:refsplat_cli> ${with_mpi})
 set_tests_properties(frame_jobs PROPERTIES TIMEOUT 900)
+if(REFSPLAT_WITH_MPI)
+  add_test(NAME bricks_mpi COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bricks_mpi_test.py
+           $<TARGET_FILE:refsplat_cli>)
+  set_tests_properties(bricks_mpi PROPERTIES TIMEOUT 900)
+endif()
 
 # The installed package, and the Python module's pytest suite.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}

@@ -158,6 +158,10 @@ os.chmod(work, 0o755)
 O = lambda name: os.path.join(out, name)  # an output inside the checked folder
 EX = ["--example", "tornado"]
 
+# A frame job's folder with a manifest that is not one.
+os.makedirs(path("jobs"), exist_ok=True)
+write("jobs/fmanifest.jsonl", b"not json\n")
+
 # ---- the catalogue: (id, argv, expected exit, first words, options) -------
 # The first words are matched against the first line of stderr that says
 # "refsplat: error:" (with that prefix removed), or, for usage errors,
@@ -255,6 +259,20 @@ cases = [
     ("out-animate-disk-full", ["animate", *EX, "--frames", "2", "-o", O("f%02d.png")], 1, "cannot write " + O("f00.png"),
      {"fsize": 16}),
     ("out-disk-full-tmpfs", ["render", *EX, "-o", "TMPFS/x.png"], 1, "cannot write TMPFS/x.png", {"tmpfs": True}),
+    # bricks and frame jobs (docs/clusters.md)
+    ("bricks-not-power-of-eight", ["render", *EX, "--bricks", "7", "-o", O("x.png")], 1,
+     "bricks: 7 is not a power of eight"),
+    ("bricks-too-deep", ["render", *EX, "--bricks", "2097152", "-o", O("x.png")], 1,
+     "bricks: 2097152 bricks need an octree 7 levels deep; this grid's has 6"),
+    ("bricks-zero", ["render", *EX, "--bricks", "0", "-o", O("x.png")], USAGE, "--bricks: Value 0 not in range"),
+    ("bricks-disk-full-ulimit", ["render", *EX, "--bricks", "8", "-o", O("x.png")], 1, "cannot write " + O("x.png"),
+     {"fsize": 16}),
+    ("animate-shard-out-of-range", ["animate", *EX, "--frames", "2", "--shard", "2/2", "-o", O("f%02d.png")], 1,
+     "--shard '2/2': K counts from 0"),
+    ("animate-shard-not-k-of-n", ["animate", *EX, "--frames", "2", "--shard", "half", "-o", O("f%02d.png")], 1,
+     "--shard 'half': expected K/N"),
+    ("animate-resume-bad-manifest", ["animate", *EX, "--frames", "2", "--resume", "-o", path("jobs/f%02d.png")], 1,
+     path("jobs/fmanifest.jsonl") + ": not a refsplat frame manifest"),
     # the conformance kit (suite run and check: 4 for a damaged suite)
     ("suite-no-action", ["suite"], USAGE, "A subcommand is required"),
     ("suite-set-unknown", ["suite", "export", O("kit"), "--set", "most"], USAGE, "--set: most not in {core,techniques,all}"),

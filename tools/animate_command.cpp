@@ -107,6 +107,14 @@ void decode(const Bytes& b, std::map<int, Done>& out) {
     out[f] = Done{FrameRecord{f, "", std::stoull(ih, nullptr, 16), std::stoull(fh, nullptr, 16)}, kept != 0};
 }
 
+// Rank 0 reports and exits 1; the others exit 0, so that mpirun does not
+// kill rank 0 before it has said why (the job's status is rank 0's).
+int report_failure(const std::string& error, bool lead) {
+  if (!lead) return 0;
+  std::fprintf(stderr, "refsplat: error: %s\n", error.c_str());
+  return 1;
+}
+
 }  // namespace
 
 int run_animate_command(CommandLine& cl) {
@@ -175,10 +183,7 @@ int run_animate_command(CommandLine& cl) {
     error = e.what();
   }
   error = comm->first_error(error);
-  if (!error.empty()) {
-    if (lead) std::fprintf(stderr, "refsplat: error: %s\n", error.c_str());
-    return 1;
-  }
+  if (!error.empty()) return report_failure(error, lead);
 
   // Each frame is written as it is done and only its hash kept, so memory
   // does not grow with the frame count; the GIF alone needs every frame.
@@ -230,10 +235,7 @@ int run_animate_command(CommandLine& cl) {
     error = e.what();
   }
   error = comm->first_error(error);
-  if (!error.empty()) {
-    if (lead) std::fprintf(stderr, "refsplat: error: %s\n", error.c_str());
-    return 1;
-  }
+  if (!error.empty()) return report_failure(error, lead);
 
   // The list, in frame order: rank 0 prints every rank's frames.
   if (comm->size() > 1) {

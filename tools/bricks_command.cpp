@@ -21,8 +21,11 @@ int run_bricked_render(const CommandLine& cl) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::unique_ptr<Comm> comm = job_comm();
   const bool lead = comm->rank() == 0;
+  // Rank 0 reports and exits 1; the others exit 0, so that mpirun does not
+  // kill rank 0 before it has said why (the job's status is rank 0's).
   auto fail = [&](const std::string& why) {
-    if (lead) std::fprintf(stderr, "refsplat: error: %s\n", why.c_str());
+    if (!lead) return 0;
+    std::fprintf(stderr, "refsplat: error: %s\n", why.c_str());
     return 1;
   };
   if (cl.render.bricks == 0)
