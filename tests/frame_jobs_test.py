@@ -110,6 +110,46 @@ check(frames(kd) == reference, f"after {kills} SIGKILLs and resumes the frames a
       "were there before the last run)")
 check(not [f for f in os.listdir(kd) if f.startswith(".")], "no temporaries are left: " + " ".join(os.listdir(kd)))
 
+# A time series in shards: one frame per step.
+if shutil.which("ncgen"):
+    td = os.path.join(work, "series")
+    os.makedirs(td)
+    n, steps = 10, 5
+    values = [f"{((x * 7 + y * 3 + z * 5 + 4 * t) % 23) / 23:.4f}" for t in range(steps) for z in range(n) for y in range(n)
+              for x in range(n)]
+    cdl = (f"netcdf s {{ dimensions: time = {steps} ; z = {n} ; y = {n} ; x = {n} ; variables: double time(time) ; "
+           'time:units = "hours since 2000-01-01" ; float t(time, z, y, x) ; '
+           f"data: time = {', '.join(str(i) for i in range(steps))} ; t = {', '.join(values)} ; }}")
+    with open(os.path.join(td, "s.cdl"), "w") as f:
+        f.write(cdl)
+    subprocess.run(["ncgen", "-o", os.path.join(td, "s.nc"), os.path.join(td, "s.cdl")], check=True)
+    with open(os.path.join(td, "s.json"), "w") as f:
+        f.write('{"data": {"file": "s.nc"}, "scalar": "t", "image": {"width": 96, "height": 96}}')
+    def series(d, *extra):
+        return [REFSPLAT, "animate", os.path.join(td, "s.json"), "--time-series", "-o", os.path.join(d, "s_%02d.png"),
+                "-q", "--threads", "1", *extra]
+    one, split = os.path.join(td, "one"), os.path.join(td, "split")
+    os.makedirs(one)
+    os.makedirs(split)
+    r = run(series(one))
+    check(r.returncode == 0 and len(frames(one)) == steps, f"time series, one process: {len(frames(one))} frames "
+          f"{r.stderr.strip()[-200:]}")
+    for k in range(2):
+        r = run(series(split, "--shard", f"{k}/2"))
+        check(r.returncode == 0, f"time series, shard {k}/2: exit {r.returncode} {r.stderr.strip()[-200:]}")
+    check(frames(split) == frames(one) and len(set(frames(one).values())) == steps,
+          "time series: 2 shards' frames are byte-identical to one process's (and differ step to step)")
+
+# The gallery's sheets in shards.
+gd = os.path.join(work, "gallery")
+for k in range(3):
+    r = run([REFSPLAT, "gallery", "hair-splats", "-o", os.path.join(gd, "split"), "--panel-size", "48", "--threads", "1",
+             "--shard", f"{k}/3"])
+    check(r.returncode == 0 and len(r.stdout.split()) == 2, f"gallery shard {k}/3 wrote {r.stdout.split()}")
+r = run([REFSPLAT, "gallery", "hair-splats", "-o", os.path.join(gd, "one"), "--panel-size", "48", "--threads", "1"])
+check(frames(os.path.join(gd, "split")) == frames(os.path.join(gd, "one")) and len(frames(os.path.join(gd, "one"))) == 6,
+      "gallery: 3 shards' sheets are byte-identical to one process's")
+
 if WITH_MPI and shutil.which("mpirun"):
     for n in range(1, 5):
         d = os.path.join(work, f"mpi{n}")
@@ -119,6 +159,10 @@ if WITH_MPI and shutil.which("mpirun"):
         check(frames(d) == reference, f"mpirun -np {n}: frames byte-identical to one process's")
         hashes = [line for line in r.stdout.splitlines() if ": hash " in line]
         check(len(hashes) == FRAMES, f"mpirun -np {n}: rank 0 lists all {FRAMES} frames ({len(hashes)})")
+    r = run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", REFSPLAT, "gallery", "hair-splats", "-o",
+             os.path.join(gd, "mpi"), "--panel-size", "48", "--threads", "1"], timeout=300)
+    check(r.returncode == 0 and frames(os.path.join(gd, "mpi")) == frames(os.path.join(gd, "one")) and
+          len(r.stdout.split()) == 6, "mpirun -np 2 gallery: rank 0 lists 6 sheets, byte-identical to one process's")
     d = os.path.join(work, "mpi-bad")
     os.makedirs(d)
     scene = os.path.join(d, "scene.json")

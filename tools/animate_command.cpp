@@ -17,6 +17,7 @@
 #include "cluster/comm.h"
 #include "cluster/frame_manifest.h"
 #include "cluster/shard.h"
+#include "gallery.h"
 #include "io/animation.h"
 #include "io/atomic_file.h"
 #include "io/cf_time.h"
@@ -255,6 +256,36 @@ int run_animate_command(CommandLine& cl) {
                                              : fmt::format(" (shard {} of {})", shard.index, shard.count);
   fmt::print("{} frames{} in {:.2f} s{}\n", done.size(), where, seconds_since(t0),
              kept ? fmt::format(", {} kept from the earlier run", kept) : std::string());
+  return 0;
+}
+
+int run_gallery_command(const CommandLine& cl) {
+  const auto& g = cl.gallery;
+  const std::unique_ptr<Comm> comm = job_comm();
+  const bool lead = comm->rank() == 0;
+  std::vector<std::string> files;
+  std::string error;
+  try {
+    Shard shard;
+    if (!g.shard.empty()) {
+      if (comm->size() > 1)
+        throw std::runtime_error("--shard is for one process per shard; under mpirun every rank is a shard already");
+      shard = parse_shard(g.shard);
+    } else if (comm->size() > 1) {
+      shard = Shard{comm->rank(), comm->size()};
+    }
+    files = write_gallery(g.technique, g.dir, g.panel_size, g.threads, shard);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  error = comm->first_error(error);
+  if (!error.empty()) return report_failure(error, lead);
+  // Rank 0 lists every rank's files.
+  std::string mine;
+  for (const std::string& f : files) mine += f + "\n";
+  const std::vector<Bytes> all = comm->gather(Bytes(mine.begin(), mine.end()));
+  if (lead)
+    for (const Bytes& b : all) fmt::print("{}", std::string(b.begin(), b.end()));
   return 0;
 }
 

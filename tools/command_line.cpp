@@ -132,6 +132,9 @@ CommandLineParser::CommandLineParser(CommandLine& cl)
   gallery->add_option("-o,--output", g.dir, "output directory")->required();
   gallery->add_option("--panel-size", g.panel_size, "panel width and height in pixels")->check(CLI::Range(32, 2048));
   gallery->add_option("--threads", g.threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  gallery->add_option("--shard", g.shard,
+                      "write only shard K of N (counted from 0): sheets s with s mod N = K, in the gallery's order "
+                      "(under mpirun each rank is a shard by itself)");
 
   auto* demo = app.add_subcommand("demo", "render the built-in raster demo DrawList (no data needed)");
   demo->add_option("-o,--output", cl.demo.out, "output image (.png, .exr, .tif)")->required();
@@ -242,6 +245,8 @@ void check_command_line(const CommandLine& cl) {
     // The pattern and every output, before any work.
     check_outputs({frame_path(cl.animate.out, 0), cl.animate.gif});
     if (!cl.animate.shard.empty()) parse_shard(cl.animate.shard);
+  } else if (c == "gallery") {
+    if (!cl.gallery.shard.empty()) parse_shard(cl.gallery.shard);
   } else if (c == "diff") {
     check_outputs({cl.diff.heatmap});
   } else if (c == "demo") {

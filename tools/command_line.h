@@ -71,7 +71,7 @@ struct CommandLine {
     double fail = 1e-6, warn = 1e-6, fail_percent = 0, warn_percent = 0;
   } diff;
   struct {
-    std::string technique, dir;
+    std::string technique, dir, shard;
     int panel_size = 256, threads = 0;
   } gallery;
   struct {

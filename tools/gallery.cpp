@@ -36,9 +36,7 @@ Scene bundle_base(int size, int threads) {
 
 Panel panel(const std::string& label, const Scene& s, int frame = 0) { return render_panel(label, s, frame); }
 
-void textured_gallery(const std::string& dir, int size, int threads,
-                      const std::function<void(const std::string&, const std::string&, const std::vector<Panel>&, int)>& sheet,
-                      std::vector<std::string>& files) {
+void textured_gallery(const std::string& dir, int size, int threads, Sheets& sheet) {
   Scene base = example_scene("tornado-vands");
   base.width = base.height = size;
   base.threads = threads;
@@ -47,11 +45,13 @@ void textured_gallery(const std::string& dir, int size, int threads,
   spec.seed = base.seed;
   const IconTable table(k, spec, IconTextureKind::IconsAndFootprint);
   const int n = spec.resolution;
-  sheet("splat-texture", "Textured splat: one texture, opacity and intensity (figure 6-1)",
-        {Panel{"opacity", channel_image(table.opacity(spec.foreshortening - 1, 0), n, size)},
-         Panel{"intensity", channel_image(table.intensity(spec.foreshortening - 1, 0), n, size)}},
-        2);
+  if (sheet.take())
+    sheet("splat-texture", "Textured splat: one texture, opacity and intensity (figure 6-1)",
+          {Panel{"opacity", channel_image(table.opacity(spec.foreshortening - 1, 0), n, size)},
+           Panel{"intensity", channel_image(table.intensity(spec.foreshortening - 1, 0), n, size)}},
+          2);
   for (const bool opacity : {false, true}) {
+    if (!sheet.take()) continue;
     std::vector<Panel> p;
     for (int r = 0; r < spec.foreshortening; ++r)
       for (int ph = 0; ph < spec.phases; ++ph)
@@ -61,7 +61,7 @@ void textured_gallery(const std::string& dir, int size, int threads,
               ": foreshortening down, animation phase across (figures 6-2 to 6-5)",
           p, spec.phases);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     Scene vectors = base;
     vectors.textured.technique = TexturedTechnique::Vectors;
@@ -77,7 +77,7 @@ void textured_gallery(const std::string& dir, int size, int threads,
     p.push_back(panel("VandS (6-6): |v| grey, icons by height", base));
     sheet("techniques", "Textured splats: the three techniques", p, 3);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     std::vector<Framebuffer> frames;
     const SceneRenderer r(base, load_scene_volume(base));
@@ -88,7 +88,7 @@ void textured_gallery(const std::string& dir, int size, int threads,
     sheet("loop", "Textured splats: a 16-frame loop of the tornado (VandS, phase speed 1/16)", p, 8);
     const std::string gif = (std::filesystem::path(dir) / "loop.gif").string();
     write_gif(frames, 10, gif);
-    files.push_back(gif);
+    sheet.files.push_back(gif);
   }
 }
 
@@ -113,31 +113,41 @@ Panel render_panel(const std::string& label, const Scene& s, int frame) {
 
 std::vector<std::string> gallery_names() { return {"line-bundles", "textured-splats", "hair-splats", "noise-splats"}; }
 
-std::vector<std::string> write_gallery(const std::string& technique, const std::string& dir, int size, int threads) {
+Sheets::Sheets(std::string dir, Shard shard) : dir_(std::move(dir)), shard_(shard) {}
+
+bool Sheets::take() {
+  taken_ = next_++ % shard_.count == shard_.index;
+  return taken_;
+}
+
+void Sheets::operator()(const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
+  if (!taken_) throw std::logic_error("gallery: sheet '" + name + "' written without take()");
+  const std::string path = (std::filesystem::path(dir_) / (name + ".png")).string();
+  write_contact_sheet(panels, cols, title, path);
+  files.push_back(path);
+}
+
+std::vector<std::string> write_gallery(const std::string& technique, const std::string& dir, int size, int threads,
+                                       Shard shard) {
   const std::vector<std::string> known = gallery_names();
   if (std::find(known.begin(), known.end(), technique) == known.end())
     throw std::runtime_error("unknown gallery '" + technique + "' (known: line-bundles, textured-splats, hair-splats, noise-splats)");
   std::filesystem::create_directories(dir);
-  std::vector<std::string> files;
-  auto sheet = [&](const std::string& name, const std::string& title, const std::vector<Panel>& panels, int cols) {
-    const std::string path = (std::filesystem::path(dir) / (name + ".png")).string();
-    write_contact_sheet(panels, cols, title, path);
-    files.push_back(path);
-  };
+  Sheets sheet(dir, shard);
   if (technique == "noise-splats") {
     noise_gallery(size, threads, sheet);
-    return files;
+    return sheet.files;
   }
   if (technique == "hair-splats") {
     hair_gallery(size, threads, sheet);
-    return files;
+    return sheet.files;
   }
   if (technique == "textured-splats") {
-    textured_gallery(dir, size, threads, sheet, files);
-    return files;
+    textured_gallery(dir, size, threads, sheet);
+    return sheet.files;
   }
   const Scene base = bundle_base(size, threads);
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     const std::pair<const char*, glm::vec3> jit[] = {{"HSV jitter 0", {0, 0, 0}},
                                                      {"HSV jitter 0.1", {0.1f, 0.1f, 0.1f}},
@@ -150,7 +160,7 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
     }
     sheet("hsv-jitter", "Line bundles: colour jitter (figures 5-1 to 5-4)", p, 4);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     for (int n : {2, 25, 50}) {
       Scene s = base;
@@ -163,7 +173,7 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
     p.push_back(panel("50 lines, anti-aliased", s));
     sheet("lines", "Line bundles: lines per bundle (figures 5-8 to 5-11)", p, 4);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     for (double size_g : {0.5, 1.0, 1.5, 2.0})
       for (double vs : {0.5, 1.0, 1.5, 2.0}) {
@@ -174,7 +184,7 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
       }
     sheet("size-vecscale", "Line bundles: splat size (rows) by vector scale (columns) (figures 5-12 to 5-27)", p, 4);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     for (float o : {0.1f, 0.5f, 1.0f}) {
       Scene s = base;
@@ -187,7 +197,7 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
     p.push_back(panel("opacity 1.0, anti-aliased", s));
     sheet("opacity", "Line bundles: opacity (figures 5-28 to 5-31)", p, 4);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     for (bool lit : {true, false}) {
       Scene s = base;
@@ -198,7 +208,7 @@ std::vector<std::string> write_gallery(const std::string& technique, const std::
     }
     sheet("color-coded", "Line bundles: colour-coded by velocity magnitude, with and without lighting (5-32, 5-33)", p, 2);
   }
-  return files;
+  return sheet.files;
 }
 
 }  // namespace refsplat

@@ -17,10 +17,10 @@ Scene sized(Scene s, int size, int threads) {
 
 }  // namespace
 
-void hair_gallery(int size, int threads, const SheetWriter& sheet) {
+void hair_gallery(int size, int threads, Sheets& sheet) {
   const Scene surface = sized(example_scene("tornado-hairs"), size, threads);
   const Scene glyphs = sized(example_scene("tornado-hairs-time"), size, threads);
-  {
+  if (sheet.take()) {
     Scene sparse = surface;  // 7-1: one hair per point
     sparse.hairs.count = 1;
     Scene several = surface;  // 7-2: several, with a long last segment along the flow
@@ -34,7 +34,7 @@ void hair_gallery(int size, int threads, const SheetWriter& sheet) {
            render_panel("7-3: close-up of 7-2", close)},
           3);
   }
-  {
+  if (sheet.take()) {
     Scene one = glyphs;  // 7-4: one opaque hair per point, black root, pink head
     one.hairs.count = 1;
     one.hairs.opacity.assign(5, 1.0f);
@@ -45,7 +45,7 @@ void hair_gallery(int size, int threads, const SheetWriter& sheet) {
     sheet("time-glyphs", "Time-evolving glyphs: v(t = 0) to v(t = 40) (figures 7-4, 7-5)",
           {render_panel("7-4: one opaque hair per point", one), render_panel("7-5: eighteen transparent hairs", many)}, 2);
   }
-  {
+  if (sheet.take()) {
     struct Profile {
       const char* label;
       std::vector<double> percent_norm, stiffness;
@@ -67,7 +67,7 @@ void hair_gallery(int size, int threads, const SheetWriter& sheet) {
     }
     sheet("profiles", "Hair shapes: PercentNorm and Stiffness per segment (section 7.2)", p, 3);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     for (int n : {1, 3, 8, 16}) {
       Scene s = surface;
@@ -76,7 +76,7 @@ void hair_gallery(int size, int threads, const SheetWriter& sheet) {
     }
     sheet("hairs-per-splat", "Hairs per splat point: several are needed for a continuous texture (7.2)", p, 4);
   }
-  {
+  if (sheet.take()) {
     // Seven vertices: root, splat and head weights.
     struct Blend {
       const char* label;
@@ -102,7 +102,7 @@ void hair_gallery(int size, int threads, const SheetWriter& sheet) {
     }
     sheet("color-blends", "Vertex colours: root, splat and head colour weights, HSV jitter (7.2)", p, 4);
   }
-  {
+  if (sheet.take()) {
     // 7.4's problem and its remedy: heads fading to white and roots to black.
     std::vector<Panel> p;
     for (const bool rgb : {false, true}) {

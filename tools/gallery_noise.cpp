@@ -107,21 +107,21 @@ Volume gravity_and_sines(int n) {
 
 }  // namespace
 
-void noise_gallery(int size, int threads, const SheetWriter& sheet) {
-  {
+void noise_gallery(int size, int threads, Sheets& sheet) {
+  if (sheet.take()) {
     std::vector<Panel> p = series(NoiseGenerator::WhiteNoise, true, size);
     Scene s = layer_scene(NoiseGenerator::WhiteNoise, 4, size, threads);
     s.noise.max_amplitude = 1.0;
     p.push_back(layer_panel("8-3: a composited layer, amplitude 1", s));
     sheet("white-noise", "Modulated white noise: the noisy footprint by amplitude (8-1, 8-2) and a layer (8-3)", p, 5);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p = series(NoiseGenerator::RandomDots, false, size);
     p.push_back(layer_panel("8-7: one texture per row", layer_scene(NoiseGenerator::RandomDots, 1, size, threads)));
     p.push_back(layer_panel("8-8: three columns", layer_scene(NoiseGenerator::RandomDots, 3, size, threads)));
     sheet("random-dots", "Random dots: the intensity masks (8-6) and layers of one and three columns (8-7, 8-8)", p, 6);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p = series(NoiseGenerator::WeightedPoisson, false, size);
     const Scene w = layer_scene(NoiseGenerator::WeightedPoisson, 3, size, threads);
     const Scene u = layer_scene(NoiseGenerator::Poisson, 3, size, threads);
@@ -130,7 +130,7 @@ void noise_gallery(int size, int threads, const SheetWriter& sheet) {
     p.push_back(dots_panel("unweighted Poisson: dots alone", u, size));
     sheet("poisson", "Weighted Poisson discs (8-11), composited (8-12) and as dots (8-13), beside unweighted ones", p, 7);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     for (const auto& [g, fig] : {std::pair{NoiseGenerator::DitherThreshold, "8-14, 8-15: threshold 1/2 over h"},
                                  std::pair{NoiseGenerator::DitherIncrement, "8-16, 8-17: increment times h"}}) {
@@ -141,14 +141,14 @@ void noise_gallery(int size, int threads, const SheetWriter& sheet) {
     }
     sheet("dithering", "Mitchell's jittered dithering, both weightings: series and layers (8-14 to 8-17)", p, 6);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p = series(NoiseGenerator::Stretched, false, size);
     const Scene s = layer_scene(NoiseGenerator::Stretched, 3, size, threads);
     p.push_back(layer_panel("8-19: composited", s));
     p.push_back(dots_panel("dots alone", s, size));
     sheet("stretched", "Stretched uniform points (8-18) and their composite (8-19)", p, 6);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     Scene base = example_scene("tornado-noise");
     base.width = base.height = size;
@@ -168,7 +168,7 @@ void noise_gallery(int size, int threads, const SheetWriter& sheet) {
     p.push_back(render_panel("8-22: dots coloured by height", colored));
     sheet("tornado", "The tornado: |v| volume-rendered, the positive x-velocity as noise (8-4, 8-9, 8-20, 8-22)", p, 4);
   }
-  {
+  if (sheet.take()) {
     std::vector<Panel> p;
     Scene s;
     s.technique = Technique::NoiseSplats;
@@ -194,7 +194,7 @@ void noise_gallery(int size, int threads, const SheetWriter& sheet) {
     }
     sheet("gravity-sines", "Gravity potential as density, a sum of sines as noise (8-5, 8-10, 8-21)", p, 3);
   }
-  {
+  if (sheet.take()) {
     // 8-23: one texture of the combined table, and the tornado with it.
     const Kernel k(KernelKind::CrawfisMax);
     IconTableParams icons;

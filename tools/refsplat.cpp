@@ -239,8 +239,7 @@ int main(int argc, char** argv) {
       }
       fmt::print("PASS\n");
     } else if (command == "gallery") {
-      for (const std::string& f : write_gallery(cl.gallery.technique, cl.gallery.dir, cl.gallery.panel_size, cl.gallery.threads))
-        fmt::print("{}\n", f);
+      return run_gallery_command(cl);  // reports its own errors, once for all ranks
     } else if (command == "demo") {
       const DrawList dl = make_demo_drawlist(cl.demo.size, cl.demo.size);
       if (!cl.demo.record.empty()) write_drawlist_file(dl, cl.demo.record);

@@ -125,12 +125,12 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
 
   // Direct-send: each layer's piece of band r goes to rank r.
   t0 = Clock::now();
+  // This rank's own band is folded from its layers as they are.
   std::vector<Bytes> send(static_cast<size_t>(ranks));
   for (int r = 0; r < ranks; ++r)
-    for (const Layer& l : layers) put_piece(send[size_t(r)], l, band_start(h, r, ranks), band_start(h, r + 1, ranks));
-  for (int r = 0; r < ranks; ++r)
-    if (r != me) mine.bytes_sent += send[size_t(r)].size();
-  layers.clear();
+    if (r != me)
+      for (const Layer& l : layers) put_piece(send[size_t(r)], l, band_start(h, r, ranks), band_start(h, r + 1, ranks));
+  for (const Bytes& b : send) mine.bytes_sent += b.size();
   const std::vector<Bytes> received = comm.exchange(send);
   send.clear();
   mine.exchange_seconds = seconds_since(t0);
@@ -139,12 +139,13 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
   t0 = Clock::now();
   std::vector<Layer> pieces;
   for (int r = 0; r < ranks; ++r) {
-    if (r != me) mine.bytes_received += received[size_t(r)].size();
+    mine.bytes_received += received[size_t(r)].size();
     Reader in(received[size_t(r)]);
     while (!in.done()) pieces.push_back(get_piece(in));
   }
   std::vector<const Layer*> folded;
   for (const Layer& l : pieces) folded.push_back(&l);
+  for (const Layer& l : layers) folded.push_back(&l);
   std::sort(folded.begin(), folded.end(),
             [&](const Layer* a, const Layer* b) { return position[size_t(a->brick)] < position[size_t(b->brick)]; });
   const int y0 = band_start(h, me, ranks), y1 = band_start(h, me + 1, ranks);

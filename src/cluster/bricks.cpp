@@ -111,6 +111,17 @@ void copy_rect(const Framebuffer& fb, const PixelRect& r, std::vector<float>& ou
   }
 }
 
+// The rectangle of fb: every colour channel set to `value`, the depth
+// copied from base.
+void prepare_rect(Framebuffer& fb, const Framebuffer& base, const PixelRect& r, float value) {
+  const size_t w = size_t(fb.width());
+  for (int y = r.y0; y < r.y1; ++y) {
+    const size_t at = size_t(y) * w + size_t(r.x0);
+    for (int k = 0; k < 4; ++k) std::fill_n(fb.plane_f32(k) + at, size_t(r.width()), value);
+    std::copy_n(base.depth_data() + at, size_t(r.width()), fb.depth_data() + at);
+  }
+}
+
 }  // namespace
 
 Layer render_layer(int brick, DrawList& dl, const Framebuffer& base, Framebuffer& scratch, const RasterOptions& options) {
@@ -128,10 +139,9 @@ Layer render_layer(int brick, DrawList& dl, const Framebuffer& base, Framebuffer
   if (layer.rect.empty()) return layer;
   if (scratch.format() != ColorFormat::Float32 || scratch.width() != base.width() || scratch.height() != base.height())
     scratch = Framebuffer(base.width(), base.height(), ColorFormat::Float32);
-  const size_t n = base.pixel_count();
+  // Only the rectangle is prepared and read: nothing is drawn outside it.
   // add: the brick over transparent black.
-  scratch.clear_color({0, 0, 0, 0});
-  std::copy_n(base.depth_data(), n, scratch.depth_data());
+  prepare_rect(scratch, base, layer.rect, 0.0f);
   rasterize(dl, scratch, options);
   copy_rect(scratch, layer.rect, layer.add);
   // keep: over white, with nothing of the source: result = d * dst, fragment
@@ -141,8 +151,7 @@ Layer render_layer(int brick, DrawList& dl, const Framebuffer& base, Framebuffer
     s.blend_enable = true;
     s.blend_src = BlendFactor::Zero;
   }
-  scratch.clear_color({1, 1, 1, 1});
-  std::copy_n(base.depth_data(), n, scratch.depth_data());
+  prepare_rect(scratch, base, layer.rect, 1.0f);
   rasterize(dl, scratch, options);
   copy_rect(scratch, layer.rect, layer.keep);
   return layer;
