@@ -62,10 +62,10 @@ int run_bricked_render(const CommandLine& cl) {
              hex64(hash_framebuffer(*fb)));
   for (size_t r = 0; r < report.ranks.size(); ++r) {
     const RankReport& x = report.ranks[r];
-    fmt::print("  rank {}: {} bricks, {} points; render {:.3f} s, exchange {:.3f} s, fold {:.3f} s; sent {:.2f} MB, "
-               "received {:.2f} MB\n",
-               r, x.bricks, x.splat_points, x.render_seconds, x.exchange_seconds, x.fold_seconds, x.bytes_sent / 1e6,
-               x.bytes_received / 1e6);
+    fmt::print("  rank {}: {} bricks, {} points; render {:.3f} s, wait {:.3f} s, exchange {:.3f} s, fold {:.3f} s; "
+               "sent {:.2f} MB, received {:.2f} MB\n",
+               r, x.bricks, x.splat_points, x.render_seconds, x.wait_seconds, x.exchange_seconds, x.fold_seconds,
+               x.bytes_sent / 1e6, x.bytes_received / 1e6);
   }
   return 0;
 }

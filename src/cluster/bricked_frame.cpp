@@ -98,8 +98,25 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
     const BrickSet set = make_bricks(renderer.octree(), bricks);
     const std::vector<uint32_t> order = renderer.draw_order(frame);
     const std::vector<std::vector<uint32_t>> points = split_by_brick(set, renderer.volume().grid(), order);
+    // A brick's cost: its splats times their size on screen, which grows
+    // with the square of the pixels per unit length at the brick's centre
+    // (near bricks draw bigger splats). Points alone left a 128^3 frame's
+    // two ranks at 1.42 and 1.97 s.
+    const Camera cam = renderer.camera(frame);
+    const Grid& grid = renderer.volume().grid();
     std::vector<uint64_t> cost;
-    for (const auto& p : points) cost.push_back(p.size()), with_points += !p.empty();
+    for (size_t b = 0; b < points.size(); ++b) {
+      with_points += !points[b].empty();
+      const int side = 1 << set.level;
+      const glm::dvec3 lo = grid.position(std::min(set.nodes[b][0] * side, grid.dim(0) - 1),
+                                          std::min(set.nodes[b][1] * side, grid.dim(1) - 1),
+                                          std::min(set.nodes[b][2] * side, grid.dim(2) - 1));
+      const glm::dvec3 hi = grid.position(std::min((set.nodes[b][0] + 1) * side, grid.dim(0)) - 1,
+                                          std::min((set.nodes[b][1] + 1) * side, grid.dim(1)) - 1,
+                                          std::min((set.nodes[b][2] + 1) * side, grid.dim(2)) - 1);
+      const double ppw = cam.in_front(0.5 * (lo + hi)) ? cam.pixels_per_world_unit(0.5 * (lo + hi)) : 0.0;
+      cost.push_back(uint64_t(double(points[b].size()) * (1.0 + ppw * ppw)));
+    }
     const std::vector<int> owner = assign_bricks(cost, ranks);
     const std::vector<int> visible = brick_order(set, renderer.octree(), renderer.camera(frame));
     position.assign(set.nodes.size(), 0);
@@ -119,9 +136,12 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
   } catch (const std::exception& e) {
     error = e.what();
   }
+  const auto t_drawn = Clock::now();
+  mine.render_seconds = std::chrono::duration<double>(t_drawn - t0).count();
   error = comm.first_error(error);
   if (!error.empty()) throw std::runtime_error(error);
-  mine.render_seconds = seconds_since(t0);
+  // The agreement above ends when the slowest rank has drawn its bricks.
+  mine.wait_seconds = seconds_since(t_drawn);
 
   // Direct-send: each layer's piece of band r goes to rank r.
   t0 = Clock::now();

@@ -21,7 +21,10 @@ namespace refsplat {
 struct RankReport {
   int bricks = 0;           // bricks this rank drew
   uint64_t splat_points = 0;  // their points
-  double render_seconds = 0, exchange_seconds = 0, fold_seconds = 0;
+  // render: the bricks' layers (and the opaque part); wait: for the
+  // slowest rank to finish its; exchange: packing and the all-to-all;
+  // fold: unpacking and folding this rank's band.
+  double render_seconds = 0, wait_seconds = 0, exchange_seconds = 0, fold_seconds = 0;
   uint64_t bytes_sent = 0, bytes_received = 0;  // in the direct-send, to and from other ranks
 };
 
