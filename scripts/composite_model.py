@@ -4,9 +4,10 @@ fold work of one sort-last frame for direct-send (refsplat's), binary swap
 and radix-k (the algorithms IceT uses), and the time they predict from
 per-byte, per-message and per-pixel costs.
 
-Usage: composite_model.py FOLD_NS_PER_PIXEL BYTES_PER_SECOND [LATENCY_US]
+Usage: composite_model.py FOLD_NS_PER_PIXEL BYTES_PER_SECOND COVERAGE_AT_64 [LATENCY_US]
   FOLD_NS_PER_PIXEL  measured: one layer folded into one pixel (bench_cluster BM_FoldLayers)
-  BYTES_PER_SECOND   measured: the exchange's throughput (bench_cluster BM_BrickedFrame)
+  BYTES_PER_SECOND   measured: the exchange's throughput
+  COVERAGE_AT_64     measured: the share of the image a brick's rectangle covers, at 64 bricks
   LATENCY_US         per message; assumed (default 2, an InfiniBand-class network)
 Prints a Markdown table for a 4K image (3840 x 2160) at 8 to 1,024 ranks.
 """
@@ -15,7 +16,8 @@ import sys
 
 fold_ns = float(sys.argv[1])
 beta = float(sys.argv[2])
-alpha = float(sys.argv[3]) * 1e-6 if len(sys.argv) > 3 else 2e-6
+coverage_64 = float(sys.argv[3])
+alpha = float(sys.argv[4]) * 1e-6 if len(sys.argv) > 4 else 2e-6
 N = 3840 * 2160
 LAYER_BYTES = 32  # refsplat's layers: add and keep, 4 floats each
 IMAGE_BYTES = 16  # a premultiplied float RGBA partial image (binary swap, radix-k)
@@ -56,8 +58,11 @@ print("| ranks | direct-send, dense: MB, msgs, s | direct-send, bricks: MB, msgs
       "| radix-k (k = 8): MB, msgs, s |")
 print("|---|---|---|---|---|")
 for p in [8, 16, 32, 64, 128, 256, 512, 1024]:
-    sparse = min(1.0, 0.6 * p ** (-2 / 3) * 2)  # a brick's rectangle: its share of the volume's footprint, doubled by the splats' reach
+    # A brick's rectangle shrinks with its projected area, as p^(-2/3).
+    sparse = min(1.0, coverage_64 * (p / 64) ** (-2 / 3))
     cells = []
     for b, m, f in [direct_send(p, 1.0), direct_send(p, sparse), binary_swap(p), radix_k(p)]:
         cells.append(f"{b / 1e6:.0f}, {m}, {t(b, m, f):.3f}")
     print(f"| {p} | " + " | ".join(cells) + " |")
+print(f"\nEvery algorithm then gathers the image at rank 0: {N * IMAGE_BYTES / 1e6:.0f} MB, "
+      f"{N * IMAGE_BYTES / beta:.3f} s at this throughput.")
