@@ -108,6 +108,16 @@ void decode(const Bytes& b, std::map<int, Done>& out) {
     out[f] = Done{FrameRecord{f, "", std::stoull(ih, nullptr, 16), std::stoull(fh, nullptr, 16)}, kept != 0};
 }
 
+// This process's shard: --shard K/N, or its rank under mpirun.
+Shard job_shard(const std::string& flag, const Comm& comm) {
+  if (!flag.empty()) {
+    if (comm.size() > 1)
+      throw std::runtime_error("--shard is for one process per shard; under mpirun every rank is a shard already");
+    return parse_shard(flag);
+  }
+  return Shard{comm.rank(), comm.size()};
+}
+
 // Rank 0 reports and exits 1; the others exit 0, so that mpirun does not
 // kill rank 0 before it has said why (the job's status is rank 0's).
 int report_failure(const std::string& error, bool lead) {
@@ -135,13 +145,7 @@ int run_animate_command(CommandLine& cl) {
   std::vector<int> todo;
   std::string error;
   try {
-    if (!an.shard.empty()) {
-      if (comm->size() > 1)
-        throw std::runtime_error("--shard is for one process per shard; under mpirun every rank is a shard already");
-      shard = parse_shard(an.shard);
-    } else if (comm->size() > 1) {
-      shard = Shard{comm->rank(), comm->size()};
-    }
+    shard = job_shard(an.shard, *comm);
     if (!an.gif.empty() && !shard.whole())
       throw std::runtime_error("--gif needs every frame in one process; a job in shards writes the frames only "
                                "(make the GIF from them afterwards, or run without shards)");
@@ -266,15 +270,7 @@ int run_gallery_command(const CommandLine& cl) {
   std::vector<std::string> files;
   std::string error;
   try {
-    Shard shard;
-    if (!g.shard.empty()) {
-      if (comm->size() > 1)
-        throw std::runtime_error("--shard is for one process per shard; under mpirun every rank is a shard already");
-      shard = parse_shard(g.shard);
-    } else if (comm->size() > 1) {
-      shard = Shard{comm->rank(), comm->size()};
-    }
-    files = write_gallery(g.technique, g.dir, g.panel_size, g.threads, shard);
+    files = write_gallery(g.technique, g.dir, g.panel_size, g.threads, job_shard(g.shard, *comm));
   } catch (const std::exception& e) {
     error = e.what();
   }

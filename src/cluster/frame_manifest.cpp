@@ -1,13 +1,9 @@
 #include "cluster/frame_manifest.h"
 
-#include <fcntl.h>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -111,26 +107,7 @@ void FrameManifest::add(const FrameRecord& record) {
     write_fresh({record});
     return;
   }
-  auto fail = [&](int err) { throw std::runtime_error(fmt::format("cannot write {}: {}", path_, std::strerror(err))); };
-  const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) fail(errno);
-  size_t done = 0;
-  while (done < line.size()) {
-    const ssize_t n = ::write(fd, line.data() + done, line.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      fail(err);
-    }
-    done += size_t(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int err = errno;
-    ::close(fd);
-    fail(err);
-  }
-  if (::close(fd) != 0) fail(errno);
+  append_bytes_synced(path_, {reinterpret_cast<const uint8_t*>(line.data()), line.size()});
 }
 
 ResumeScan scan_for_resume(const std::string& pattern, const JobParameters& parameters, const std::vector<int>& frames) {

@@ -85,31 +85,43 @@ void write_atomically(const std::string& path, const std::function<void(const st
   }
 }
 
-void write_bytes_atomically(const std::string& path, std::span<const uint8_t> bytes) {
-  write_atomically(path, [&](const std::string& tmp) {
-    auto fail = [&](int err) { throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err))); };
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd < 0) fail(errno);
-    // Every write, the flush to the disk and the close are checked: a full
-    // disk shows as a short write, ENOSPC or EDQUOT at any of them.
-    size_t done = 0;
-    while (done < bytes.size()) {
-      const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        const int err = n < 0 ? errno : ENOSPC;
-        ::close(fd);
-        fail(err);
-      }
-      done += size_t(n);
-    }
-    if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) {  // EINVAL: a file that cannot be synced (a pipe)
-      const int err = errno;
+namespace {
+
+// Writes the bytes to fd, syncs and closes it, checking every step: a full
+// disk shows as a short write, ENOSPC or EDQUOT at any of them. Throws
+// std::runtime_error naming `path`.
+void write_sync_close(int fd, const std::string& path, std::span<const uint8_t> bytes) {
+  auto fail = [&](int err) { throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err))); };
+  if (fd < 0) fail(errno);
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
       ::close(fd);
       fail(err);
     }
-    if (::close(fd) != 0) fail(errno);
+    done += size_t(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) {  // EINVAL: a file that cannot be synced (a pipe)
+    const int err = errno;
+    ::close(fd);
+    fail(err);
+  }
+  if (::close(fd) != 0) fail(errno);
+}
+
+}  // namespace
+
+void write_bytes_atomically(const std::string& path, std::span<const uint8_t> bytes) {
+  write_atomically(path, [&](const std::string& tmp) {
+    write_sync_close(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666), path, bytes);
   });
+}
+
+void append_bytes_synced(const std::string& path, std::span<const uint8_t> bytes) {
+  write_sync_close(::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC), path, bytes);
 }
 
 std::vector<uint8_t> read_file_bytes(const std::string& path) {

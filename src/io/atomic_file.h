@@ -23,6 +23,11 @@ void write_atomically(const std::string& path, const std::function<void(const st
 // and std::runtime_error names the file and the reason.
 void write_bytes_atomically(const std::string& path, std::span<const uint8_t> bytes);
 
+// Appends the bytes to an existing file and syncs it, each step checked;
+// std::runtime_error names the file and the reason. Not atomic: a reader of
+// an append-only log must skip a torn last record.
+void append_bytes_synced(const std::string& path, std::span<const uint8_t> bytes);
+
 // For programs: on SIGINT or SIGTERM, remove the temporary files of the
 // writes in flight, say so on stderr and exit with 128 + the signal, so an
 // interrupted run leaves no partial file (finished files stay). Call once.
