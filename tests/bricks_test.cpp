@@ -205,7 +205,7 @@ TEST(Bricks, AssignmentBalancesCostAndIsDeterministic) {
   EXPECT_EQ(assign_bricks(cost, 8), (std::vector<int>{0, 1, 2, 3, 4, 5}));  // more ranks than bricks: some idle
 }
 
-// The bricked frame is byte-identical for 1 to 4 ranks, for each technique,
+// The bricked frame is byte-identical for 1 to 3 ranks, for each technique,
 // and close to the unbricked one: the same sums, associated differently.
 TEST(Bricks, FramesAreTheSameBytesForAnyRankCount) {
   for (const char* example : {"tornado", "tornado-vands", "tornado-line-bundles", "tornado-noise"}) {
@@ -217,7 +217,7 @@ TEST(Bricks, FramesAreTheSameBytesForAnyRankCount) {
     for (int k : {1, 8, 64}) {
       const Framebuffer ref = bricked(sr, k, 1);
       EXPECT_EQ(ref.format(), s.framebuffer);
-      for (int ranks : {2, 3, 4})
+      for (int ranks : {2, 3})  // and 4, through mpirun (bricks_mpi)
         EXPECT_EQ(hex64(hash_framebuffer(bricked(sr, k, ranks))), hex64(hash_framebuffer(ref)))
             << example << ", " << k << " bricks, " << ranks << " ranks";
       if (s.framebuffer == ColorFormat::Float32) {

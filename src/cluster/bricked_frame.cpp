@@ -53,13 +53,17 @@ void put_piece(Bytes& out, const Layer& l, int y0, int y1) {
         put(out, v->data() + size_t(k) * plane + size_t(y - l.rect.y0) * lw, lw);
 }
 
-Layer get_piece(Reader& in) {
+// A piece from another rank, checked against the image and the bricks
+// before anything is folded with it.
+Layer get_piece(Reader& in, int width, int y0, int y1, size_t bricks) {
   int32_t head[5];
   in.get(head, 5);
   Layer l;
   l.brick = head[0];
   l.rect = {head[1], head[2], head[3], head[4]};
-  if (l.rect.empty()) throw std::runtime_error("bricks: an empty piece from another rank");
+  if (l.rect.empty() || l.rect.x0 < 0 || l.rect.x1 > width || l.rect.y0 < y0 || l.rect.y1 > y1 || l.brick < 0 ||
+      size_t(l.brick) >= bricks)
+    throw std::runtime_error("bricks: a piece from another rank that is not of this rank's band");
   l.add.resize(4 * l.rect.pixels());
   l.keep.resize(4 * l.rect.pixels());
   in.get(l.add.data(), l.add.size());
@@ -157,18 +161,18 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
 
   // The fold of this rank's band, in visibility order.
   t0 = Clock::now();
+  const int y0 = band_start(h, me, ranks), y1 = band_start(h, me + 1, ranks);
   std::vector<Layer> pieces;
   for (int r = 0; r < ranks; ++r) {
     mine.bytes_received += received[size_t(r)].size();
     Reader in(received[size_t(r)]);
-    while (!in.done()) pieces.push_back(get_piece(in));
+    while (!in.done()) pieces.push_back(get_piece(in, w, y0, y1, position.size()));
   }
   std::vector<const Layer*> folded;
   for (const Layer& l : pieces) folded.push_back(&l);
   for (const Layer& l : layers) folded.push_back(&l);
   std::sort(folded.begin(), folded.end(),
             [&](const Layer* a, const Layer* b) { return position[size_t(a->brick)] < position[size_t(b->brick)]; });
-  const int y0 = band_start(h, me, ranks), y1 = band_start(h, me + 1, ranks);
   fold_layers(*base, folded, y0, y1);
   mine.fold_seconds = seconds_since(t0);
 
@@ -186,6 +190,7 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
     Reader in(b);
     int32_t r[2];
     in.get(r, 2);
+    if (r[0] < 0 || r[1] < r[0] || r[1] > h) throw std::runtime_error("bricks: a band from another rank out of the image");
     for (int k = 0; k < 4; ++k) in.get(base->plane_f32(k) + size_t(r[0]) * size_t(w), size_t(r[1] - r[0]) * size_t(w));
   }
   if (report) {
