@@ -147,13 +147,26 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
   // The agreement above ends when the slowest rank has drawn its bricks.
   mine.wait_seconds = seconds_since(t_drawn);
 
-  // Direct-send: each layer's piece of band r goes to rank r.
+  // Every stage that can fail (packing, unpacking and folding can run out
+  // of memory) ends in an agreement, so a rank that fails never leaves the
+  // others waiting in the next collective.
+  auto agree = [&] {
+    error = comm.first_error(error);
+    if (!error.empty()) throw std::runtime_error(error);
+  };
+
+  // Direct-send: each layer's piece of band r goes to rank r; this rank's
+  // own band is folded from its layers as they are.
   t0 = Clock::now();
-  // This rank's own band is folded from its layers as they are.
   std::vector<Bytes> send(static_cast<size_t>(ranks));
-  for (int r = 0; r < ranks; ++r)
-    if (r != me)
-      for (const Layer& l : layers) put_piece(send[size_t(r)], l, band_start(h, r, ranks), band_start(h, r + 1, ranks));
+  try {
+    for (int r = 0; r < ranks; ++r)
+      if (r != me)
+        for (const Layer& l : layers) put_piece(send[size_t(r)], l, band_start(h, r, ranks), band_start(h, r + 1, ranks));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  agree();
   for (const Bytes& b : send) mine.bytes_sent += b.size();
   const std::vector<Bytes> received = comm.exchange(send);
   send.clear();
@@ -162,18 +175,23 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
   // The fold of this rank's band, in visibility order.
   t0 = Clock::now();
   const int y0 = band_start(h, me, ranks), y1 = band_start(h, me + 1, ranks);
-  std::vector<Layer> pieces;
-  for (int r = 0; r < ranks; ++r) {
-    mine.bytes_received += received[size_t(r)].size();
-    Reader in(received[size_t(r)]);
-    while (!in.done()) pieces.push_back(get_piece(in, w, y0, y1, position.size()));
+  try {
+    std::vector<Layer> pieces;
+    for (int r = 0; r < ranks; ++r) {
+      mine.bytes_received += received[size_t(r)].size();
+      Reader in(received[size_t(r)]);
+      while (!in.done()) pieces.push_back(get_piece(in, w, y0, y1, position.size()));
+    }
+    std::vector<const Layer*> folded;
+    for (const Layer& l : pieces) folded.push_back(&l);
+    for (const Layer& l : layers) folded.push_back(&l);
+    std::sort(folded.begin(), folded.end(),
+              [&](const Layer* a, const Layer* b) { return position[size_t(a->brick)] < position[size_t(b->brick)]; });
+    fold_layers(*base, folded, y0, y1);
+  } catch (const std::exception& e) {
+    error = e.what();
   }
-  std::vector<const Layer*> folded;
-  for (const Layer& l : pieces) folded.push_back(&l);
-  for (const Layer& l : layers) folded.push_back(&l);
-  std::sort(folded.begin(), folded.end(),
-            [&](const Layer* a, const Layer* b) { return position[size_t(a->brick)] < position[size_t(b->brick)]; });
-  fold_layers(*base, folded, y0, y1);
+  agree();
   mine.fold_seconds = seconds_since(t0);
 
   // Rank 0 gathers the bands (and the reports).
