@@ -3,12 +3,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
-#include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <cstdio>
 #include <cstring>
@@ -27,21 +23,16 @@
 #include "bricks_command.h"
 #include "scene_commands.h"
 #include "conformance/primitives_covering.h"
-#include "io/animation.h"
 #include "io/cf_time.h"
 #include "io/atomic_file.h"
 #include "io/drawlist_file.h"
 #include "io/image_compare.h"
 #include "io/image_hash.h"
 #include "io/image_io.h"
-#include "io/scene_file.h"
 #include "io/volume_file.h"
 #include "raster/renderer.h"
-#include "util/memory_limit.h"
 #include "util/version.h"
 #include "volume/derived.h"
-#include "io/scene_volume.h"
-#include "scene/examples.h"
 #include "splat/frame.h"
 
 using namespace refsplat;

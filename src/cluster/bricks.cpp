@@ -10,8 +10,7 @@
 namespace refsplat {
 
 int BrickSet::brick_of(int i, int j, int k) const {
-  const int bx = i >> level, by = j >> level, bz = k >> level;
-  return (bz * dims[1] + by) * dims[0] + bx;
+  return index({i >> level, j >> level, k >> level});
 }
 
 BrickSet make_bricks(const Octree& octree, int k) {
@@ -35,8 +34,7 @@ BrickSet make_bricks(const Octree& octree, int k) {
 
 std::vector<int> brick_order(const BrickSet& bricks, const Octree& octree, const Camera& camera) {
   std::vector<int> order;
-  for (const auto& n : nodes_back_to_front(octree, camera, bricks.level))
-    order.push_back((n[2] * bricks.dims[1] + n[1]) * bricks.dims[0] + n[0]);
+  for (const auto& n : nodes_back_to_front(octree, camera, bricks.level)) order.push_back(bricks.index(n));
   return order;
 }
 

@@ -38,6 +38,7 @@ struct BrickSet {
   int level = 0;  // the bricks' octree level
   std::vector<std::array<int, 3>> nodes;
   int brick_of(int i, int j, int k) const;  // the brick holding grid point (i, j, k)
+  int index(const std::array<int, 3>& node) const { return (node[2] * dims[1] + node[1]) * dims[0] + node[0]; }
 
   std::array<int, 3> dims;  // bricks per axis
 };
