@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cmath>
 #include <map>
+#include <mutex>
 
 #include "io/reader_util_p.h"
 #include "io/volume_file.h"
@@ -230,6 +231,22 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
   } catch (const std::invalid_argument& e) {
     fail(name, e.what());
   }
+  if (opt.grid_only) {
+    TimeSeries ts;
+    ts.grid = grid;
+    ts.z_positive_down = z_positive_down;
+    return ts;
+  }
+  // A window: its grid, and its nodes' start and count per spatial axis.
+  std::array<size_t, 3> axis_start{0, 0, 0};
+  if (opt.window) {
+    try {
+      grid = std::make_shared<const Grid>(grid->window(opt.window->lo, opt.window->hi));
+    } catch (const std::invalid_argument& e) {
+      fail(name, e.what());
+    }
+    for (int a = 0; a < 3; ++a) axis_start[size_t(a)] = size_t(opt.window->lo[size_t(a)]);
+  }
   const size_t steps_total = time_dim >= 0 ? dim_len[size_t(time_dim)] : 1;
   const size_t t0 = size_t(std::max(0, opt.time_begin));
   const size_t t1 = opt.time_end < 0 ? steps_total : std::min(steps_total, size_t(opt.time_end));
@@ -275,7 +292,12 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
     for (int vi : chosen) {
       const VarInfo& v = vars[size_t(vi)];
       std::vector<size_t> start(v.dims.size(), 0), count(v.dims.size());
-      for (size_t k = 0; k < v.dims.size(); ++k) count[k] = dim_len[size_t(v.dims[k])];
+      const size_t first_spatial = time_dim >= 0 ? 1 : 0;
+      for (size_t k = first_spatial; k < v.dims.size(); ++k) {
+        const int axis = nsp - 1 - int(k - first_spatial);  // x is the last dimension
+        start[k] = axis_start[size_t(axis)];
+        count[k] = size_t(grid->dim(axis));
+      }
       if (time_dim >= 0) start[0] = t, count[0] = 1;
       std::vector<double> raw(n);
       check(name, nc_get_vara_double(ncid, v.id, start.data(), count.data(), raw.data()), "cannot read " + v.name);
@@ -534,7 +556,16 @@ HeaderCheck check_classic_header(const uint8_t* d, size_t avail, uint64_t total,
 
 }  // namespace
 
+// libnetcdf (and the HDF5 beneath NetCDF-4) is not thread-safe: threads
+// that read files at once (ranks as threads in the tests, a program's own
+// threads) take turns.
+static std::mutex& netcdf_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 TimeSeries read_netcdf_memory(const uint8_t* data, size_t size, const std::string& name, const VolumeReadOptions& options) {
+  const std::lock_guard<std::mutex> lock(netcdf_mutex());
   int ncid;
   if (std::string why; check_classic_header(data, size, size, why) != HeaderCheck::kOk)
     fail(name, "not a readable NetCDF file: " + why);
@@ -571,6 +602,7 @@ TimeSeries read_netcdf_file(const std::string& path, const VolumeReadOptions& op
     std::fclose(f);
     if (c == HeaderCheck::kBad) fail(path, "not a readable NetCDF file: " + why);
   }
+  const std::lock_guard<std::mutex> lock(netcdf_mutex());
   int ncid;
   const int st = nc_open(path.c_str(), NC_NOWRITE, &ncid);
   if (st != NC_NOERR) fail(path, std::string("not a readable NetCDF file: ") + nc_strerror(st));
@@ -585,6 +617,7 @@ TimeSeries read_netcdf_file(const std::string& path, const VolumeReadOptions& op
 }
 
 void write_netcdf(const TimeSeries& ts, const std::string& path) {
+  const std::lock_guard<std::mutex> lock(netcdf_mutex());
   const Grid& g = *ts.grid;
   int ncid;
   auto ck = [&](int s) {

@@ -62,4 +62,36 @@ Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t ste
   return drawn_volume(std::move(v), s.vertical, s.z_scale, s.z_positive_down.value_or(series.z_positive_down));
 }
 
+SceneGrids load_scene_grids(const Scene& s) {
+  if (s.file.empty()) {
+    const Volume v = procedural_scene_volume(s);
+    // The procedural field's own grid is its drawn grid before the remap.
+    const Volume data = procedural_volume(s.procedural, s.size, s.time);
+    return {data.shared_grid(), v.shared_grid()};
+  }
+  VolumeReadOptions o = read_options(s);
+  o.grid_only = true;
+  const TimeSeries series = read_volume_file(s.file, o);
+  const bool down = s.z_positive_down.value_or(series.z_positive_down);
+  // As drawn_volume() does it: a volume drawn as it is keeps its grid.
+  if (s.vertical == VerticalAxis::Coordinate && s.z_scale == 1 && !down) return {series.grid, series.grid};
+  return {series.grid, std::make_shared<const Grid>(remap_vertical(*series.grid, s.vertical, s.z_scale, down))};
+}
+
+Volume load_scene_window(const Scene& s, const SceneGrids& grids, std::array<int, 3> lo, std::array<int, 3> hi) {
+  if (s.file.empty()) return window_of(procedural_scene_volume(s), lo, hi);
+  VolumeReadOptions o = read_options(s);
+  o.time_begin = s.time_step;
+  o.time_end = s.time_step + (scene_needs_next_step(s) ? 2 : 1);
+  o.window = VolumeReadOptions::Window{lo, hi};
+  const TimeSeries series = read_volume_file(s.file, o);
+  Volume v = scaled_step(s, series, 0);
+  if (scene_needs_next_step(s)) {
+    if (series.steps.size() < 2)
+      throw std::runtime_error(s.file + ": hairs.time_evolving needs the time step after " + std::to_string(s.time_step));
+    add_next_step(v, scaled_step(s, series, 1));
+  }
+  return drawn_window(std::move(v), *grids.drawn);
+}
+
 }  // namespace refsplat

@@ -28,6 +28,24 @@ TimeSeries read_volume_file(const std::string& path, const VolumeReadOptions& op
     ts = read_raw_json(std::string(bytes.begin(), bytes.end()), path, dir);
   else
     io_detail::fail(path, "unknown volume format '" + ext + "' (.nc, .vtk, .nrrd, .nhdr, .json)");
+  if (options.grid_only) {
+    ts.steps.clear();
+    ts.times.clear();
+    return ts;
+  }
+  if (options.window) {
+    try {
+      for (Volume& v : ts.steps) v = window_of(v, options.window->lo, options.window->hi);
+    } catch (const std::invalid_argument& e) {
+      io_detail::fail(path, e.what());
+    }
+    if (!ts.steps.empty()) ts.grid = ts.steps[0].shared_grid();
+    for (Volume& v : ts.steps) {  // one grid for the steps, as the readers give it
+      Volume shared(ts.grid);
+      for (const Field& f : v.fields()) shared.add(f);
+      v = std::move(shared);
+    }
+  }
   // Keep only the chosen variables.
   if (!options.variables.empty()) {
     for (Volume& v : ts.steps) {

@@ -24,6 +24,17 @@ struct VolumeReadOptions {
   std::string vector_name = "wind";
   // Time steps [begin, end); end < 0 means to the last.
   int time_begin = 0, time_end = -1;
+  // The nodes [lo, hi) of the file's grid alone: the series' grid is then
+  // that window of the file's (Grid::window). NetCDF reads only the
+  // window's values (its subarrays); the other formats are decoded whole
+  // and cut (docs/clusters.md).
+  struct Window {
+    std::array<int, 3> lo, hi;
+  };
+  std::optional<Window> window;
+  // The grid (and z_positive_down) alone, no time steps: NetCDF reads no
+  // values then; the other formats are decoded whole.
+  bool grid_only = false;
 };
 
 // The file's format from its extension: .nc/.nc4/.cdf (NetCDF), .vtk, .nrrd

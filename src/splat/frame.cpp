@@ -52,20 +52,58 @@ std::string only_vector_field(const Volume& v) {
                                             : "the volume has several vector fields (" + list + "): name one as \"vector\"");
 }
 
+
+std::optional<std::pair<float, float>> whole_range(const WholeVolume& whole, const Field& scalar) {
+  const auto it = whole.fields.find(scalar.name);
+  if (it == whole.fields.end()) throw std::invalid_argument("no summary of the whole volume's '" + scalar.name + "'");
+  return it->second.range;
+}
+
+// The drawn z as an affine function of the data's z, through the first
+// and last levels ("height" keeps the data's z: volume/vertical.h), whose
+// heights are h. A volume drawn as it is keeps float(z) == height exactly:
+// no map then.
+std::optional<std::pair<double, double>> z_map_of(const Grid& g, std::optional<std::pair<float, float>> h) {
+  const int top = g.dim(2) - 1;
+  if (!h || (float(g.coord(2, 0)) == h->first && float(g.coord(2, top)) == h->second)) return std::nullopt;
+  const double h0 = h->first, h1 = h->second;
+  // One level: nothing to scale by, so the eye moves with the level.
+  const double a = top > 0 && h1 != h0 ? (g.coord(2, top) - g.coord(2, 0)) / (h1 - h0) : 1.0;
+  return std::make_pair(a, g.coord(2, 0) - a * h0);
+}
+
 }  // namespace
 
-SceneRenderer::SceneRenderer(Scene scene, Volume volume)
-    : scene_(std::move(scene)), volume_(std::make_unique<Volume>(std::move(volume))) {
-  // Derived fields the scene names (wind_magnitude, T_gradient, ...) are made
-  // now, before anything holds a reference into the volume's field list.
-  if (scene_.vector.empty() && scene_uses_vector(scene_)) scene_.vector = only_vector_field(*volume_);
-  for (const SceneField& f : scene_field_names(scene_, scene_.vector)) {
+void add_scene_fields(Scene& scene, Volume& v) {
+  if (scene.vector.empty() && scene_uses_vector(scene)) scene.vector = only_vector_field(v);
+  for (const SceneField& f : scene_field_names(scene, scene.vector)) {
     try {
-      field_or_derived(*volume_, f.name);
+      field_or_derived(v, f.name);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(f.key + ": " + e.what());
     }
   }
+}
+
+SceneRenderer::SceneRenderer(Scene scene, Volume window, WholeVolume whole) : scene_(std::move(scene)) {
+  if (!whole.grid) throw std::invalid_argument("a window's renderer needs the whole volume's grid");
+  const Grid& w = window.grid();
+  for (int a = 0; a < 3; ++a)
+    if (w.offset()[a] < 0 || w.offset()[a] + w.dim(a) > whole.grid->dim(a))
+      throw std::invalid_argument("the volume is not a window of the whole volume's grid");
+  if (scene_isosurface(scene_))
+    throw std::invalid_argument("an isosurface needs the whole volume's field: a window of it cannot draw one");
+  whole_ = std::move(whole);
+  prepare(std::move(window));
+}
+
+SceneRenderer::SceneRenderer(Scene scene, Volume volume) : scene_(std::move(scene)) { prepare(std::move(volume)); }
+
+void SceneRenderer::prepare(Volume volume) {
+  volume_ = std::make_unique<Volume>(std::move(volume));
+  // Derived fields the scene names (wind_magnitude, T_gradient, ...) are made
+  // now, before anything holds a reference into the volume's field list.
+  add_scene_fields(scene_, *volume_);
   scalar_ = &volume_->field(scene_.scalar);
   if (scalar_->kind != FieldKind::Scalar) {
     const std::vector<std::string> d = derivable_names(*scalar_);
@@ -78,45 +116,43 @@ SceneRenderer::SceneRenderer(Scene scene, Volume volume)
   if (scene_.range) {
     range = *scene_.range;
   } else {
-    const auto r = value_range(*scalar_);
+    const auto r = whole_ ? whole_range(*whole_, *scalar_) : value_range(*scalar_);
     if (!r)
       throw std::invalid_argument("'" + scene_.scalar + "' has no values (all missing)" +
                                   (scene_.file.empty() ? std::string() : " in " + scene_.file));
     range = *r;
   }
   tf_ = std::make_unique<TransferFunction>(ColorMap::named(scene_.colormap), range.first, range.second,
-                                           scene_.opacity.empty() ? default_opacity(range, volume_->grid()) : scene_.opacity);
+                                           scene_.opacity.empty() ? default_opacity(range, whole_grid()) : scene_.opacity);
   selection_.require(*scalar_);
   technique_ = std::make_unique<PreparedTechnique>(
-      PreparedTechnique{prepare_technique(TechniqueInputs{scene_, *volume_, *scalar_, *tf_, *kernel_}, selection_)});
+      PreparedTechnique{prepare_technique(
+          TechniqueInputs{scene_, *volume_, *scalar_, *tf_, *kernel_, whole_ ? &whole_->fields : nullptr}, selection_)});
   if (scene_.select_range) selection_.value_range(*scalar_, scene_.select_range->first, scene_.select_range->second);
   selection_.stride(scene_.stride);
   iso_ = scene_isosurface(scene_);
   if (iso_) mesh_ = isosurface(volume_->grid(), volume_->field(iso_->field), iso_->value);
-  // The drawn z as an affine function of the data's z, through the first
-  // and last levels ("height" keeps the data's z: volume/vertical.h). A
-  // volume drawn as it is keeps float(z) == height exactly: no map then.
-  const Grid& g = volume_->grid();
-  const int top = g.dim(2) - 1;
-  const Field* h = volume_->has("height") ? &volume_->field("height") : nullptr;
-  const bool remapped = h != nullptr && (float(g.coord(2, 0)) != h->data[g.index(0, 0, 0)] ||
-                                         float(g.coord(2, top)) != h->data[g.index(0, 0, top)]);
-  if (remapped) {
-    const double h0 = h->data[g.index(0, 0, 0)], h1 = h->data[g.index(0, 0, top)];
-    // One level: nothing to scale by, so the eye moves with the level.
-    const double a = top > 0 && h1 != h0 ? (g.coord(2, top) - g.coord(2, 0)) / (h1 - h0) : 1.0;
-    z_map_ = std::make_pair(a, g.coord(2, 0) - a * h0);
+  if (whole_) {
+    z_map_ = z_map_of(*whole_->grid, whole_->heights);
+  } else {
+    const Grid& g = volume_->grid();
+    const Field* h = volume_->has("height") ? &volume_->field("height") : nullptr;
+    if (h) z_map_ = z_map_of(g, std::make_pair(h->data[g.index(0, 0, 0)], h->data[g.index(0, 0, g.dim(2) - 1)]));
   }
 }
 
-glm::dvec3 SceneRenderer::drawn_point(glm::dvec3 p) const {
-  if (!z_map_) return p;
-  p.z = z_map_->first * p.z + z_map_->second;
+namespace {
+
+using ZMap = std::optional<std::pair<double, double>>;
+
+glm::dvec3 drawn_point_of(const ZMap& z_map, glm::dvec3 p) {
+  if (!z_map) return p;
+  p.z = z_map->first * p.z + z_map->second;
   return p;
 }
 
-Camera SceneRenderer::camera(int frame) const {
-  const Grid& g = volume_->grid();
+Camera camera_of(const Scene& scene_, const Grid& g, const ZMap& z_map_, int frame) {
+  auto drawn_point = [&](glm::dvec3 p) { return drawn_point_of(z_map_, p); };
   const glm::dvec3 lo = g.lower(), hi = g.upper();
   const glm::dvec3 centre = 0.5 * (lo + hi);
   // The scene's eye and target are in the data's coordinates: a remapped
@@ -156,14 +192,36 @@ Camera SceneRenderer::camera(int frame) const {
   return cam;
 }
 
-DrawList SceneRenderer::opaque_draw_list(int frame) const {
-  const Camera cam = camera(frame);
-  DrawList dl(scene_.width, scene_.height);
-  dl.clear({scene_.background, 1.0f, true, true});
-  for (PlaneParams p : scene_.planes) {
-    p.center = drawn_point(p.center);  // in the data's coordinates, as the camera
+// The clear and the planes.
+DrawList planes_of(const Scene& scene, const Camera& cam, const ZMap& z_map) {
+  DrawList dl(scene.width, scene.height);
+  dl.clear({scene.background, 1.0f, true, true});
+  for (PlaneParams p : scene.planes) {
+    p.center = drawn_point_of(z_map, p.center);  // in the data's coordinates, as the camera
     emit_plane(dl, cam, p);
   }
+  return dl;
+}
+
+}  // namespace
+
+glm::dvec3 SceneRenderer::drawn_point(glm::dvec3 p) const { return drawn_point_of(z_map_, p); }
+
+Camera SceneRenderer::camera(int frame) const { return camera_of(scene_, whole_grid(), z_map_, frame); }
+
+Camera scene_camera(const Scene& scene, const Grid& drawn, std::optional<std::pair<float, float>> heights, int frame) {
+  return camera_of(scene, drawn, z_map_of(drawn, heights), frame);
+}
+
+DrawList scene_planes_draw_list(const Scene& scene, const Grid& drawn, std::optional<std::pair<float, float>> heights,
+                                int frame) {
+  const ZMap z_map = z_map_of(drawn, heights);
+  return planes_of(scene, camera_of(scene, drawn, z_map, frame), z_map);
+}
+
+DrawList SceneRenderer::opaque_draw_list(int frame) const {
+  const Camera cam = camera(frame);
+  DrawList dl = planes_of(scene_, cam, z_map_);
   if (!mesh_.positions.empty()) emit_mesh(dl, cam, mesh_, iso_->color);
   return dl;
 }

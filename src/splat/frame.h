@@ -31,6 +31,33 @@ struct FrameInfo {
   uint64_t culled = 0;      // render() only: primitives the raster dropped (RasterStats::culled)
 };
 
+// What a SceneRenderer of a window of a volume (Grid::window: a rank's
+// brick read from its hyperslab, src/cluster/) takes from the whole volume,
+// so that it draws the window's points exactly as the whole volume's
+// SceneRenderer draws them: the whole drawn grid (camera framing, default
+// opacity), every field's summary (colour ranges, reference magnitudes)
+// and the "height" of the first and last levels (the z remap).
+struct WholeVolume {
+  std::shared_ptr<const Grid> grid;
+  FieldSummaries fields;
+  std::optional<std::pair<float, float>> heights;  // none: the volume has no "height"
+};
+
+// A frame's camera, and its clear and opaque planes, over a volume drawn on
+// the grid `drawn` whose first and last levels have the "height"s given:
+// what SceneRenderer::camera() and opaque_draw_list() give with no
+// isosurface, for a rank that holds no window of the volume (src/cluster/).
+Camera scene_camera(const Scene& scene, const Grid& drawn, std::optional<std::pair<float, float>> heights, int frame);
+DrawList scene_planes_draw_list(const Scene& scene, const Grid& drawn, std::optional<std::pair<float, float>> heights,
+                                int frame);
+
+// Resolves the scene's vector field (the volume's only one when it names
+// none) and makes the derived fields it names (wind_magnitude, T_gradient,
+// ...) in v. A SceneRenderer does it to its volume; a window's must be made
+// before the window is cut (src/cluster/), where the neighbours a gradient
+// needs are there. Throws std::invalid_argument naming the scene key.
+void add_scene_fields(Scene& scene, Volume& v);
+
 // The scene's technique, prepared (splat/techniques.h); kept out of this
 // header, which is part of the installed API, with the techniques' insides.
 struct PreparedTechnique;
@@ -40,6 +67,10 @@ class SceneRenderer {
   // Throws std::invalid_argument for scenes that name unknown fields or
   // values out of range (the scene file reader reports most errors earlier).
   SceneRenderer(Scene scene, Volume volume);
+  // A window's renderer. Throws std::invalid_argument for a scene with an
+  // isosurface (its mesh needs the whole field) and for a grid that is not
+  // a window of whole.grid.
+  SceneRenderer(Scene scene, Volume window, WholeVolume whole);
   ~SceneRenderer();
   SceneRenderer(SceneRenderer&&) noexcept;
   SceneRenderer& operator=(SceneRenderer&&) noexcept;
@@ -59,6 +90,7 @@ class SceneRenderer {
   std::vector<uint32_t> draw_order(int frame) const;
   DrawList splat_draw_list(int frame, std::span<const uint32_t> points) const;
   const Octree& octree() const { return *octree_; }
+  const Selection& selection() const { return selection_; }
   Framebuffer render(int frame, const RasterOptions& options, FrameInfo* info = nullptr) const;
   // Bytes held by the prepared scene (fields, octree, mesh).
   size_t memory_bytes() const;
@@ -75,6 +107,9 @@ class SceneRenderer {
   TriangleMesh mesh_;
   std::unique_ptr<PreparedTechnique> technique_;
   std::optional<std::pair<double, double>> z_map_;  // drawn z = first * data z + second
+  std::optional<WholeVolume> whole_;                // set for a window
+  void prepare(Volume volume);
+  const Grid& whole_grid() const { return whole_ ? *whole_->grid : volume_->grid(); }
 };
 
 }  // namespace refsplat

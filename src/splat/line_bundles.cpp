@@ -53,17 +53,6 @@ std::vector<LocalLine> local_bundle(SplatRng& rng, const LineBundleParams& prm, 
 
 }  // namespace
 
-double largest_magnitude(const Field& v) {
-  if (v.kind != FieldKind::Vector) throw std::invalid_argument("line bundles need a vector field, '" + v.name + "' is not");
-  double m = 0;
-  for (size_t p = 0; p < v.data.size() / 3; ++p) {
-    const glm::vec3 u = v.vector(p);
-    const double l = std::sqrt(double(u.x) * u.x + double(u.y) * u.y + double(u.z) * u.z);
-    if (l == l) m = std::max(m, l);
-  }
-  return m;
-}
-
 std::vector<BundleLine> make_bundle(const Grid& grid, const Field& vectors, const SplatPoint& pt,
                                     const LineBundleParams& prm, const BundleColoring& coloring, double vref,
                                     const Camera& light) {
@@ -182,7 +171,7 @@ LineBundleTechnique LineBundleTechnique::prepare(const TechniqueInputs& in, Sele
   t.params_ = in.scene.line_bundles;
   t.params_.seed = in.scene.seed;
   // A scan of the whole field: once per scene, not per frame.
-  if (!(t.params_.vec_reference > 0)) t.params_.vec_reference = std::max(largest_magnitude(*t.vectors_), 1e-30);
+  if (!(t.params_.vec_reference > 0)) t.params_.vec_reference = std::max(whole_largest_magnitude(in, *t.vectors_), 1e-30);
   if (in.scene.color_by_scalar) {
     t.coloring_.scalar = &in.scalar;
     t.coloring_.tf = &in.tf;

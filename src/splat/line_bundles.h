@@ -44,9 +44,6 @@ std::vector<BundleLine> make_bundle(const Grid& grid, const Field& vectors, cons
                                     const LineBundleParams& params, const BundleColoring& coloring,
                                     double vec_reference, const Camera& light);
 
-// The largest magnitude of a vector field (the default vec_reference).
-double largest_magnitude(const Field& vectors);
-
 // Appends the state and the bundles of `points` to dl, in order, generated
 // in parallel. Returns the number of bundles drawn.
 size_t emit_line_bundles(DrawList& dl, const SplatPoints& points, const Field& vectors, const Camera& camera,

@@ -96,13 +96,13 @@ NoiseSplatTechnique NoiseSplatTechnique::prepare(const TechniqueInputs& in, Sele
   if (t.params_.range) {
     t.noise_range_ = *t.params_.range;
   } else {
-    const auto r = value_range(*t.noise_field_);
+    const auto r = whole_value_range(in, *t.noise_field_);
     if (!r) throw std::invalid_argument("noise.field: '" + t.params_.field + "' has no values");
     t.noise_range_ = *r;
   }
   if (!t.params_.color_by.empty()) {
     t.color_field_ = &scalar_field(t.params_.color_by, "color_by");
-    const auto r = value_range(*t.color_field_);
+    const auto r = whole_value_range(in, *t.color_field_);
     if (!r) throw std::invalid_argument("noise.color_by: '" + t.params_.color_by + "' has no values");
     t.color_tf_ = std::make_shared<const TransferFunction>(ColorMap::named(t.params_.colormap), r->first, r->second);
   }

@@ -31,7 +31,16 @@ struct TechniqueInputs {
   const Field& scalar;          // the scene's scalar (what the octree ranges and selection use)
   const TransferFunction& tf;   // its transfer function
   const Kernel& kernel;         // the scene's reconstruction kernel
+  // For a volume that is a window of a larger one (Grid::window): every
+  // field's summary over the whole, for what a technique takes from the
+  // whole field. Null: the volume is whole.
+  const FieldSummaries* whole = nullptr;
 };
+
+// A field's value range and largest magnitude over the whole volume: from
+// in.whole when the volume is a window, else from the field itself.
+std::optional<std::pair<float, float>> whole_value_range(const TechniqueInputs& in, const Field& scalar);
+double whole_largest_magnitude(const TechniqueInputs& in, const Field& vectors);
 
 // What a technique draws one frame from.
 struct FrameInputs {

@@ -159,7 +159,7 @@ TexturedSplatTechnique TexturedSplatTechnique::prepare(const TechniqueInputs& in
   t.params_.seed = s.seed;
   t.params_.opacity_scale = s.opacity_scale;
   // A scan of the whole field: once per scene, not per frame.
-  if (!(t.params_.vec_reference > 0)) t.params_.vec_reference = std::max(largest_magnitude(*t.vectors_), 1e-30);
+  if (!(t.params_.vec_reference > 0)) t.params_.vec_reference = std::max(whole_largest_magnitude(in, *t.vectors_), 1e-30);
   IconTableParams icons = s.icons;
   icons.seed = s.seed;
   t.icons_ = std::make_shared<const IconTable>(in.kernel, icons,
@@ -170,7 +170,7 @@ TexturedSplatTechnique TexturedSplatTechnique::prepare(const TechniqueInputs& in
   t.coloring_.tf = &in.tf;
   if (!s.icon_color_by.empty()) {
     t.coloring_.icon_scalar = &in.volume.field(s.icon_color_by);
-    const auto r = value_range(*t.coloring_.icon_scalar);
+    const auto r = whole_value_range(in, *t.coloring_.icon_scalar);
     if (!r) throw std::invalid_argument("'" + s.icon_color_by + "' has no values");
     t.icon_tf_ = std::make_shared<const TransferFunction>(ColorMap::named(s.icon_colormap), r->first, r->second);
     t.coloring_.icon_tf = t.icon_tf_.get();

@@ -1,5 +1,6 @@
 #include "volume/field.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace refsplat {
@@ -90,6 +91,77 @@ std::optional<std::pair<float, float>> value_range(const Field& f) {
   }
   if (!any) return std::nullopt;
   return std::make_pair(lo, hi);
+}
+
+Volume window_of(const Volume& v, std::array<int, 3> lo, std::array<int, 3> hi) {
+  const Grid& g = v.grid();
+  Volume out(g.window(lo, hi));
+  const Grid& w = out.grid();
+  for (const Field& f : v.fields()) {
+    Field c{f.name, f.kind, {}, 0, f.origin, f.units};
+    const size_t comps = size_t(f.components()), row = size_t(w.dim(0)) * comps;
+    c.data.resize(w.point_count() * comps);
+    for (int k = 0; k < w.dim(2); ++k)
+      for (int j = 0; j < w.dim(1); ++j) {
+        const float* from = f.data.data() + g.index(lo[0], lo[1] + j, lo[2] + k) * comps;
+        std::copy(from, from + row, c.data.data() + w.index(0, j, k) * comps);
+      }
+    if (f.missing != 0)
+      for (size_t p = 0; p < w.point_count(); ++p) c.missing += c.is_missing(p);
+    out.add(std::move(c));
+  }
+  return out;
+}
+
+double largest_magnitude(const Field& v) {
+  if (v.kind != FieldKind::Vector) throw std::invalid_argument("'" + v.name + "' is not a vector field");
+  double m = 0;
+  for (size_t p = 0; p < v.data.size() / 3; ++p) {
+    const glm::vec3 u = v.vector(p);
+    const double l = std::sqrt(double(u.x) * u.x + double(u.y) * u.y + double(u.z) * u.z);
+    if (l == l) m = std::max(m, l);
+  }
+  return m;
+}
+
+namespace {
+
+std::optional<std::pair<float, float>> merged_range(std::optional<std::pair<float, float>> a,
+                                                    const std::optional<std::pair<float, float>>& b) {
+  if (!a) return b;
+  if (!b) return a;
+  // As value_range() compares, so that the parts give the whole's values.
+  a->first = b->first < a->first ? b->first : a->first;
+  a->second = b->second > a->second ? b->second : a->second;
+  return a;
+}
+
+}  // namespace
+
+FieldSummary summarize(const Field& f, const Grid& g, std::array<int, 3> lo, std::array<int, 3> hi) {
+  FieldSummary s;
+  s.kind = f.kind;
+  const size_t row = size_t(hi[0] - lo[0]);
+  for (int k = lo[2]; k < hi[2]; ++k)
+    for (int j = lo[1]; j < hi[1]; ++j) {
+      const size_t p0 = g.index(lo[0], j, k);
+      Field part{f.name, f.kind, {}, 0, {}, {}};
+      const size_t c = size_t(f.components());
+      part.data.assign(f.data.begin() + ptrdiff_t(p0 * c), f.data.begin() + ptrdiff_t((p0 + row) * c));
+      if (f.kind == FieldKind::Scalar)
+        s.range = merged_range(s.range, value_range(part));
+      else
+        s.largest_magnitude = std::max(s.largest_magnitude, largest_magnitude(part));
+    }
+  return s;
+}
+
+FieldSummary merged(const FieldSummary& a, const FieldSummary& b) {
+  if (a.kind != b.kind) throw std::invalid_argument("field summaries of a scalar and a vector do not merge");
+  FieldSummary m = a;
+  m.range = merged_range(a.range, b.range);
+  m.largest_magnitude = std::max(a.largest_magnitude, b.largest_magnitude);
+  return m;
 }
 
 }  // namespace refsplat

@@ -6,8 +6,10 @@
 // vector component) is NaN is never splatted.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -80,8 +82,33 @@ struct TimeSeries {
   std::vector<Volume> steps;
 };
 
+// The nodes [lo, hi) of v's grid and the fields' values there, on
+// v.grid().window(lo, hi) (Grid::window): a window keeps ids and
+// coordinates, so what is drawn from it is what the whole volume draws
+// there. Each field's missing count is the window's.
+Volume window_of(const Volume& v, std::array<int, 3> lo, std::array<int, 3> hi);
+
 // The minimum and maximum of a scalar field over its non-missing points;
 // nullopt when every point is missing.
 std::optional<std::pair<float, float>> value_range(const Field& scalar);
+
+// The largest |v| of a vector field's non-missing points (0 when none).
+double largest_magnitude(const Field& vectors);
+
+// What a scene takes from a whole field rather than point by point: a
+// scalar's value range, a vector's largest magnitude. Both are a minimum or
+// a maximum, so the summaries of parts merge into the whole's exactly:
+// ranks holding windows of a volume agree on the whole's (docs/clusters.md).
+struct FieldSummary {
+  FieldKind kind = FieldKind::Scalar;
+  std::optional<std::pair<float, float>> range;  // scalars; nullopt while all are missing
+  double largest_magnitude = 0;                  // vectors
+};
+// Over the points [lo, hi) of the field's grid g.
+FieldSummary summarize(const Field& f, const Grid& g, std::array<int, 3> lo, std::array<int, 3> hi);
+// The summary of both parts' points. Throws std::invalid_argument for kinds that differ.
+FieldSummary merged(const FieldSummary& a, const FieldSummary& b);
+// Summaries by field name.
+using FieldSummaries = std::map<std::string, FieldSummary>;
 
 }  // namespace refsplat

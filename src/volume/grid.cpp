@@ -92,12 +92,30 @@ glm::dvec3 Grid::upper() const {
 }
 
 double Grid::min_spacing() const {
+  if (unit_ > 0) return unit_;
   double m = 1e300;
   for (int a = 0; a < 3; ++a) {
     if (dims_[a] < 2) continue;
     for (int n = 1; n < dims_[a]; ++n) m = std::min(m, std::fabs(coords_[a][size_t(n)] - coords_[a][size_t(n - 1)]));
   }
   return m < 1e300 ? m : 1.0;
+}
+
+Grid Grid::window(std::array<int, 3> lo, std::array<int, 3> hi) const {
+  for (int a = 0; a < 3; ++a)
+    if (lo[a] < 0 || hi[a] > dims_[a] || lo[a] >= hi[a])
+      throw std::invalid_argument(std::string("grid window: nodes [") + std::to_string(lo[a]) + ", " + std::to_string(hi[a]) +
+                                  ") on axis " + "xyz"[a] + " are not within the grid's " + std::to_string(dims_[a]));
+  Grid w = *this;
+  for (int a = 0; a < 3; ++a) {
+    w.dims_[a] = hi[a] - lo[a];
+    w.coords_[a] = std::vector<double>(coords_[a].begin() + lo[a], coords_[a].begin() + hi[a]);
+    w.offset_[a] = offset_[a] + lo[a];
+    // A window that cuts a periodic axis has ends: it does not wrap.
+    if (w.dims_[a] != dims_[a]) w.period_[a] = 0;
+  }
+  w.unit_ = min_spacing();
+  return w;
 }
 
 Grid& Grid::set_period(int axis, double period) {

@@ -48,8 +48,19 @@ class Grid {
   // World-space bounds of all cells.
   glm::dvec3 lower() const;
   glm::dvec3 upper() const;
-  // The smallest node spacing over the axes (a "grid unit" for sizes).
+  // The smallest node spacing over the axes (a "grid unit" for sizes). A
+  // window keeps its whole grid's, so that sizes do not change with it.
   double min_spacing() const;
+
+  // The nodes [lo, hi) of this grid as a grid of their own, with the same
+  // coordinates bit for bit, the same unit and, on an axis it spans whole,
+  // the same period: what a rank holds of a volume too big for one node
+  // (bricks read from their hyperslabs, docs/clusters.md). Throws
+  // std::invalid_argument for an empty or out-of-range box.
+  Grid window(std::array<int, 3> lo, std::array<int, 3> hi) const;
+  // Where node (0, 0, 0) lies in the grid this one is a window of (0 for a
+  // whole grid); octree ids and strides count in the whole grid's indices.
+  const std::array<int, 3>& offset() const { return offset_; }
 
   // A periodic axis (a global longitude: CF degrees_east spanning 360): the
   // node after the last is the first again, `period` further along. 0 when
@@ -69,6 +80,8 @@ class Grid {
   std::array<bool, 3> increasing_{true, true, true};
   bool regular_ = true;
   std::array<double, 3> period_{0, 0, 0};
+  std::array<int, 3> offset_{0, 0, 0};
+  double unit_ = 0;  // a window's min_spacing(), its whole grid's; 0: scan
 };
 
 }  // namespace refsplat

@@ -29,7 +29,9 @@ class Selection {
   Selection& point_mask(std::shared_ptr<const std::vector<uint8_t>> keep);
 
   bool accepts(const Grid& g, size_t p, int i, int j, int k) const {
-    if (stride_ > 1 && (i % stride_ || j % stride_ || k % stride_)) return false;
+    // (i, j, k) index g; a window's stride counts in its whole grid's indices.
+    if (stride_ > 1 && ((i + g.offset()[0]) % stride_ || (j + g.offset()[1]) % stride_ || (k + g.offset()[2]) % stride_))
+      return false;
     if (mask_ && (*mask_)[p] == 0) return false;
     for (const Field* f : required_)
       if (f->missing != 0 && f->is_missing(p)) return false;  // complete fields need no look
@@ -42,7 +44,6 @@ class Selection {
       const float d = v > b.c ? v - b.c : b.c - v;
       if (!(d < b.width * gm || d == 0.0f)) return false;
     }
-    (void)g;
     return true;
   }
 

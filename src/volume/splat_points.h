@@ -16,7 +16,7 @@ namespace refsplat {
 
 struct SplatPoint {
   uint32_t index;       // the grid's linear index (into a field's values)
-  int i, j, k;          // grid indices
+  int i, j, k;          // grid indices (of a window, in the window: grid.h)
   uint64_t node_id;     // the point's octree id: seeds its random numbers (thesis 6.5)
   glm::dvec3 position;  // world coordinates
 
@@ -28,7 +28,9 @@ struct SplatPoint {
     p.i = int(index % nx);
     p.j = int(index / nx % ny);
     p.k = int(index / (nx * ny));
-    p.node_id = Octree::point_id(p.i, p.j, p.k);
+    // A window's points keep their whole grid's ids (grid.h).
+    const auto& off = grid.offset();
+    p.node_id = Octree::point_id(p.i + off[0], p.j + off[1], p.k + off[2]);
     p.position = grid.position(p.i, p.j, p.k);
     return p;
   }

@@ -18,7 +18,11 @@ namespace {
 
 class Walker {
  public:
-  Walker(const Octree& o, const Camera& cam, const Selection& sel) : o_(o), g_(o.grid()), sel_(sel), cam_(cam) {
+  // `held` is the grid the selection's fields are on and the points index:
+  // the octree's, or a window of it (Grid::window) holding the subtrees
+  // walked.
+  Walker(const Octree& o, const Camera& cam, const Selection& sel, const Grid& held)
+      : o_(o), g_(o.grid()), held_(held), sel_(sel), cam_(cam) {
     perspective_ = cam.projection() == Projection::Perspective;
     for (int a = 0; a < 3; ++a) {
       const double sign = g_.increasing(a) ? 1.0 : -1.0;
@@ -55,8 +59,7 @@ class Walker {
         const int c = i ^ near;
         const int px = 2 * x + (c & 1), py = 2 * y + ((c >> 1) & 1), pz = 2 * z + (c >> 2);
         if (px >= g_.dim(0) || py >= g_.dim(1) || pz >= g_.dim(2)) continue;
-        const size_t p = g_.index(px, py, pz);
-        if (sel_.accepts(g_, p, px, py, pz)) out.push_back(uint32_t(p));
+        point(px, py, pz, out);
       }
       return;
     }
@@ -65,6 +68,14 @@ class Walker {
       const int cx = 2 * x + (c & 1), cy = 2 * y + ((c >> 1) & 1), cz = 2 * z + (c >> 2);
       if (o_.exists(level - 1, cx, cy, cz)) visit(level - 1, cx, cy, cz, out);
     }
+  }
+
+  // A point by the octree's indices, if the selection takes it.
+  void point(int px, int py, int pz, std::vector<uint32_t>& out) const {
+    const auto& off = held_.offset();
+    const int i = px - off[0], j = py - off[1], k = pz - off[2];
+    const size_t p = held_.index(i, j, k);
+    if (sel_.accepts(held_, p, i, j, k)) out.push_back(uint32_t(p));
   }
 
   // The nodes of `level` in back-to-front order (for splitting the work).
@@ -85,6 +96,7 @@ class Walker {
  private:
   const Octree& o_;
   const Grid& g_;
+  const Grid& held_;
   const Selection& sel_;
   const Camera& cam_;
   bool perspective_;
@@ -104,7 +116,7 @@ constexpr double kTiedAxis = 1e-12;
 // tied axes collapsed), and within a column, whose points lie at one depth,
 // grid index order, which is the same everywhere (no jumps at subtree edges).
 // Both orders are valid visibility orders for the cells.
-void order_tied_columns(const Octree& octree, const Camera& camera, std::vector<uint32_t>& out,
+void order_tied_columns(const Octree& octree, const Grid& held, const Camera& camera, std::vector<uint32_t>& out,
                         tbb::task_arena& arena) {
   const Grid& g = octree.grid();
   bool tied[3], high_near[3];
@@ -119,12 +131,16 @@ void order_tied_columns(const Octree& octree, const Camera& camera, std::vector<
   thread_local std::vector<Key> kept_keys;
   std::vector<Key>& keys = kept_keys;
   keys.resize(out.size());
-  const auto& d = g.dims();
+  // Points index `held`; their codes count in the octree's indices. The
+  // index order within a window is the whole grid's (the tie-break).
+  const auto& d = held.dims();
+  const auto& off = held.offset();
   const int top = octree.top_level();
   arena.execute([&] {
     tbb::parallel_for(size_t(0), out.size(), [&](size_t n) {
       const uint32_t p = out[n];
-      const uint32_t xyz[3] = {p % uint32_t(d[0]), p / uint32_t(d[0]) % uint32_t(d[1]), p / (uint32_t(d[0]) * uint32_t(d[1]))};
+      const uint32_t xyz[3] = {p % uint32_t(d[0]) + uint32_t(off[0]), p / uint32_t(d[0]) % uint32_t(d[1]) + uint32_t(off[1]),
+                               p / (uint32_t(d[0]) * uint32_t(d[1])) + uint32_t(off[2])};
       // The walk visits children in decreasing (child bits ^ near bits),
       // z the most significant bit, level by level from the root.
       uint64_t code = 0;
@@ -147,62 +163,10 @@ bool has_tied_axis(const Camera& camera) {
   return false;
 }
 
-}  // namespace
-
-std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, const Selection& selection,
-                                    DrawOrder order, int threads) {
-  std::vector<uint32_t> out;
-  back_to_front(octree, camera, selection, order, threads, out);
-  return out;
-}
-
-void back_to_front(const Octree& octree, const Camera& camera, const Selection& selection, DrawOrder order,
-                   int threads, std::vector<uint32_t>& out) {
-  const Grid& g = octree.grid();
-  out.clear();
-  const Walker w(octree, camera, selection);
-  const int top = octree.top_level();
-  const int nthreads = resolve_threads(threads);
-  tbb::task_arena arena(nthreads);
-  if (top == 0) {
-    if (selection.accepts(g, 0, 0, 0, 0)) out.push_back(0);
-  } else if (top < 4) {
-    w.visit(top, 0, 0, 0, out);
-  } else {
-    // Subtrees three levels below the root, in back-to-front order, walked
-    // in parallel into their own lists and joined in that order.
-    const int split = top - 3;
-    std::vector<std::array<int, 3>> nodes;
-    w.collect(split, top, 0, 0, 0, nodes);
-    // Per-subtree lists, kept between calls on this thread (see the header).
-    // (A thread_local is not captured by a lambda: name it through a reference.)
-    thread_local std::vector<std::vector<uint32_t>> kept_parts;
-    std::vector<std::vector<uint32_t>>& parts = kept_parts;
-    if (parts.size() < nodes.size()) parts.resize(nodes.size());
-    for (size_t n = 0; n < nodes.size(); ++n) parts[n].clear();
-    arena.execute([&] {
-      tbb::parallel_for(size_t(0), nodes.size(), [&](size_t n) {
-        const auto& c = nodes[n];
-        if (split == 0) {
-          const size_t p = g.index(c[0], c[1], c[2]);
-          if (selection.accepts(g, p, c[0], c[1], c[2])) parts[n].push_back(uint32_t(p));
-        } else {
-          w.visit(split, c[0], c[1], c[2], parts[n]);
-        }
-      });
-    });
-    size_t total = 0;
-    for (size_t n = 0; n < nodes.size(); ++n) total += parts[n].size();
-    out.resize(total);
-    // Join in order; the copies are independent, so run them in parallel.
-    std::vector<size_t> start(nodes.size() + 1, 0);
-    for (size_t n = 0; n < nodes.size(); ++n) start[n + 1] = start[n] + parts[n].size();
-    arena.execute([&] {
-      tbb::parallel_for(size_t(0), nodes.size(),
-                        [&](size_t n) { std::copy(parts[n].begin(), parts[n].end(), out.begin() + start[n]); });
-    });
-  }
-  if (order == DrawOrder::Octree && has_tied_axis(camera)) order_tied_columns(octree, camera, out, arena);
+// What the walk leaves to a sort: tied columns, or the depth order.
+void finish_order(const Octree& octree, const Grid& g, const Camera& camera, DrawOrder order, std::vector<uint32_t>& out,
+                  tbb::task_arena& arena) {
+  if (order == DrawOrder::Octree && has_tied_axis(camera)) order_tied_columns(octree, g, camera, out, arena);
   if (order == DrawOrder::DepthSorted) {
     struct Key {
       double depth;
@@ -229,10 +193,89 @@ void back_to_front(const Octree& octree, const Camera& camera, const Selection& 
   }
 }
 
+}  // namespace
+
+std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, const Selection& selection,
+                                    DrawOrder order, int threads) {
+  std::vector<uint32_t> out;
+  back_to_front(octree, camera, selection, order, threads, out);
+  return out;
+}
+
+void back_to_front(const Octree& octree, const Camera& camera, const Selection& selection, DrawOrder order,
+                   int threads, std::vector<uint32_t>& out) {
+  const Grid& g = octree.grid();
+  out.clear();
+  const Walker w(octree, camera, selection, g);
+  const int top = octree.top_level();
+  const int nthreads = resolve_threads(threads);
+  tbb::task_arena arena(nthreads);
+  if (top == 0) {
+    w.point(0, 0, 0, out);
+  } else if (top < 4) {
+    w.visit(top, 0, 0, 0, out);
+  } else {
+    // Subtrees three levels below the root, in back-to-front order, walked
+    // in parallel into their own lists and joined in that order.
+    const int split = top - 3;
+    std::vector<std::array<int, 3>> nodes;
+    w.collect(split, top, 0, 0, 0, nodes);
+    // Per-subtree lists, kept between calls on this thread (see the header).
+    // (A thread_local is not captured by a lambda: name it through a reference.)
+    thread_local std::vector<std::vector<uint32_t>> kept_parts;
+    std::vector<std::vector<uint32_t>>& parts = kept_parts;
+    if (parts.size() < nodes.size()) parts.resize(nodes.size());
+    for (size_t n = 0; n < nodes.size(); ++n) parts[n].clear();
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), nodes.size(), [&](size_t n) {
+        const auto& c = nodes[n];
+        if (split == 0) {
+          w.point(c[0], c[1], c[2], parts[n]);
+        } else {
+          w.visit(split, c[0], c[1], c[2], parts[n]);
+        }
+      });
+    });
+    size_t total = 0;
+    for (size_t n = 0; n < nodes.size(); ++n) total += parts[n].size();
+    out.resize(total);
+    // Join in order; the copies are independent, so run them in parallel.
+    std::vector<size_t> start(nodes.size() + 1, 0);
+    for (size_t n = 0; n < nodes.size(); ++n) start[n + 1] = start[n] + parts[n].size();
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), nodes.size(),
+                        [&](size_t n) { std::copy(parts[n].begin(), parts[n].end(), out.begin() + start[n]); });
+    });
+  }
+  finish_order(octree, g, camera, order, out, arena);
+}
+
+std::vector<uint32_t> back_to_front_in_node(const Octree& octree, const Grid& held, const Camera& camera,
+                                            const Selection& selection, DrawOrder order, int level,
+                                            const std::array<int, 3>& node, int threads) {
+  if (level < 0 || level > octree.top_level() || !octree.exists(level, node[0], node[1], node[2]))
+    throw std::invalid_argument("back_to_front_in_node: no such node");
+  const auto& off = held.offset();
+  for (int a = 0; a < 3; ++a) {
+    const int lo = node[size_t(a)] << level, hi = std::min((node[size_t(a)] + 1) << level, octree.grid().dim(a));
+    if (lo < off[a] || hi > off[a] + held.dim(a))
+      throw std::invalid_argument("back_to_front_in_node: the node is not within the grid held");
+  }
+  std::vector<uint32_t> out;
+  const Walker w(octree, camera, selection, held);
+  if (level == 0)
+    w.point(node[0], node[1], node[2], out);
+  else
+    w.visit(level, node[0], node[1], node[2], out);
+  tbb::task_arena arena(resolve_threads(threads));
+  finish_order(octree, held, camera, order, out, arena);
+  return out;
+}
+
 std::vector<std::array<int, 3>> nodes_back_to_front(const Octree& octree, const Camera& camera, int level) {
   if (level < 0 || level > octree.top_level()) throw std::invalid_argument("nodes_back_to_front: no such level");
   const Selection everything;
-  const Walker w(octree, camera, everything);
+  const Walker w(octree, camera, everything, octree.grid());
   std::vector<std::array<int, 3>> nodes;
   w.collect(level, octree.top_level(), 0, 0, 0, nodes);
   return nodes;

@@ -37,6 +37,16 @@ std::vector<uint32_t> back_to_front(const Octree& octree, const Camera& camera, 
 void back_to_front(const Octree& octree, const Camera& camera, const Selection& selection, DrawOrder order,
                    int threads, std::vector<uint32_t>& out);
 
+// The selected points of one node's subtree (octree level and indices) in
+// the order back_to_front() gives them, which is the whole order with the
+// other points left out. `held` is the grid the selection's fields are on
+// and the result indexes: the octree's, or a window of it (Grid::window)
+// that holds the subtree, as a rank holds its bricks (src/cluster/). The
+// octree then needs no ranges: it gives the order, the window the data.
+std::vector<uint32_t> back_to_front_in_node(const Octree& octree, const Grid& held, const Camera& camera,
+                                            const Selection& selection, DrawOrder order, int level,
+                                            const std::array<int, 3>& node, int threads = 0);
+
 // The octree's nodes of one level, farthest first in the walk's order: a
 // visibility order of their boxes (bricks, src/cluster/), whatever the
 // selection. The result depends on the camera alone.

@@ -56,12 +56,32 @@ Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale, bool positiv
   return keep_periods(g, Grid::rectilinear(std::move(x), std::move(y), std::move(z)));
 }
 
-Volume drawn_volume(Volume v, VerticalAxis axis, double scale, bool positive_down) {
-  std::vector<float> h(v.grid().point_count());
-  const auto& d = v.grid().dims();
+namespace {
+
+// The data's own z at every node, as "height" keeps it.
+std::vector<float> heights(const Grid& g) {
+  std::vector<float> h(g.point_count());
+  const auto& d = g.dims();
   for (int k = 0; k < d[2]; ++k)
     for (int j = 0; j < d[1]; ++j)
-      for (int i = 0; i < d[0]; ++i) h[v.grid().index(i, j, k)] = float(v.grid().coord(2, k));
+      for (int i = 0; i < d[0]; ++i) h[g.index(i, j, k)] = float(g.coord(2, k));
+  return h;
+}
+
+}  // namespace
+
+Volume drawn_window(Volume data_window, const Grid& drawn) {
+  const Grid& g = data_window.grid();
+  std::array<int, 3> lo = g.offset(), hi;
+  for (int a = 0; a < 3; ++a) hi[size_t(a)] = lo[size_t(a)] + g.dim(a);
+  Volume out(drawn.window(lo, hi));
+  for (const Field& f : data_window.fields()) out.add(f);
+  out.add_scalar("height", heights(g));
+  return out;
+}
+
+Volume drawn_volume(Volume v, VerticalAxis axis, double scale, bool positive_down) {
+  std::vector<float> h = heights(v.grid());
   if (axis != VerticalAxis::Coordinate || scale != 1 || positive_down) {
     Volume drawn(remap_vertical(v.grid(), axis, scale, positive_down));
     for (const Field& f : v.fields()) drawn.add(f);

@@ -34,4 +34,10 @@ Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale, bool positiv
 // `axis` and `scale` (no copy of the grid when they change nothing).
 Volume drawn_volume(Volume data, VerticalAxis axis, double scale, bool positive_down = false);
 
+// drawn_volume() of a window (Grid::window) of the data's volume, with
+// `drawn` the whole data grid's remap_vertical(): the window's fields on the
+// same window of `drawn` (remapping the window alone would round its
+// coordinates differently), and their "height".
+Volume drawn_window(Volume data_window, const Grid& drawn);
+
 }  // namespace refsplat
