@@ -214,7 +214,8 @@ elseif(REFSPLAT_MPI)
   set(REFSPLAT_WITH_MPI ON)
 endif()
 add_library(refsplat_cluster STATIC src/cluster/shard.cpp src/cluster/frame_manifest.cpp src/cluster/comm.cpp
-            src/cluster/bricks.cpp src/cluster/bricked_frame.cpp)
+            src/cluster/bricks.cpp src/cluster/bricked_frame.cpp
+            src/cluster/brick_windows.cpp src/cluster/composite.cpp)
 target_link_libraries(refsplat_cluster PUBLIC refsplat_io refsplat_splat refsplat_raster
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 if(REFSPLAT_WITH_MPI)

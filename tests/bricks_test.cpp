@@ -7,6 +7,9 @@
 
 #include <barrier>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
 #include <set>
 #include <thread>
 
@@ -15,6 +18,7 @@
 #include "cluster/comm.h"
 #include "io/image_hash.h"
 #include "io/scene_volume.h"
+#include "io/volume_file.h"
 #include "scene/examples.h"
 #include "test_util.h"
 #include "volume/procedural.h"
@@ -68,8 +72,10 @@ class ThreadComm final : public Comm {
   int rank_;
 };
 
-// The frame drawn in `bricks` bricks by `ranks` thread ranks: rank 0's image.
-Framebuffer bricked(const SceneRenderer& sr, int bricks, int ranks, int frame = 0) {
+using DrawOnRank = std::function<std::optional<Framebuffer>(Comm&, const RasterOptions&)>;
+
+// The frame `draw` gives on `ranks` thread ranks: rank 0's image.
+Framebuffer on_ranks(int ranks, const DrawOnRank& draw) {
   ThreadComm::Shared shared(ranks);
   std::vector<std::optional<Framebuffer>> out(static_cast<size_t>(ranks));
   std::vector<std::string> errors(static_cast<size_t>(ranks));
@@ -80,7 +86,7 @@ Framebuffer bricked(const SceneRenderer& sr, int bricks, int ranks, int frame = 
       RasterOptions opt;
       opt.threads = 1;
       try {
-        out[size_t(r)] = render_bricked(sr, frame, bricks, comm, opt);
+        out[size_t(r)] = draw(comm, opt);
       } catch (const std::exception& e) {
         errors[size_t(r)] = e.what();
       }
@@ -90,6 +96,17 @@ Framebuffer bricked(const SceneRenderer& sr, int bricks, int ranks, int frame = 
   if (!errors[0].empty()) throw std::runtime_error(errors[0]);
   for (int r = 1; r < ranks; ++r) EXPECT_FALSE(out[size_t(r)]) << "only rank 0 has the image";
   return std::move(*out[0]);
+}
+
+// The frame drawn in `bricks` bricks by `ranks` thread ranks, each holding
+// the whole volume.
+Framebuffer bricked(const SceneRenderer& sr, int bricks, int ranks, int frame = 0) {
+  return on_ranks(ranks, [&](Comm& c, const RasterOptions& o) { return render_bricked(sr, frame, bricks, c, o); });
+}
+
+// The same, each rank holding only its bricks' windows.
+Framebuffer bricked_windows(const Scene& s, int bricks, int ranks, int frame = 0) {
+  return on_ranks(ranks, [&](Comm& c, const RasterOptions& o) { return render_bricked_windows(s, frame, bricks, c, o); });
 }
 
 Scene small(const char* example, int size = 24, int pixels = 96) {
@@ -258,4 +275,127 @@ TEST(Bricks, ALayerRefusesBlendsThatReadTheDestination) {
   const Framebuffer base(16, 16);
   Framebuffer scratch(16, 16);
   EXPECT_THROW(render_layer(0, dl, base, scratch, {}), std::invalid_argument);
+}
+
+// Ranks that read only their bricks' windows of the volume draw the bytes
+// of ranks that hold it whole: every technique, brick count and rank count,
+// orthographic with tied axes and perspective, octree and depth order, a
+// stride, a hair's reach beyond its brick.
+TEST(Bricks, WindowsOfTheVolumeDrawTheWholeVolumesBytes) {
+  struct Case {
+    const char* example;
+    void (*change)(Scene&);
+    const char* what;
+  };
+  const Case cases[] = {
+      {"tornado", [](Scene&) {}, "orthographic along z (tied axes)"},
+      {"tornado", [](Scene& s) { s.order = DrawOrder::DepthSorted; s.stride = 3; }, "depth order, stride 3"},
+      {"tornado-vands", [](Scene&) {}, ""},
+      {"tornado-line-bundles", [](Scene& s) { s.projection = Projection::Perspective; s.orbit_frames = 7; }, "perspective, orbited"},
+      {"tornado-noise", [](Scene&) {}, ""},
+      {"tornado-hairs", [](Scene& s) { s.hairs.draw_surface = false; s.hairs.splat_size = 1.5; }, "contour hairs reaching 2 nodes"},
+      {"tornado-hairs-time", [](Scene&) {}, "the next time step"},
+  };
+  for (const Case& c : cases) {
+    Scene s = small(c.example, 21);  // 21: partial bricks at the upper faces
+    c.change(s);
+    const SceneRenderer sr(s, load_scene_volume(s));
+    for (int k : {8, 64}) {
+      const std::string whole = hex64(hash_framebuffer(bricked(sr, k, 1, 1)));
+      for (int ranks : {1, 3})
+        EXPECT_EQ(hex64(hash_framebuffer(bricked_windows(s, k, ranks, 1))), whole)
+            << c.example << " (" << c.what << "), " << k << " bricks, " << ranks << " ranks";
+    }
+  }
+}
+
+// A rectilinear tornado with pressure-like levels (decreasing unevenly).
+Volume pressure_tornado(int n) {
+  const Volume t = tornado_volume(n, 0.0);
+  std::vector<double> x, y, z;
+  for (int i = 0; i < n; ++i) {
+    x.push_back(t.grid().coord(0, i));
+    y.push_back(t.grid().coord(1, i));
+    z.push_back(1000.0 - 40.0 * i - 0.5 * i * i);
+  }
+  Volume v(Grid::rectilinear(x, y, z));
+  for (const Field& f : t.fields()) v.add(f);
+  return v;
+}
+
+// The same from data files, drawn remapped (a pressure axis, a log axis).
+// The ranks here are threads, so the file is VTK (decoded whole and cut):
+// HDF5 prints diagnostics when NetCDF-4 is read from a thread other than
+// the first. NetCDF's own subarrays are checked below and, through mpirun,
+// by ctest's bricks_mpi.
+TEST(Bricks, WindowsOfADataFileDrawTheWholeFilesBytes) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "refsplat_brick_windows";
+  fs::create_directories(dir);
+  const std::string vtk = (dir / "tornado.vtk").string();
+  write_vtk(pressure_tornado(19), vtk, true);
+  for (const VerticalAxis axis : {VerticalAxis::Coordinate, VerticalAxis::Log}) {
+    Scene s = small("tornado-vands");
+    s.file = vtk;
+    s.vertical = axis;
+    s.z_positive_down = true;
+    s.projection = Projection::Perspective;
+    const SceneRenderer sr(s, load_scene_volume(s));
+    for (int k : {8, 64}) {
+      const std::string whole = hex64(hash_framebuffer(bricked(sr, k, 1)));
+      for (int ranks : {1, 2})
+        EXPECT_EQ(hex64(hash_framebuffer(bricked_windows(s, k, ranks))), whole)
+            << "vertical " << int(axis) << ", " << k << " bricks, " << ranks << " ranks";
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// NetCDF reads a window's subarrays: every field of the window equals the
+// whole volume's window_of(), bit for bit, for windows at the corners, in
+// the middle and one node thin.
+TEST(Bricks, NetcdfWindowsAreTheWholeFilesWindows) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "refsplat_brick_windows_nc";
+  fs::create_directories(dir);
+  TimeSeries ts;
+  const Volume v = pressure_tornado(13);
+  ts.grid = v.shared_grid();
+  ts.times = {0.0, 1.0};
+  ts.steps = {v, v};
+  Scene s = small("tornado-hairs-time");  // reads the next time step too
+  s.file = (dir / "tornado.nc").string();
+  s.file_vector = {};
+  write_netcdf(ts, s.file);
+  s.z_positive_down = true;
+  const Volume whole = load_scene_volume(s);
+  const SceneGrids grids = load_scene_grids(s);
+  EXPECT_EQ(grids.drawn->dims(), whole.grid().dims());
+  const std::array<std::array<int, 3>, 2> boxes[] = {
+      {{{0, 0, 0}, {5, 6, 7}}}, {{{8, 7, 6}, {13, 13, 13}}}, {{{3, 4, 5}, {9, 10, 6}}}, {{{0, 0, 0}, {13, 13, 13}}}};
+  for (const auto& [lo, hi] : boxes) {
+    const Volume w = load_scene_window(s, grids, lo, hi);
+    const Volume ref = window_of(whole, lo, hi);
+    ASSERT_EQ(w.fields().size(), ref.fields().size());
+    EXPECT_EQ(w.grid().offset(), lo);
+    for (int a = 0; a < 3; ++a)
+      for (int n = 0; n < w.grid().dim(a); ++n) EXPECT_EQ(w.grid().coord(a, n), ref.grid().coord(a, n));
+    for (const Field& f : ref.fields()) {
+      ASSERT_TRUE(w.has(f.name)) << f.name;
+      const Field& g = w.field(f.name);
+      EXPECT_EQ(g.missing, f.missing) << f.name;
+      EXPECT_EQ(0, std::memcmp(g.data.data(), f.data.data(), f.data.size() * sizeof(float))) << f.name;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Bricks, WindowsRefuseAnIsosurface) {
+  Scene s = small("tornado-hairs");  // its contour surface is drawn opaque
+  try {
+    bricked_windows(s, 8, 2);
+    ADD_FAILURE() << "an isosurface was drawn from windows";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("isosurface needs the whole volume"), std::string::npos) << e.what();
+  }
 }

@@ -31,28 +31,48 @@ int run_bricked_render(const CommandLine& cl) {
   if (cl.render.bricks == 0)
     return fail(fmt::format("{} ranks would each draw the whole frame: give --bricks K to split it among them",
                             comm->size()));
-  // Every rank reads the scene and its data; the ranks agree on the outcome
-  // before drawing, so one rank's unreadable file stops them all.
-  std::optional<SceneRenderer> sr;
+  // Every rank reads the scene; the ranks agree on the outcome before
+  // reading data, so one rank's bad scene stops them all.
+  std::optional<Scene> scene;
   std::string error;
   try {
-    Scene scene = load_scene(cl.render.scene);
-    if (cl.render.flags.threads) scene.threads = cl.render.flags.threads;
-    scene.framebuffer = cl.render.flags.color_format(scene.framebuffer);
-    sr.emplace(scene, lead ? scene_volume_warned(scene) : load_scene_volume(scene));
+    scene = load_scene(cl.render.scene);
+    if (cl.render.flags.threads) scene->threads = cl.render.flags.threads;
+    scene->framebuffer = cl.render.flags.color_format(scene->framebuffer);
   } catch (const std::exception& e) {
     error = e.what();
   }
   error = comm->first_error(error);
   if (!error.empty()) return fail(error);
+  RasterOptions opt = cl.render.flags.options();
+  if (opt.threads == 0) opt.threads = scene->threads;
+  // Each rank reads only its bricks' windows, unless the scene needs the
+  // whole volume on every rank (an isosurface's mesh) or the user asks.
+  const bool windows = !cl.render.whole_volume && !scene_isosurface(*scene);
+  if (lead && !windows && !cl.render.whole_volume)
+    std::fprintf(stderr, "refsplat: note: the isosurface needs the whole volume: every rank reads it whole\n");
   BrickedReport report;
   std::optional<Framebuffer> fb;
-  try {
-    RasterOptions opt = cl.render.flags.options();
-    if (opt.threads == 0) opt.threads = sr->scene().threads;
-    fb = render_bricked(*sr, cl.render.frame, cl.render.bricks, *comm, opt, &report);
-  } catch (const std::exception& e) {
-    return fail(e.what());  // the same message on every rank
+  if (windows) {
+    try {
+      fb = render_bricked_windows(*scene, cl.render.frame, cl.render.bricks, *comm, opt, &report);
+    } catch (const std::exception& e) {
+      return fail(e.what());  // the same message on every rank
+    }
+  } else {
+    std::optional<SceneRenderer> sr;
+    try {
+      sr.emplace(*scene, lead ? scene_volume_warned(*scene) : load_scene_volume(*scene));
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    error = comm->first_error(error);
+    if (!error.empty()) return fail(error);
+    try {
+      fb = render_bricked(*sr, cl.render.frame, cl.render.bricks, *comm, opt, &report);
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
   }
   if (!lead) return 0;
   write_image(*fb, cl.render.out, cl.render.flags.alpha);  // its failure: main's catch, exit 1
@@ -62,9 +82,11 @@ int run_bricked_render(const CommandLine& cl) {
              hex64(hash_framebuffer(*fb)));
   for (size_t r = 0; r < report.ranks.size(); ++r) {
     const RankReport& x = report.ranks[r];
-    fmt::print("  rank {}: {} bricks, {} points; render {:.3f} s, wait {:.3f} s, exchange {:.3f} s, fold {:.3f} s; "
+    const std::string held =
+        windows ? fmt::format("{} nodes read in {:.3f} s, ", x.held_points, x.read_seconds) : std::string();
+    fmt::print("  rank {}: {} bricks, {} points; {}render {:.3f} s, wait {:.3f} s, exchange {:.3f} s, fold {:.3f} s; "
                "sent {:.2f} MB, received {:.2f} MB\n",
-               r, x.bricks, x.splat_points, x.render_seconds, x.wait_seconds, x.exchange_seconds, x.fold_seconds,
+               r, x.bricks, x.splat_points, held, x.render_seconds, x.wait_seconds, x.exchange_seconds, x.fold_seconds,
                x.bytes_sent / 1e6, x.bytes_received / 1e6);
   }
   return 0;

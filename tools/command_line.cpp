@@ -85,6 +85,9 @@ CommandLineParser::CommandLineParser(CommandLine& cl)
                      "draw the volume as K bricks (octree subtrees; K a power of eight) folded in visibility order, "
                      "spread over mpirun's ranks; the same bytes for any rank count (docs/clusters.md)")
       ->check(CLI::Range(1, 1 << 24));
+  render->add_flag("--whole-volume", cl.render.whole_volume,
+                   "with --bricks: every rank reads and prepares the whole volume, instead of only its bricks' "
+                   "windows (the same bytes)");
   add_raster_flags(render, cl.render.flags);
 
   auto* record = app.add_subcommand("record", "write the DrawList a scene draws (.rsdl, docs/drawlist-format.md)");

@@ -46,6 +46,7 @@ struct CommandLine {
     std::string out;
     int frame = 0;
     int bricks = 0;  // 0: not bricked
+    bool whole_volume = false;  // bricks: every rank holds the whole volume
     RasterFlags flags;
   } render;
   struct {

@@ -14,6 +14,7 @@
 #include "cluster/comm.h"
 #include "raster/framebuffer.h"
 #include "raster/renderer.h"
+#include "scene/scene.h"
 #include "splat/frame.h"
 
 namespace refsplat {
@@ -26,6 +27,10 @@ struct RankReport {
   // fold: unpacking and folding this rank's band.
   double render_seconds = 0, wait_seconds = 0, exchange_seconds = 0, fold_seconds = 0;
   uint64_t bytes_sent = 0, bytes_received = 0;  // in the direct-send, to and from other ranks
+  // render_bricked_windows() only: the nodes of the windows this rank read
+  // (its bricks with their ghost nodes), and the seconds reading took.
+  uint64_t held_points = 0;
+  double read_seconds = 0;
 };
 
 struct BrickedReport {
@@ -39,5 +44,24 @@ struct BrickedReport {
 // std::runtime_error with the first failed rank's message.
 std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int frame, int bricks, Comm& comm,
                                           const RasterOptions& options, BrickedReport* report = nullptr);
+
+// The same frame, bit for bit, with each rank holding only its bricks:
+// windows of the volume (Grid::window) read from the data file's
+// hyperslabs (io/scene_volume.h), each with the ghost nodes its gradients
+// and samples need, which are never drawn. The ranks agree on what a frame
+// takes from the whole volume (FieldSummary: colour ranges, reference
+// magnitudes); the grid and the camera come from the file's metadata.
+// Bricks go to ranks by their nodes times their size on screen (the
+// selected points are not known before reading). Throws
+// std::invalid_argument on every rank for a scene with an isosurface (its
+// mesh needs the whole field: render_bricked() draws it).
+std::optional<Framebuffer> render_bricked_windows(const Scene& scene, int frame, int bricks, Comm& comm,
+                                                  const RasterOptions& options, BrickedReport* report = nullptr);
+
+// The ghost nodes a brick's window keeps beyond the brick on each side:
+// as many as Hair Splats' jittered starts reach (their samples read the
+// nodes around a start); none for the other techniques, which read their
+// points' own values. One more node is read, for the gradients there.
+int brick_ghost_nodes(const Scene& scene);
 
 }  // namespace refsplat

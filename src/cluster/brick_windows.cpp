@@ -1,0 +1,236 @@
+// render_bricked_windows(): each rank reads, prepares and draws only its
+// bricks (cluster/bricked_frame.h).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "cluster/bricked_frame.h"
+#include "cluster/bricks.h"
+#include "cluster/composite_p.h"
+#include "io/scene_volume.h"
+#include "volume/traversal.h"
+
+namespace refsplat {
+
+using namespace cluster_detail;
+
+namespace {
+
+struct Box {
+  std::array<int, 3> lo, hi;
+  uint64_t points() const { return uint64_t(hi[0] - lo[0]) * uint64_t(hi[1] - lo[1]) * uint64_t(hi[2] - lo[2]); }
+};
+
+Box brick_box(const BrickSet& set, size_t b, const Grid& g) {
+  const int side = 1 << set.level;
+  Box box;
+  for (int a = 0; a < 3; ++a) {
+    box.lo[size_t(a)] = set.nodes[b][size_t(a)] * side;
+    box.hi[size_t(a)] = std::min((set.nodes[b][size_t(a)] + 1) * side, g.dim(a));
+  }
+  return box;
+}
+
+// The box grown by n nodes on each side, within the grid; a periodic axis
+// is taken whole, so that its window keeps the seam's neighbours.
+Box grown(const Box& b, int n, const Grid& g) {
+  Box r = b;
+  for (int a = 0; a < 3; ++a) {
+    r.lo[size_t(a)] = g.period(a) > 0 ? 0 : std::max(0, b.lo[size_t(a)] - n);
+    r.hi[size_t(a)] = g.period(a) > 0 ? g.dim(a) : std::min(g.dim(a), b.hi[size_t(a)] + n);
+  }
+  return r;
+}
+
+// A box of the whole grid in the indices of a window that holds it.
+Box within(const Box& b, const Grid& window) {
+  Box r = b;
+  for (int a = 0; a < 3; ++a) {
+    r.lo[size_t(a)] -= window.offset()[size_t(a)];
+    r.hi[size_t(a)] -= window.offset()[size_t(a)];
+  }
+  return r;
+}
+
+// Field summaries as bytes: name, kind, range, magnitude.
+Bytes pack(const FieldSummaries& s) {
+  Bytes out;
+  auto put = [&](const void* p, size_t n) {
+    const auto* b = static_cast<const uint8_t*>(p);
+    out.insert(out.end(), b, b + n);
+  };
+  for (const auto& [name, f] : s) {
+    const uint32_t len = uint32_t(name.size());
+    const uint8_t kind = f.kind == FieldKind::Vector, has = f.range.has_value();
+    const float r[2] = {has ? f.range->first : 0.0f, has ? f.range->second : 0.0f};
+    put(&len, 4);
+    put(name.data(), len);
+    put(&kind, 1);
+    put(&has, 1);
+    put(r, 8);
+    put(&f.largest_magnitude, 8);
+  }
+  return out;
+}
+
+void unpack_into(FieldSummaries& into, const Bytes& b) {
+  size_t at = 0;
+  auto get = [&](void* p, size_t n) {
+    if (b.size() - at < n) throw std::runtime_error("bricks: a truncated field summary from another rank");
+    std::memcpy(p, b.data() + at, n);
+    at += n;
+  };
+  while (at < b.size()) {
+    uint32_t len;
+    get(&len, 4);
+    if (len > b.size() - at) throw std::runtime_error("bricks: a truncated field summary from another rank");
+    std::string name(reinterpret_cast<const char*>(b.data() + at), len);
+    at += len;
+    uint8_t kind, has;
+    float r[2];
+    FieldSummary f;
+    get(&kind, 1);
+    get(&has, 1);
+    get(r, 8);
+    get(&f.largest_magnitude, 8);
+    f.kind = kind ? FieldKind::Vector : FieldKind::Scalar;
+    if (has) f.range = std::make_pair(r[0], r[1]);
+    const auto it = into.find(name);
+    if (it == into.end())
+      into.emplace(std::move(name), f);
+    else
+      it->second = merged(it->second, f);
+  }
+}
+
+// Every rank's summaries merged, on every rank: each sends its own to all.
+FieldSummaries all_merged(const FieldSummaries& mine, Comm& comm) {
+  const Bytes b = pack(mine);
+  std::vector<Bytes> send(size_t(comm.size()), b);
+  send[size_t(comm.rank())].clear();
+  const std::vector<Bytes> got = comm.exchange(send);
+  FieldSummaries all = mine;
+  for (int r = 0; r < comm.size(); ++r)
+    if (r != comm.rank()) unpack_into(all, got[size_t(r)]);
+  return all;
+}
+
+// A brick's window, read and prepared: the scene's derived fields made
+// where their neighbours are, then cut to the brick and its ghost nodes.
+struct BrickWindow {
+  size_t brick;
+  Box box;  // the brick, in the whole grid's nodes
+  Volume volume;
+};
+
+}  // namespace
+
+int brick_ghost_nodes(const Scene& scene) {
+  int reach = 0;
+  if (scene.technique == Technique::HairSplats) {
+    const glm::dvec3& j = scene.hairs.jitter;
+    reach = int(std::ceil(scene.hairs.splat_size * std::max({j.x, j.y, j.z})));
+  }
+  return reach;
+}
+
+std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int frame, int bricks, Comm& comm,
+                                                  const RasterOptions& options, BrickedReport* report) {
+  const int me = comm.rank(), ranks = comm.size();
+  Scene scene = scene_in;
+  RankReport mine;
+  std::string error;
+  SceneGrids grids;
+  std::optional<Octree> octree;
+  BrickSet set;
+  std::optional<Camera> cam;
+  std::optional<std::pair<float, float>> heights;
+  std::vector<BrickWindow> windows;
+  FieldSummaries summaries;
+  const auto t0 = Clock::now();
+  try {
+    if (scene_isosurface(scene))
+      throw std::invalid_argument("an isosurface needs the whole volume's field: a rank cannot draw it from its bricks");
+    grids = load_scene_grids(scene);
+    const Grid& g = *grids.drawn;
+    // The octree of the whole grid keeps no ranges: it gives the bricks and
+    // their order, the windows the data.
+    octree.emplace(g, std::vector<const Field*>{}, scene.threads);
+    set = make_bricks(*octree, bricks);
+    const Grid& data = *grids.data;
+    heights = std::make_pair(float(data.coord(2, 0)), float(data.coord(2, data.dim(2) - 1)));
+    cam.emplace(scene_camera(scene, g, heights, frame));
+    // A brick's cost: its nodes times their size on screen (as in
+    // render_bricked(), which counts the selected points instead).
+    std::vector<uint64_t> cost;
+    for (size_t b = 0; b < set.nodes.size(); ++b) {
+      const Box box = brick_box(set, b, g);
+      const glm::dvec3 mid = 0.5 * (g.position(box.lo[0], box.lo[1], box.lo[2]) +
+                                    g.position(box.hi[0] - 1, box.hi[1] - 1, box.hi[2] - 1));
+      const double ppw = cam->in_front(mid) ? cam->pixels_per_world_unit(mid) : 0.0;
+      cost.push_back(uint64_t(double(box.points()) * (1.0 + ppw * ppw)));
+    }
+    const std::vector<int> owner = assign_bricks(cost, ranks);
+    const int ghost = brick_ghost_nodes(scene);
+    for (size_t b = 0; b < set.nodes.size(); ++b) {
+      if (owner[b] != me) continue;
+      const Box box = brick_box(set, b, g);
+      const Box read = grown(box, ghost + 1, g), kept = grown(box, ghost, g);
+      // One node beyond the ghost nodes, for their gradients.
+      Volume v = load_scene_window(scene, grids, read.lo, read.hi);
+      mine.held_points += read.points();
+      add_scene_fields(scene, v);
+      const Box k = within(kept, v.grid());
+      Volume w = window_of(v, k.lo, k.hi);
+      // What the frame takes from the whole volume: the brick's part.
+      const Box in = within(box, w.grid());
+      for (const Field& f : w.fields()) {
+        const FieldSummary s = summarize(f, w.grid(), in.lo, in.hi);
+        const auto it = summaries.find(f.name);
+        if (it == summaries.end())
+          summaries.emplace(f.name, s);
+        else
+          it->second = merged(it->second, s);
+      }
+      windows.push_back(BrickWindow{b, box, std::move(w)});
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  mine.read_seconds = seconds_since(t0);
+  agree(comm, error);
+
+  // Each window's renderer draws its brick's points in the whole order.
+  DrawnBricks drawn{{}, {}, Framebuffer(scene.width, scene.height, ColorFormat::Float32), {}};
+  const auto t_draw = Clock::now();
+  try {
+    summaries = all_merged(summaries, comm);  // every rank reaches this exchange
+    const std::vector<int> visible = brick_order(set, *octree, *cam);
+    drawn.position.assign(set.nodes.size(), 0);
+    for (size_t i = 0; i < visible.size(); ++i) drawn.position[size_t(visible[i])] = int(i);
+    rasterize(scene_planes_draw_list(scene, *grids.drawn, heights, frame), drawn.base, options);
+    Framebuffer scratch(scene.width, scene.height, ColorFormat::Float32);
+    for (BrickWindow& bw : windows) {
+      const SceneRenderer sr(scene, std::move(bw.volume), WholeVolume{grids.drawn, summaries, heights});
+      const std::vector<uint32_t> order = back_to_front_in_node(*octree, sr.volume().grid(), *cam, sr.selection(),
+                                                                scene.order, set.level, set.nodes[bw.brick], scene.threads);
+      if (order.empty()) continue;
+      DrawList dl = sr.splat_draw_list(frame, order);
+      drawn.layers.push_back(render_layer(int(bw.brick), dl, drawn.base, scratch, options));
+      ++mine.bricks;
+      mine.splat_points += order.size();
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  windows.clear();
+  const auto t_drawn = Clock::now();
+  mine.render_seconds = mine.read_seconds + std::chrono::duration<double>(t_drawn - t_draw).count();
+  agree(comm, error);
+  mine.wait_seconds = seconds_since(t_drawn);
+  drawn.report = mine;
+  return composite_bricks(drawn, scene.framebuffer, comm, report);
+}
+
+}  // namespace refsplat
