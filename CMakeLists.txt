@@ -135,6 +135,7 @@ add_library(refsplat_io STATIC
   src/io/scene_file_noise.cpp
   src/io/scene_volume.cpp
   src/io/atomic_file.cpp
+  src/io/mapped_file.cpp
   src/io/drawlist_file.cpp
   src/io/image_io.cpp
   src/io/image_hash.cpp

@@ -265,6 +265,16 @@ cases = [
     ("bricks-too-deep", ["render", *EX, "--bricks", "2097152", "-o", O("x.png")], 1,
      "bricks: 2097152 bricks need an octree 7 levels deep; this grid's has 6"),
     ("bricks-zero", ["render", *EX, "--bricks", "0", "-o", O("x.png")], USAGE, "--bricks: Value 0 not in range"),
+    ("bricks-whole-volume-alone", ["render", *EX, "--whole-volume", "-o", O("x.png")], USAGE,
+     "--whole-volume requires --bricks"),
+    # a rank's bricks read from a file cut short, and from a missing data file
+    ("bricks-window-vtk-cut", ["render", scene("cut_vtk.json", '{"data": {"file": "cut%d.vtk"}, "scalar": "s"}' %
+                                               (len(good_vtk) - 5)), "--bricks", "8", "-o", O("x.png")], 1,
+     path(f"cut{len(good_vtk) - 5}.vtk") + ": truncated binary data"),
+    ("bricks-window-nrrd-short", ["render", scene("short_nrrd.json", '{"data": {"file": "short.nrrd"}, "scalar": "data"}'),
+                                  "--bricks", "8", "-o", O("x.png")], 1, path("short.nrrd") + ": truncated"),
+    ("bricks-window-raw-missing", ["render", path("nodata_scene.json"), "--bricks", "8", "-o", O("x.png")], 1,
+     path("nodata.json") + ": cannot open"),
     ("bricks-disk-full-ulimit", ["render", *EX, "--bricks", "8", "-o", O("x.png")], 1, "cannot write " + O("x.png"),
      {"fsize": 16}),
     ("animate-shard-out-of-range", ["animate", *EX, "--frames", "2", "--shard", "2/2", "-o", O("f%02d.png")], 1,
@@ -291,6 +301,8 @@ if have_ncgen:
     cases += [
         ("netcdf-cut-end", ["info", path("cut.nc")], 1, path("cut.nc") + ":"),
         ("netcdf-cut-header", ["info", path("cuthead.nc")], 1, path("cuthead.nc") + ":"),
+        ("bricks-window-netcdf-cut", ["render", scene("cut_nc.json", '{"data": {"file": "cut.nc"}, "scalar": "t"}'),
+                                      "--bricks", "8", "-o", O("x.png")], 1, path("cut.nc") + ":"),
         ("netcdf-all-missing", ["render", scene("allmissing_nc.json", '{"data": {"file": "allmissing.nc"}, "scalar": "t"}'),
                                 "-o", O("x.png")], 1, "'t' has no values"),
     ]

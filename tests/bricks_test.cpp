@@ -324,10 +324,10 @@ Volume pressure_tornado(int n) {
 }
 
 // The same from data files, drawn remapped (a pressure axis, a log axis).
-// The ranks here are threads, so the file is VTK (decoded whole and cut):
-// HDF5 prints diagnostics when NetCDF-4 is read from a thread other than
-// the first. NetCDF's own subarrays are checked below and, through mpirun,
-// by ctest's bricks_mpi.
+// The ranks here are threads, so the file is VTK (its window's rows read
+// from the mapped file): HDF5 prints diagnostics when NetCDF-4 is read from
+// a thread other than the first. NetCDF's own subarrays are checked below
+// and, through mpirun, by ctest's bricks_mpi.
 TEST(Bricks, WindowsOfADataFileDrawTheWholeFilesBytes) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "refsplat_brick_windows";
@@ -369,12 +369,12 @@ TEST(Bricks, NetcdfWindowsAreTheWholeFilesWindows) {
   write_netcdf(ts, s.file);
   s.z_positive_down = true;
   const Volume whole = load_scene_volume(s);
-  const SceneGrids grids = load_scene_grids(s);
-  EXPECT_EQ(grids.drawn->dims(), whole.grid().dims());
+  const SceneVolumeWindows source(s);
+  EXPECT_EQ(source.drawn_grid()->dims(), whole.grid().dims());
   const std::array<std::array<int, 3>, 2> boxes[] = {
       {{{0, 0, 0}, {5, 6, 7}}}, {{{8, 7, 6}, {13, 13, 13}}}, {{{3, 4, 5}, {9, 10, 6}}}, {{{0, 0, 0}, {13, 13, 13}}}};
   for (const auto& [lo, hi] : boxes) {
-    const Volume w = load_scene_window(s, grids, lo, hi);
+    const Volume w = source.window(lo, hi);
     const Volume ref = window_of(whole, lo, hi);
     ASSERT_EQ(w.fields().size(), ref.fields().size());
     EXPECT_EQ(w.grid().offset(), lo);

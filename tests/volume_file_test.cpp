@@ -655,3 +655,70 @@ TEST(VolumeFiles, BadFilesHaveClearErrors) {
 }
 
 }  // namespace
+
+// Every reader reads a window (VolumeReadOptions::window) as the whole
+// file's window_of(), bit for bit, on the window's grid; with grid_only,
+// the whole grid and no values.
+TEST(VolumeFiles, EveryFormatReadsAWindowAsTheWholeFilesWindow) {
+  const fs::path d = temp_dir("refsplat_windows");
+  const Volume v = sample_volume(true);
+  const Volume reg = sample_volume(false);
+  std::vector<std::string> files;
+  auto add = [&](const std::string& name) { files.push_back((d / name).string()); return files.back(); };
+  write_vtk(v, add("binary.vtk"), true);
+  write_vtk(v, add("ascii.vtk"), false);
+  write_nrrd(reg, "velocity", add("raw.nrrd"), false);
+  write_nrrd(reg, "density", add("gzip.nrrd"), true);
+  write_raw_json(reg, "velocity", add("little.json"), false);
+  write_raw_json(reg, "density", add("big.json"), true);
+  TimeSeries nc;
+  nc.grid = v.shared_grid();
+  nc.times = {0.0};
+  nc.steps = {v};
+  write_netcdf(nc, add("subarrays.nc"));
+  {
+    // ASCII NRRD, and a detached header, by hand.
+    std::ofstream a(add("ascii.nrrd"));
+    a << "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 3 5\nencoding: ascii\n\n";
+    for (int i = 0; i < 60; ++i) a << i * 0.25 << (i % 4 == 3 ? "\n" : " ");
+    std::ofstream h(add("detached.nhdr"));
+    h << "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 3 5\nencoding: raw\nendian: little\ndata file: raw.bin\n";
+    std::ofstream r(d / "raw.bin", std::ios::binary);
+    for (int i = 0; i < 60; ++i) {
+      const float f = float(i) * 1.5f - 7;
+      r.write(reinterpret_cast<const char*>(&f), 4);
+    }
+  }
+  const std::array<std::array<int, 3>, 2> boxes[] = {
+      {{{0, 0, 0}, {4, 3, 5}}}, {{{1, 0, 2}, {3, 2, 5}}}, {{{3, 2, 4}, {4, 3, 5}}}, {{{0, 1, 0}, {2, 3, 1}}}};
+  for (const std::string& f : files) {
+    const TimeSeries whole = read_volume_file(f);
+    VolumeReadOptions g;
+    g.grid_only = true;
+    const TimeSeries grid = read_volume_file(f, g);
+    EXPECT_TRUE(grid.steps.empty()) << f;
+    expect_same_grid(*grid.grid, *whole.grid);
+    for (const auto& [lo, hi] : boxes) {
+      VolumeReadOptions o;
+      o.window = VolumeReadOptions::Window{lo, hi};
+      const TimeSeries w = read_volume_file(f, o);
+      const Volume ref = window_of(whole.steps[0], lo, hi);
+      ASSERT_EQ(w.steps.size(), 1u) << f;
+      EXPECT_EQ(w.grid->offset(), lo) << f;
+      expect_same_grid(*w.grid, ref.grid());
+      for (const Field& fd : ref.fields()) {
+        expect_same(fd, w.steps[0].field(fd.name));
+        EXPECT_EQ(w.steps[0].field(fd.name).missing, fd.missing) << f << " " << fd.name;
+      }
+    }
+    VolumeReadOptions out;
+    out.window = VolumeReadOptions::Window{{0, 0, 0}, {5, 3, 5}};
+    try {
+      read_volume_file(f, out);
+      ADD_FAILURE() << f << ": a window beyond the grid was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("not within the grid"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(d);
+}

@@ -31,6 +31,7 @@
 #include "util/memory_limit.h"
 #include "util/version.h"
 #include "volume/derived.h"
+#include "job_failure.h"
 
 namespace refsplat::cli {
 
@@ -120,11 +121,6 @@ Shard job_shard(const std::string& flag, const Comm& comm) {
 
 // Rank 0 reports and exits 1; the others exit 0, so that mpirun does not
 // kill rank 0 before it has said why (the job's status is rank 0's).
-int report_failure(const std::string& error, bool lead) {
-  if (!lead) return 0;
-  std::fprintf(stderr, "refsplat: error: %s\n", error.c_str());
-  return 1;
-}
 
 }  // namespace
 
@@ -188,7 +184,7 @@ int run_animate_command(CommandLine& cl) {
     error = e.what();
   }
   error = comm->first_error(error);
-  if (!error.empty()) return report_failure(error, lead);
+  if (!error.empty()) return report_job_failure(error, lead);
 
   // Each frame is written as it is done and only its hash kept, so memory
   // does not grow with the frame count; the GIF alone needs every frame.
@@ -240,7 +236,7 @@ int run_animate_command(CommandLine& cl) {
     error = e.what();
   }
   error = comm->first_error(error);
-  if (!error.empty()) return report_failure(error, lead);
+  if (!error.empty()) return report_job_failure(error, lead);
 
   // The list, in frame order: rank 0 prints every rank's frames.
   if (comm->size() > 1) {
@@ -275,7 +271,7 @@ int run_gallery_command(const CommandLine& cl) {
     error = e.what();
   }
   error = comm->first_error(error);
-  if (!error.empty()) return report_failure(error, lead);
+  if (!error.empty()) return report_job_failure(error, lead);
   // Rank 0 lists every rank's files.
   std::string mine;
   for (const std::string& f : files) mine += f + "\n";

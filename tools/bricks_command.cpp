@@ -11,6 +11,7 @@
 #include "io/image_hash.h"
 #include "io/image_io.h"
 #include "io/scene_volume.h"
+#include "job_failure.h"
 #include "scene_commands.h"
 
 namespace refsplat::cli {
@@ -21,13 +22,7 @@ int run_bricked_render(const CommandLine& cl) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::unique_ptr<Comm> comm = job_comm();
   const bool lead = comm->rank() == 0;
-  // Rank 0 reports and exits 1; the others exit 0, so that mpirun does not
-  // kill rank 0 before it has said why (the job's status is rank 0's).
-  auto fail = [&](const std::string& why) {
-    if (!lead) return 0;
-    std::fprintf(stderr, "refsplat: error: %s\n", why.c_str());
-    return 1;
-  };
+  auto fail = [&](const std::string& why) { return report_job_failure(why, lead); };
   if (cl.render.bricks == 0)
     return fail(fmt::format("{} ranks would each draw the whole frame: give --bricks K to split it among them",
                             comm->size()));

@@ -81,13 +81,14 @@ CommandLineParser::CommandLineParser(CommandLine& cl)
   add_scene_source(render, cl.render.scene, "the scene file (JSON, docs/scene-file.md)");
   render->add_option("-o,--output", cl.render.out, "output image (.png, .exr, .tif)")->required();
   render->add_option("--frame", cl.render.frame, "frame index (for orbiting cameras)")->check(CLI::NonNegativeNumber);
-  render->add_option("--bricks", cl.render.bricks,
+  auto* bricks = render->add_option("--bricks", cl.render.bricks,
                      "draw the volume as K bricks (octree subtrees; K a power of eight) folded in visibility order, "
                      "spread over mpirun's ranks; the same bytes for any rank count (docs/clusters.md)")
       ->check(CLI::Range(1, 1 << 24));
   render->add_flag("--whole-volume", cl.render.whole_volume,
                    "with --bricks: every rank reads and prepares the whole volume, instead of only its bricks' "
-                   "windows (the same bytes)");
+                   "windows (the same bytes)")
+      ->needs(bricks);
   add_raster_flags(render, cl.render.flags);
 
   auto* record = app.add_subcommand("record", "write the DrawList a scene draws (.rsdl, docs/drawlist-format.md)");

@@ -141,7 +141,8 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
   Scene scene = scene_in;
   RankReport mine;
   std::string error;
-  SceneGrids grids;
+  std::optional<SceneVolumeWindows> source;
+  std::shared_ptr<const Grid> grid;  // the whole drawn grid
   std::optional<Octree> octree;
   BrickSet set;
   std::optional<Camera> cam;
@@ -152,14 +153,14 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
   try {
     if (scene_isosurface(scene))
       throw std::invalid_argument("an isosurface needs the whole volume's field: a rank cannot draw it from its bricks");
-    grids = load_scene_grids(scene);
-    const Grid& g = *grids.drawn;
+    source.emplace(scene);
+    grid = source->drawn_grid();
+    const Grid& g = *grid;
     // The octree of the whole grid keeps no ranges: it gives the bricks and
     // their order, the windows the data.
     octree.emplace(g, std::vector<const Field*>{}, scene.threads);
     set = make_bricks(*octree, bricks);
-    const Grid& data = *grids.data;
-    heights = std::make_pair(float(data.coord(2, 0)), float(data.coord(2, data.dim(2) - 1)));
+    heights = source->heights();
     cam.emplace(scene_camera(scene, g, heights, frame));
     // A brick's cost: its nodes times their size on screen (as in
     // render_bricked(), which counts the selected points instead).
@@ -178,7 +179,7 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
       const Box box = brick_box(set, b, g);
       const Box read = grown(box, ghost + 1, g), kept = grown(box, ghost, g);
       // One node beyond the ghost nodes, for their gradients.
-      Volume v = load_scene_window(scene, grids, read.lo, read.hi);
+      Volume v = source->window(read.lo, read.hi);
       mine.held_points += read.points();
       add_scene_fields(scene, v);
       const Box k = within(kept, v.grid());
@@ -198,6 +199,7 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
   } catch (const std::exception& e) {
     error = e.what();
   }
+  source.reset();  // a procedural field made whole, once: only the windows stay
   mine.read_seconds = seconds_since(t0);
   agree(comm, error);
 
@@ -209,10 +211,10 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
     const std::vector<int> visible = brick_order(set, *octree, *cam);
     drawn.position.assign(set.nodes.size(), 0);
     for (size_t i = 0; i < visible.size(); ++i) drawn.position[size_t(visible[i])] = int(i);
-    rasterize(scene_planes_draw_list(scene, *grids.drawn, heights, frame), drawn.base, options);
+    rasterize(scene_planes_draw_list(scene, *grid, heights, frame), drawn.base, options);
     Framebuffer scratch(scene.width, scene.height, ColorFormat::Float32);
     for (BrickWindow& bw : windows) {
-      const SceneRenderer sr(scene, std::move(bw.volume), WholeVolume{grids.drawn, summaries, heights});
+      const SceneRenderer sr(scene, std::move(bw.volume), WholeVolume{grid, summaries, heights});
       const std::vector<uint32_t> order = back_to_front_in_node(*octree, sr.volume().grid(), *cam, sr.selection(),
                                                                 scene.order, set.level, set.nodes[bw.brick], scene.threads);
       if (order.empty()) continue;

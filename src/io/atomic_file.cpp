@@ -42,11 +42,15 @@ class InFlight {
   int slot_ = -1;
 };
 
+std::atomic<bool> g_quiet{false};
+
 extern "C" void remove_temporaries_and_exit(int sig) {
   for (auto& slot : g_in_flight)
     if (const char* p = slot.load()) ::unlink(p);  // async-signal-safe
   static const char msg[] = "refsplat: interrupted; unfinished output files removed\n";
-  [[maybe_unused]] const ssize_t n = ::write(2, msg, sizeof msg - 1);
+  if (!g_quiet.load()) {
+    [[maybe_unused]] const ssize_t n = ::write(2, msg, sizeof msg - 1);
+  }
   ::_exit(128 + sig);
 }
 
@@ -56,6 +60,8 @@ void remove_temporaries_on_interrupt() {
   std::signal(SIGINT, remove_temporaries_and_exit);
   std::signal(SIGTERM, remove_temporaries_and_exit);
 }
+
+void end_quietly_on_interrupt() { g_quiet.store(true); }
 
 std::string temporary_path_for(const std::string& path) {
   static std::atomic<unsigned> counter{0};

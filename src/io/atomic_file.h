@@ -32,6 +32,10 @@ void append_bytes_synced(const std::string& path, std::span<const uint8_t> bytes
 // writes in flight, say so on stderr and exit with 128 + the signal, so an
 // interrupted run leaves no partial file (finished files stay). Call once.
 void remove_temporaries_on_interrupt();
+// From now on an interrupt says nothing (temporaries are still removed): a
+// rank of a job that has agreed to stop, and whose launcher may kill it
+// while it exits, has nothing to report.
+void end_quietly_on_interrupt();
 std::vector<uint8_t> read_file_bytes(const std::string& path);
 
 }  // namespace refsplat

@@ -5,10 +5,12 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/mapped_file_p.h"
 #include "io/reader_util_p.h"
 #include "io/volume_file.h"
 
@@ -36,20 +38,40 @@ Sample nrrd_type(const std::string& name, std::string t) {
   fail(name, "unsupported NRRD type '" + t + "'");
 }
 
-std::vector<uint8_t> gunzip(const std::string& name, const uint8_t* p, size_t n, size_t expected) {
-  std::vector<uint8_t> out(expected);
+// Inflates gzip data of `expected` bytes, handing them to `take` in pieces
+// of whole samples of `sample` bytes (a window keeps only its own: the
+// whole volume is never held decompressed).
+template <class Take>
+void gunzip(const std::string& name, const uint8_t* p, size_t n, size_t expected, size_t sample, Take&& take) {
+  constexpr size_t kPiece = size_t(1) << 20;
+  std::vector<uint8_t> out(std::min(expected, kPiece) + sample);
   z_stream z{};
   if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) fail(name, "cannot start gzip decompression");
   z.next_in = const_cast<uint8_t*>(p);
   z.avail_in = uInt(std::min<size_t>(n, 0xffffffffu));
-  z.next_out = out.data();
-  z.avail_out = uInt(expected);
-  const int r = inflate(&z, Z_FINISH);
-  const size_t got = expected - z.avail_out;
+  size_t got = 0, carried = 0;  // carried: a sample's first bytes, kept for the next piece
+  int r = Z_OK;
+  while (got < expected && r == Z_OK) {
+    const size_t want = std::min(out.size() - carried, expected - got);
+    z.next_out = out.data() + carried;
+    z.avail_out = uInt(want);
+    r = inflate(&z, Z_NO_FLUSH);
+    const size_t piece = want - z.avail_out;
+    if (piece == 0) break;  // no progress: the input ran out
+    got += piece;
+    const size_t whole = (carried + piece) / sample * sample;
+    try {
+      take(out.data(), whole);
+    } catch (...) {
+      inflateEnd(&z);
+      throw;
+    }
+    carried = carried + piece - whole;
+    std::memmove(out.data(), out.data() + whole, carried);
+  }
   inflateEnd(&z);
   if ((r != Z_STREAM_END && r != Z_BUF_ERROR && r != Z_OK) || got != expected)
     fail(name, "gzip data is corrupt or shorter than the header says");
-  return out;
 }
 
 std::vector<double> numbers_in(const std::string& s) {
@@ -69,7 +91,7 @@ std::vector<double> numbers_in(const std::string& s) {
 
 }  // namespace
 
-TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, const std::string& dir) {
+TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, const std::string& dir, const ReadPart& part) {
   size_t at = 0;
   auto line = [&](std::string& s) {
     if (at >= size) return false;
@@ -131,24 +153,55 @@ TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, 
   } else {
     fail(name, "only 3D scalars and 3-component vectors (sizes 3 X Y Z) are supported");
   }
-  io_detail::check_dims(name, d[0], d[1], d[2], comps);
+  io_detail::check_dims(name, d[0], d[1], d[2], comps, part);
   const size_t count = size_t(d[0] * d[1] * d[2] * comps);
   const size_t bytes = count * sample_size(st);
 
-  // The data: attached after the blank line, or in a detached file.
+  // Spacing: "spacings", or the norms of axis-aligned space directions.
+  glm::dvec3 sp(1), org(0);
+  const int first = comps == 3 ? 1 : 0;
+  if (int(spacings.size()) == dimension)
+    for (int a = 0; a < 3; ++a) sp[a] = std::isfinite(spacings[size_t(first + a)]) ? spacings[size_t(first + a)] : 1.0;
+  if (int(directions.size()) == dimension)
+    for (int a = 0; a < 3; ++a) {
+      const auto& v = directions[size_t(first + a)];
+      double l = 0;
+      for (double x : v) l += x * x;
+      if (l > 0) sp[a] = std::sqrt(l);
+    }
+  for (int a = 0; a < 3 && a < int(origin.size()); ++a) org[a] = origin[size_t(a)];
+  std::shared_ptr<const Grid> grid;
+  try {
+    grid = std::make_shared<const Grid>(Grid::regular({int(d[0]), int(d[1]), int(d[2])}, org, sp));
+  } catch (const std::invalid_argument& e) {
+    fail(name, e.what());
+  }
+  if (part.grid_only) {
+    TimeSeries ts;
+    ts.grid = grid;
+    return ts;
+  }
+  const io_detail::PointWindow keep(name, {d[0], d[1], d[2]}, part.window);
+
+  // The data: attached after the blank line, or in a detached file (mapped
+  // for a window, whose rows alone are read).
   std::vector<uint8_t> detached;
+  std::optional<io_detail::MappedFile> mapped;
   const uint8_t* p = data + at;
   size_t n = size - at;
   if (!data_file.empty()) {
     const std::filesystem::path f = std::filesystem::path(data_file).is_absolute() ? std::filesystem::path(data_file)
                                                                                    : std::filesystem::path(dir) / data_file;
     try {
-      detached = read_file_bytes(f.string());
+      if (keep.windowed())
+        mapped.emplace(f.string());
+      else
+        detached = read_file_bytes(f.string());
     } catch (const std::exception& e) {
       fail(name, std::string("detached data: ") + e.what());
     }
-    p = detached.data();
-    n = detached.size();
+    p = mapped ? mapped->data() : detached.data();
+    n = mapped ? mapped->size() : detached.size();
   }
   // Bounded by the data, not by the count: a huge "line skip" once hung the
   // reader (found by fuzzing).
@@ -170,39 +223,34 @@ TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, 
     p += byte_skip;
     n -= size_t(byte_skip);
   }
-  std::vector<double> values(count);
+  std::vector<float> values;
   const bool big = endian == "big";
   if (encoding == "raw") {
     if (n < bytes) fail(name, "truncated: " + std::to_string(bytes) + " bytes of data needed, " + std::to_string(n) + " present");
-    for (size_t i = 0; i < count; ++i) values[i] = decode(p + i * sample_size(st), st, big);
+    values = keep.decode_binary(p, st, big, comps);
   } else if (encoding == "gzip" || encoding == "gz") {
-    const std::vector<uint8_t> raw = gunzip(name, p, n, bytes);
-    for (size_t i = 0; i < count; ++i) values[i] = decode(raw.data() + i * sample_size(st), st, big);
+    io_detail::PointWindow::Sink sink(keep, comps);
+    gunzip(name, p, n, bytes, sample_size(st), [&](const uint8_t* b, size_t k) {
+      for (size_t i = 0; i < k; i += sample_size(st)) sink.keep(decode(b + i, st, big));
+    });
+    values = sink.take();
   } else if (encoding == "ascii" || encoding == "text" || encoding == "txt") {
     std::string text(reinterpret_cast<const char*>(p), n);
     std::istringstream is(text);
-    for (size_t i = 0; i < count; ++i)
-      if (!(is >> values[i])) fail(name, "fewer ascii values than the sizes say");
+    io_detail::PointWindow::Sink sink(keep, comps);
+    for (size_t i = 0; i < count; ++i) {
+      double v;
+      if (!(is >> v)) fail(name, "fewer ascii values than the sizes say");
+      sink.keep(v);
+    }
+    values = sink.take();
   } else {
     fail(name, "unsupported encoding '" + encoding + "' (raw, gzip, ascii)");
   }
-  // Spacing: "spacings", or the norms of axis-aligned space directions.
-  glm::dvec3 sp(1), org(0);
-  const int first = comps == 3 ? 1 : 0;
-  if (int(spacings.size()) == dimension)
-    for (int a = 0; a < 3; ++a) sp[a] = std::isfinite(spacings[size_t(first + a)]) ? spacings[size_t(first + a)] : 1.0;
-  if (int(directions.size()) == dimension)
-    for (int a = 0; a < 3; ++a) {
-      const auto& v = directions[size_t(first + a)];
-      double l = 0;
-      for (double x : v) l += x * x;
-      if (l > 0) sp[a] = std::sqrt(l);
-    }
-  for (int a = 0; a < 3 && a < int(origin.size()); ++a) org[a] = origin[size_t(a)];
   std::unique_ptr<Volume> vol;
   try {
-    vol = std::make_unique<Volume>(Grid::regular({int(d[0]), int(d[1]), int(d[2])}, org, sp));
-    std::vector<float> f(values.begin(), values.end());
+    vol = std::make_unique<Volume>(keep.grid(*grid));
+    std::vector<float> f = std::move(values);
     if (comps == 1)
       vol->add_scalar("data", std::move(f));
     else

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/mapped_file_p.h"
 #include "io/reader_util_p.h"
 #include "io/volume_file.h"
 
@@ -16,7 +17,7 @@ using io_detail::fail;
 using io_detail::Sample;
 using io_detail::sample_size;
 
-TimeSeries read_raw_json(const std::string& text, const std::string& name, const std::string& dir) {
+TimeSeries read_raw_json(const std::string& text, const std::string& name, const std::string& dir, const ReadPart& part) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -45,7 +46,7 @@ TimeSeries read_raw_json(const std::string& text, const std::string& name, const
   }
   const int comps = j.value("components", 1);
   if (comps != 1 && comps != 3) fail(name, "components must be 1 or 3");
-  io_detail::check_dims(name, d[0], d[1], d[2], comps);
+  io_detail::check_dims(name, d[0], d[1], d[2], comps, part);
   const std::string type = j.value("type", "float32");
   const std::pair<const char*, Sample> types[] = {{"uint8", Sample::U8},   {"int8", Sample::I8},   {"uint16", Sample::U16},
                                                   {"int16", Sample::I16},  {"uint32", Sample::U32}, {"int32", Sample::I32},
@@ -54,26 +55,46 @@ TimeSeries read_raw_json(const std::string& text, const std::string& name, const
   if (t == std::end(types)) fail(name, "type '" + type + "' is not one of uint8, int8, uint16, int16, uint32, int32, float32, float64");
   const std::string endian = j.value("endianness", "little");
   if (endian != "little" && endian != "big") fail(name, "endianness must be little or big");
-  const std::filesystem::path file = std::filesystem::path(dir) / j["data"].get<std::string>();
-  std::vector<uint8_t> raw;
-  try {
-    raw = read_file_bytes(file.string());
-  } catch (const std::exception& e) {
-    fail(name, e.what());
-  }
-  const size_t count = size_t(d[0] * d[1] * d[2] * comps), bytes = count * sample_size(t->second);
-  if (raw.size() != bytes)
-    fail(name, "the data file has " + std::to_string(raw.size()) + " bytes, dims and type need " + std::to_string(bytes));
-  std::vector<float> f(count);
-  for (size_t i = 0; i < count; ++i) f[i] = float(decode(raw.data() + i * sample_size(t->second), t->second, endian == "big"));
   std::optional<float> fill;
   if (j.contains("fill_value")) {
     if (!j["fill_value"].is_number()) fail(name, "fill_value must be a number");
     fill = j["fill_value"].get<float>();
   }
+  std::shared_ptr<const Grid> grid;
+  try {
+    grid = std::make_shared<const Grid>(
+        Grid::regular({int(d[0]), int(d[1]), int(d[2])}, vec3("origin", glm::dvec3(0)), vec3("spacing", glm::dvec3(1))));
+  } catch (const std::invalid_argument& e) {
+    fail(name, e.what());
+  }
+  if (part.grid_only) {
+    TimeSeries ts;
+    ts.grid = grid;
+    return ts;
+  }
+  const io_detail::PointWindow keep(name, {d[0], d[1], d[2]}, part.window);
+  // A window's rows are read from the mapped data file; otherwise the
+  // file is read whole.
+  const std::filesystem::path file = std::filesystem::path(dir) / j["data"].get<std::string>();
+  std::vector<uint8_t> raw;
+  std::optional<io_detail::MappedFile> mapped;
+  try {
+    if (keep.windowed())
+      mapped.emplace(file.string());
+    else
+      raw = read_file_bytes(file.string());
+  } catch (const std::exception& e) {
+    fail(name, e.what());
+  }
+  const size_t have = mapped ? mapped->size() : raw.size();
+  const size_t count = size_t(d[0] * d[1] * d[2] * comps), bytes = count * sample_size(t->second);
+  if (have != bytes)
+    fail(name, "the data file has " + std::to_string(have) + " bytes, dims and type need " + std::to_string(bytes));
+  std::vector<float> f = keep.decode_binary(mapped ? mapped->data() : raw.data(), t->second, endian == "big", comps);
+  raw.clear();
   std::unique_ptr<Volume> vol;
   try {
-    vol = std::make_unique<Volume>(Grid::regular({int(d[0]), int(d[1]), int(d[2])}, vec3("origin", glm::dvec3(0)), vec3("spacing", glm::dvec3(1))));
+    vol = std::make_unique<Volume>(keep.grid(*grid));
     const std::string field = j.value("name", "data");
     if (comps == 1)
       vol->add_scalar(field, std::move(f), fill);

@@ -1,13 +1,17 @@
 // Helpers shared by the volume readers (private header).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "util/memory_limit.h"
+#include "io/volume_file.h"
 #include "volume/field.h"
 
 namespace refsplat::io_detail {
@@ -120,15 +124,96 @@ inline double max_volume_values() {
   return limit;
 }
 
-// Grid dims checked before anything is allocated.
-inline void check_dims(const std::string& name, int64_t nx, int64_t ny, int64_t nz, int64_t components) {
+// Grid dims checked before anything is allocated; the memory is the part's
+// to be read (a window's, none for the grid alone).
+inline void check_dims(const std::string& name, int64_t nx, int64_t ny, int64_t nz, int64_t components,
+                       const ReadPart& part = {}) {
   if (nx < 1 || ny < 1 || nz < 1) fail(name, "dimensions must be positive");
   if (nx > 65536 || ny > 65536 || nz > 65536) fail(name, "a dimension is larger than 65536");
   if (double(nx) * double(ny) * double(nz) * double(components) > max_volume_values())
     fail(name, "the grid is too large (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) +
                    " x " + std::to_string(components) + " values; REFSPLAT_MAX_VOLUME_VALUES raises the limit)");
-  check_memory(4.0 * double(nx) * double(ny) * double(nz) * double(components), name + ": the grid's values");
+  if (part.grid_only) return;
+  double points = double(nx) * double(ny) * double(nz);
+  if (part.window) {
+    points = 1;
+    for (int a = 0; a < 3; ++a) points *= double(std::max(0, part.window->hi[size_t(a)] - part.window->lo[size_t(a)]));
+  }
+  check_memory(4.0 * points * double(components), name + ": the grid's values");
 }
+
+// The points a reader keeps of a grid's: all, or a window's
+// (VolumeReadOptions::window), so that a rank reading its bricks decodes
+// and holds only their values. Points come in the grid's index order, each
+// with `comps` samples.
+class PointWindow {
+ public:
+  PointWindow(const std::string& name, std::array<int64_t, 3> dims, const std::optional<VolumeReadOptions::Window>& w)
+      : dims_(dims) {
+    if (w) {
+      for (int a = 0; a < 3; ++a)
+        if (w->lo[size_t(a)] < 0 || w->hi[size_t(a)] > dims[size_t(a)] || w->lo[size_t(a)] >= w->hi[size_t(a)])
+          fail(name, std::string("the window's nodes [") + std::to_string(w->lo[size_t(a)]) + ", " +
+                         std::to_string(w->hi[size_t(a)]) + ") on axis " + "xyz"[a] + " are not within the grid's " +
+                         std::to_string(dims[size_t(a)]));
+      lo_ = {w->lo[0], w->lo[1], w->lo[2]};
+      hi_ = {w->hi[0], w->hi[1], w->hi[2]};
+      windowed_ = true;
+    } else {
+      hi_ = dims;
+    }
+  }
+  bool windowed() const { return windowed_; }
+  size_t points() const { return size_t((hi_[0] - lo_[0]) * (hi_[1] - lo_[1]) * (hi_[2] - lo_[2])); }
+  // The grid of the kept points.
+  Grid grid(const Grid& whole) const {
+    return windowed_ ? whole.window({int(lo_[0]), int(lo_[1]), int(lo_[2])}, {int(hi_[0]), int(hi_[1]), int(hi_[2])}) : whole;
+  }
+  // The kept points' samples from binary data holding every point's: only
+  // their rows are read (a mapped file's other pages stay on disk).
+  std::vector<float> decode_binary(const uint8_t* p, Sample s, bool big, int comps) const {
+    std::vector<float> out;
+    out.reserve(points() * size_t(comps));
+    const size_t step = sample_size(s) * size_t(comps);
+    for (int64_t k = lo_[2]; k < hi_[2]; ++k)
+      for (int64_t j = lo_[1]; j < hi_[1]; ++j) {
+        const uint8_t* row = p + size_t((k * dims_[1] + j) * dims_[0] + lo_[0]) * step;
+        for (size_t n = 0; n < size_t(hi_[0] - lo_[0]) * size_t(comps); ++n)
+          out.push_back(float(decode(row + n * sample_size(s), s, big)));
+      }
+    return out;
+  }
+  // The kept points' samples from values that come one by one (text,
+  // decompressed data): keep() each, in order.
+  class Sink {
+   public:
+    Sink(const PointWindow& w, int comps) : w_(w), comps_(size_t(comps)) { out_.reserve(w.points() * comps_); }
+    void keep(double v) {
+      if (inside_) out_.push_back(float(v));
+      if (++sample_ == comps_) {  // the next point
+        sample_ = 0;
+        if (++ijk_[0] == w_.dims_[0]) {
+          ijk_[0] = 0;
+          if (++ijk_[1] == w_.dims_[1]) ijk_[1] = 0, ++ijk_[2];
+        }
+        inside_ = true;
+        for (int a = 0; a < 3; ++a) inside_ = inside_ && ijk_[size_t(a)] >= w_.lo_[size_t(a)] && ijk_[size_t(a)] < w_.hi_[size_t(a)];
+      }
+    }
+    std::vector<float> take() { return std::move(out_); }
+
+   private:
+    const PointWindow& w_;
+    size_t comps_, sample_ = 0;
+    std::array<int64_t, 3> ijk_{0, 0, 0};
+    bool inside_ = w_.lo_[0] == 0 && w_.lo_[1] == 0 && w_.lo_[2] == 0;
+    std::vector<float> out_;
+  };
+
+ private:
+  std::array<int64_t, 3> dims_, lo_{0, 0, 0}, hi_;
+  bool windowed_ = false;
+};
 
 // A file with one time step.
 inline TimeSeries single_step(Volume&& v) {

@@ -62,24 +62,30 @@ Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t ste
   return drawn_volume(std::move(v), s.vertical, s.z_scale, s.z_positive_down.value_or(series.z_positive_down));
 }
 
-SceneGrids load_scene_grids(const Scene& s) {
+SceneVolumeWindows::SceneVolumeWindows(const Scene& s) : scene_(s) {
   if (s.file.empty()) {
-    const Volume v = procedural_scene_volume(s);
-    // The procedural field's own grid is its drawn grid before the remap.
-    const Volume data = procedural_volume(s.procedural, s.size, s.time);
-    return {data.shared_grid(), v.shared_grid()};
+    made_ = procedural_scene_volume(s);
+    drawn_ = made_->shared_grid();
+    const Field& h = made_->field("height");
+    heights_ = {h.data.front(), h.data[drawn_->index(0, 0, drawn_->dim(2) - 1)]};
+    return;
   }
   VolumeReadOptions o = read_options(s);
   o.grid_only = true;
   const TimeSeries series = read_volume_file(s.file, o);
+  const Grid& data = *series.grid;
+  heights_ = {float(data.coord(2, 0)), float(data.coord(2, data.dim(2) - 1))};  // as drawn_volume() keeps them
   const bool down = s.z_positive_down.value_or(series.z_positive_down);
   // As drawn_volume() does it: a volume drawn as it is keeps its grid.
-  if (s.vertical == VerticalAxis::Coordinate && s.z_scale == 1 && !down) return {series.grid, series.grid};
-  return {series.grid, std::make_shared<const Grid>(remap_vertical(*series.grid, s.vertical, s.z_scale, down))};
+  if (s.vertical == VerticalAxis::Coordinate && s.z_scale == 1 && !down)
+    drawn_ = series.grid;
+  else
+    drawn_ = std::make_shared<const Grid>(remap_vertical(data, s.vertical, s.z_scale, down));
 }
 
-Volume load_scene_window(const Scene& s, const SceneGrids& grids, std::array<int, 3> lo, std::array<int, 3> hi) {
-  if (s.file.empty()) return window_of(procedural_scene_volume(s), lo, hi);
+Volume SceneVolumeWindows::window(std::array<int, 3> lo, std::array<int, 3> hi) const {
+  if (made_) return window_of(*made_, lo, hi);
+  const Scene& s = scene_;
   VolumeReadOptions o = read_options(s);
   o.time_begin = s.time_step;
   o.time_end = s.time_step + (scene_needs_next_step(s) ? 2 : 1);
@@ -91,7 +97,7 @@ Volume load_scene_window(const Scene& s, const SceneGrids& grids, std::array<int
       throw std::runtime_error(s.file + ": hairs.time_evolving needs the time step after " + std::to_string(s.time_step));
     add_next_step(v, scaled_step(s, series, 1));
   }
-  return drawn_window(std::move(v), *grids.drawn);
+  return drawn_window(std::move(v), *drawn_);
 }
 
 }  // namespace refsplat

@@ -6,7 +6,9 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene/scene.h"
@@ -27,17 +29,27 @@ TimeSeries load_scene_time_series(const Scene& scene);
 Volume scene_volume_of_step(const Scene& scene, const TimeSeries& series, size_t step);
 
 // A scene's volume for ranks that each hold windows of it (bricks read from
-// their hyperslabs, docs/clusters.md): its grids first, then windows of it.
-struct SceneGrids {
-  std::shared_ptr<const Grid> data;   // the data's grid (the file's, or the procedural field's)
-  std::shared_ptr<const Grid> drawn;  // as load_scene_volume() draws it (volume/vertical.h)
+// their hyperslabs, docs/clusters.md): its grid and its first and last
+// levels' heights first, without its values, then windows of it.
+class SceneVolumeWindows {
+ public:
+  // Reads the data file's grid alone; a procedural field is made whole
+  // here, once, and windows are cut from it. Throws as load_scene_volume().
+  explicit SceneVolumeWindows(const Scene& scene);
+  // The grid as load_scene_volume() draws it (volume/vertical.h).
+  const std::shared_ptr<const Grid>& drawn_grid() const { return drawn_; }
+  // Its "height" at the first and last level (the data's own z there).
+  std::pair<float, float> heights() const { return heights_; }
+  // The nodes [lo, hi) of load_scene_volume(scene), equal to its window_of()
+  // bit for bit. Only the window's values are read (NetCDF subarrays,
+  // binary rows; text and gzip data are scanned: io/volume_file.h).
+  Volume window(std::array<int, 3> lo, std::array<int, 3> hi) const;
+
+ private:
+  Scene scene_;
+  std::shared_ptr<const Grid> drawn_;
+  std::pair<float, float> heights_;
+  std::optional<Volume> made_;  // a procedural field, whole
 };
-// The grids alone: NetCDF reads no values; the other formats are decoded
-// whole, a procedural field is made whole.
-SceneGrids load_scene_grids(const Scene& scene);
-// The nodes [lo, hi) of load_scene_volume(scene), equal to its window_of()
-// bit for bit: NetCDF reads only the window's values (subarrays); the other
-// formats are decoded whole and cut; a procedural field is made whole and cut.
-Volume load_scene_window(const Scene& scene, const SceneGrids& grids, std::array<int, 3> lo, std::array<int, 3> hi);
 
 }  // namespace refsplat

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/atomic_file.h"
+#include "io/mapped_file_p.h"
 #include "io/reader_util_p.h"
 
 namespace refsplat {
@@ -18,34 +19,29 @@ TimeSeries read_volume_file(const std::string& path, const VolumeReadOptions& op
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   const std::string dir = std::filesystem::path(path).parent_path().string();
   if (ext == ".nc" || ext == ".nc4" || ext == ".cdf" || ext == ".netcdf") return read_netcdf_file(path, options);
-  const std::vector<uint8_t> bytes = read_file_bytes(path);
+  // A window (or the grid alone) maps the file, so that only the window's
+  // rows (or the header) are read from it; otherwise it is read whole.
+  // (A file cut shorter while mapped would fault: a window's reader is a
+  // rank of a job whose data do not change under it.)
+  const ReadPart part{options.window, options.grid_only};
+  std::optional<io_detail::MappedFile> mapped;
+  std::vector<uint8_t> read;
+  if (part.window || part.grid_only)
+    mapped.emplace(path);
+  else
+    read = read_file_bytes(path);
+  const uint8_t* bytes = mapped ? mapped->data() : read.data();
+  const size_t size = mapped ? mapped->size() : read.size();
   TimeSeries ts;
   if (ext == ".vtk")
-    ts = read_vtk(bytes.data(), bytes.size(), path);
+    ts = read_vtk(bytes, size, path, part);
   else if (ext == ".nrrd" || ext == ".nhdr")
-    ts = read_nrrd(bytes.data(), bytes.size(), path, dir);
+    ts = read_nrrd(bytes, size, path, dir, part);
   else if (ext == ".json")
-    ts = read_raw_json(std::string(bytes.begin(), bytes.end()), path, dir);
+    ts = read_raw_json(std::string(reinterpret_cast<const char*>(bytes), size), path, dir, part);
   else
     io_detail::fail(path, "unknown volume format '" + ext + "' (.nc, .vtk, .nrrd, .nhdr, .json)");
-  if (options.grid_only) {
-    ts.steps.clear();
-    ts.times.clear();
-    return ts;
-  }
-  if (options.window) {
-    try {
-      for (Volume& v : ts.steps) v = window_of(v, options.window->lo, options.window->hi);
-    } catch (const std::invalid_argument& e) {
-      io_detail::fail(path, e.what());
-    }
-    if (!ts.steps.empty()) ts.grid = ts.steps[0].shared_grid();
-    for (Volume& v : ts.steps) {  // one grid for the steps, as the readers give it
-      Volume shared(ts.grid);
-      for (const Field& f : v.fields()) shared.add(f);
-      v = std::move(shared);
-    }
-  }
+  if (options.grid_only) return ts;
   // Keep only the chosen variables.
   if (!options.variables.empty()) {
     for (Volume& v : ts.steps) {

@@ -25,15 +25,16 @@ struct VolumeReadOptions {
   // Time steps [begin, end); end < 0 means to the last.
   int time_begin = 0, time_end = -1;
   // The nodes [lo, hi) of the file's grid alone: the series' grid is then
-  // that window of the file's (Grid::window). NetCDF reads only the
-  // window's values (its subarrays); the other formats are decoded whole
-  // and cut (docs/clusters.md).
+  // that window of the file's (Grid::window). Only the window's values are
+  // read: NetCDF's subarrays, the rows of binary data (the file mapped,
+  // the window's pages read); text and gzip data are scanned whole, keeping
+  // the window's values (docs/clusters.md).
   struct Window {
     std::array<int, 3> lo, hi;
   };
   std::optional<Window> window;
-  // The grid (and z_positive_down) alone, no time steps: NetCDF reads no
-  // values then; the other formats are decoded whole.
+  // The grid (and z_positive_down) alone, no time steps: no values are
+  // read (the header alone, where the data are in a file of their own).
   bool grid_only = false;
 };
 
@@ -42,10 +43,20 @@ struct VolumeReadOptions {
 TimeSeries read_volume_file(const std::string& path, const VolumeReadOptions& options = {});
 
 // The readers on bytes (for files already in memory and for the fuzzers);
-// `dir` resolves detached data files, `name` labels messages.
-TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name);
-TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, const std::string& dir);
-TimeSeries read_raw_json(const std::string& header_text, const std::string& name, const std::string& dir);
+// `dir` resolves detached data files, `name` labels messages. With a
+// window, they decode only its points' values (binary data: only their
+// rows are read; text and gzip data are scanned whole, keeping the
+// window's), and the series' grid is the window's (Grid::window).
+// With grid_only, they return the grid and no time steps.
+struct ReadPart {
+  std::optional<VolumeReadOptions::Window> window;
+  bool grid_only = false;
+};
+TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name, const ReadPart& part = {});
+TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, const std::string& dir,
+                     const ReadPart& part = {});
+TimeSeries read_raw_json(const std::string& header_text, const std::string& name, const std::string& dir,
+                         const ReadPart& part = {});
 TimeSeries read_netcdf_memory(const uint8_t* data, size_t size, const std::string& name,
                               const VolumeReadOptions& options = {});
 

@@ -74,14 +74,9 @@ class VtkParser {
   // n values of a type, ASCII or big-endian binary.
   std::vector<double> values(size_t n, Sample s) {
     if (binary_) {
-      // Binary data starts after the end of the keyword line.
-      while (at_ < n_ && d_[at_] != '\n') ++at_;
-      if (at_ < n_) ++at_;
-      const size_t bytes = n * sample_size(s);
-      if (bytes / sample_size(s) != n || bytes > n_ - at_) fail(name_, "truncated binary data");
+      const uint8_t* b = binary_values(n, s);
       std::vector<double> out(n);
-      for (size_t i = 0; i < n; ++i) out[i] = decode(d_ + at_ + i * sample_size(s), s, true);
-      at_ += bytes;
+      for (size_t i = 0; i < n; ++i) out[i] = decode(b + i * sample_size(s), s, true);
       return out;
     }
     if (n > (n_ - at_) / 2 + 1) fail(name_, "truncated: fewer values than the header promises");
@@ -90,9 +85,31 @@ class VtkParser {
     return out;
   }
 
+  // The kept points' values of an array of every point's, `comps` each.
+  std::vector<float> point_values(size_t points, int comps, Sample s, const io_detail::PointWindow& keep) {
+    const size_t n = points * size_t(comps);
+    if (binary_) return keep.decode_binary(binary_values(n, s), s, true, comps);
+    if (n > (n_ - at_) / 2 + 1) fail(name_, "truncated: fewer values than the header promises");
+    io_detail::PointWindow::Sink sink(keep, comps);
+    for (size_t i = 0; i < n; ++i) sink.keep(number("a data value"));
+    return sink.take();
+  }
+
   bool binary_ = false;
 
  private:
+  // Where n binary values of a type start (after the end of the keyword
+  // line), checked against the data; the parser moves past them.
+  const uint8_t* binary_values(size_t n, Sample s) {
+    while (at_ < n_ && d_[at_] != '\n') ++at_;
+    if (at_ < n_) ++at_;
+    const size_t bytes = n * sample_size(s);
+    if (bytes / sample_size(s) != n || bytes > n_ - at_) fail(name_, "truncated binary data");
+    const uint8_t* b = d_ + at_;
+    at_ += bytes;
+    return b;
+  }
+
   const uint8_t* d_;
   size_t n_;
   std::string name_;
@@ -106,7 +123,7 @@ std::string upper(std::string s) {
 
 }  // namespace
 
-TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name) {
+TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name, const ReadPart& part) {
   VtkParser p(data, size, name);
   const std::string magic = p.line();
   if (magic.rfind("# vtk DataFile Version", 0) != 0) fail(name, "not a VTK legacy file (no '# vtk DataFile Version' line)");
@@ -122,13 +139,14 @@ TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name) {
   glm::dvec3 origin(0), spacing(1);
   std::array<std::vector<double>, 3> coords;
   std::optional<Grid> grid;
+  std::optional<io_detail::PointWindow> keep;
   std::unique_ptr<Volume> vol;
   int64_t npoints = -1;
   std::string tok;
   while (!(tok = upper(p.token())).empty()) {
     if (tok == "DIMENSIONS") {
       for (int a = 0; a < 3; ++a) dims[a] = p.integer("DIMENSIONS");
-      io_detail::check_dims(name, dims[0], dims[1], dims[2], 1);
+      io_detail::check_dims(name, dims[0], dims[1], dims[2], 1, part);
     } else if (tok == "ORIGIN") {
       for (int a = 0; a < 3; ++a) origin[a] = p.number("ORIGIN");
     } else if (tok == "SPACING" || tok == "ASPECT_RATIO") {
@@ -164,7 +182,13 @@ TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name) {
           fail(name, e.what());
         }
       }
-      vol = std::make_unique<Volume>(*grid);
+      if (part.grid_only) {
+        TimeSeries ts;
+        ts.grid = std::make_shared<const Grid>(*grid);
+        return ts;
+      }
+      keep.emplace(name, std::array<int64_t, 3>{dims[0], dims[1], dims[2]}, part.window);
+      vol = std::make_unique<Volume>(keep->grid(*grid));
     } else if (tok == "SCALARS" || tok == "VECTORS") {
       if (!vol) fail(name, tok + " before POINT_DATA");
       const std::string field = p.token();
@@ -181,8 +205,7 @@ TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name) {
         if (upper(next) != "LOOKUP_TABLE") fail(name, "expected LOOKUP_TABLE after SCALARS " + field);
         p.token();  // the table's name
       }
-      std::vector<double> v = p.values(size_t(npoints) * size_t(comps), s);
-      std::vector<float> f(v.begin(), v.end());
+      std::vector<float> f = p.point_values(size_t(npoints), comps, s, *keep);
       try {
         if (comps == 1)
           vol->add_scalar(field, std::move(f));
