@@ -50,8 +50,10 @@ std::string run(const std::string& cmd) {
   return out;
 }
 
-std::string mpirun(int ranks) {
-  return "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " REFSPLAT_CLI;
+// refsplat under mpirun, each rank started through `wrapper` if one is given.
+std::string mpirun(int ranks, const std::string& wrapper = "") {
+  return "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " + wrapper +
+         (wrapper.empty() ? "" : " ") + REFSPLAT_CLI;
 }
 
 const char* const kExamples[] = {"tornado", "tornado-vands", "tornado-line-bundles"};
@@ -82,12 +84,17 @@ void BM_FrameJob(benchmark::State& state) {
   state.counters["wall_s"] = wall;  // with the launch
 }
 
-// A 128^3 tornado frame (512^2, scalar splats) in 64 bricks.
+// A 128^3 tornado frame (512^2, scalar splats) in 64 bricks, each rank
+// reading only its bricks' windows (range(1) = 0) or the whole volume (1).
+// peak_MB is the largest rank's peak resident memory (/usr/bin/time).
 void BM_BrickedFrame(benchmark::State& state) {
   const int ranks = int(state.range(0));
-  const std::string cmd = mpirun(ranks) + " render " + (scratch() / "tornado128.json").string() +
-                          " --bricks 64 --threads 1 -o " + (scratch() / ("bricked" + std::to_string(ranks) + ".png")).string();
-  double sent = 0, exchange = 0, fold = 0;
+  const bool whole = state.range(1) != 0;
+  const std::string cmd = mpirun(ranks, "/usr/bin/time -f 'peak %M KB'") + " render " +
+                          (scratch() / "tornado128.json").string() + " --bricks 64 --threads 1" +
+                          (whole ? " --whole-volume" : "") + " -o " +
+                          (scratch() / ("bricked" + std::to_string(ranks) + ".png")).string() + " 2>&1";
+  double sent = 0, exchange = 0, fold = 0, peak = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::string text = run(cmd);
@@ -100,7 +107,13 @@ void BM_BrickedFrame(benchmark::State& state) {
       fold = std::max(fold, std::stod((*m)[2]));
       sent += std::stod((*m)[3]);
     }
+    const std::regex kb(R"(peak ([0-9]+) KB)");
+    peak = 0;
+    for (std::sregex_iterator m(text.begin(), text.end(), kb), end; m != end; ++m)
+      peak = std::max(peak, std::stod((*m)[1]) / 1024);
   }
+  state.SetLabel(whole ? "whole volume" : "windows");
+  state.counters["peak_MB"] = peak;
   state.counters["MB_exchanged"] = sent;
   state.counters["exchange_s"] = exchange;  // the slowest rank's
   state.counters["fold_s"] = fold;
@@ -139,9 +152,7 @@ BENCHMARK(BM_FrameJob)
     ->Iterations(1)
     ->ComputeStatistics("best", best);
 BENCHMARK(BM_BrickedFrame)
-    ->Arg(1)
-    ->Arg(2)
-    ->Arg(4)
+    ->ArgsProduct({{1, 2, 4}, {0, 1}})
     ->UseManualTime()
     ->Unit(benchmark::kSecond)
     ->Iterations(1)

@@ -17,25 +17,10 @@ using namespace cluster_detail;
 
 namespace {
 
-struct Box {
-  std::array<int, 3> lo, hi;
-  uint64_t points() const { return uint64_t(hi[0] - lo[0]) * uint64_t(hi[1] - lo[1]) * uint64_t(hi[2] - lo[2]); }
-};
-
-Box brick_box(const BrickSet& set, size_t b, const Grid& g) {
-  const int side = 1 << set.level;
-  Box box;
-  for (int a = 0; a < 3; ++a) {
-    box.lo[size_t(a)] = set.nodes[b][size_t(a)] * side;
-    box.hi[size_t(a)] = std::min((set.nodes[b][size_t(a)] + 1) * side, g.dim(a));
-  }
-  return box;
-}
-
 // The box grown by n nodes on each side, within the grid; a periodic axis
 // is taken whole, so that its window keeps the seam's neighbours.
-Box grown(const Box& b, int n, const Grid& g) {
-  Box r = b;
+BrickBox grown(const BrickBox& b, int n, const Grid& g) {
+  BrickBox r = b;
   for (int a = 0; a < 3; ++a) {
     r.lo[size_t(a)] = g.period(a) > 0 ? 0 : std::max(0, b.lo[size_t(a)] - n);
     r.hi[size_t(a)] = g.period(a) > 0 ? g.dim(a) : std::min(g.dim(a), b.hi[size_t(a)] + n);
@@ -44,8 +29,8 @@ Box grown(const Box& b, int n, const Grid& g) {
 }
 
 // A box of the whole grid in the indices of a window that holds it.
-Box within(const Box& b, const Grid& window) {
-  Box r = b;
+BrickBox within(const BrickBox& b, const Grid& window) {
+  BrickBox r = b;
   for (int a = 0; a < 3; ++a) {
     r.lo[size_t(a)] -= window.offset()[size_t(a)];
     r.hi[size_t(a)] -= window.offset()[size_t(a)];
@@ -120,7 +105,7 @@ FieldSummaries all_merged(const FieldSummaries& mine, Comm& comm) {
 // where their neighbours are, then cut to the brick and its ghost nodes.
 struct BrickWindow {
   size_t brick;
-  Box box;  // the brick, in the whole grid's nodes
+  BrickBox box;  // the brick, in the whole grid's nodes
   Volume volume;
 };
 
@@ -162,30 +147,27 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
     set = make_bricks(*octree, bricks);
     heights = source->heights();
     cam.emplace(scene_camera(scene, g, heights, frame));
-    // A brick's cost: its nodes times their size on screen (as in
-    // render_bricked(), which counts the selected points instead).
+    // A brick's cost: its nodes, as its selected points are not known
+    // before reading (render_bricked() counts those).
     std::vector<uint64_t> cost;
     for (size_t b = 0; b < set.nodes.size(); ++b) {
-      const Box box = brick_box(set, b, g);
-      const glm::dvec3 mid = 0.5 * (g.position(box.lo[0], box.lo[1], box.lo[2]) +
-                                    g.position(box.hi[0] - 1, box.hi[1] - 1, box.hi[2] - 1));
-      const double ppw = cam->in_front(mid) ? cam->pixels_per_world_unit(mid) : 0.0;
-      cost.push_back(uint64_t(double(box.points()) * (1.0 + ppw * ppw)));
+      const BrickBox box = brick_box(set, b, g);
+      cost.push_back(brick_cost(box.points(), box, g, *cam));
     }
     const std::vector<int> owner = assign_bricks(cost, ranks);
     const int ghost = brick_ghost_nodes(scene);
     for (size_t b = 0; b < set.nodes.size(); ++b) {
       if (owner[b] != me) continue;
-      const Box box = brick_box(set, b, g);
-      const Box read = grown(box, ghost + 1, g), kept = grown(box, ghost, g);
+      const BrickBox box = brick_box(set, b, g);
+      const BrickBox read = grown(box, ghost + 1, g), kept = grown(box, ghost, g);
       // One node beyond the ghost nodes, for their gradients.
       Volume v = source->window(read.lo, read.hi);
       mine.held_points += read.points();
       add_scene_fields(scene, v);
-      const Box k = within(kept, v.grid());
+      const BrickBox k = within(kept, v.grid());
       Volume w = window_of(v, k.lo, k.hi);
       // What the frame takes from the whole volume: the brick's part.
-      const Box in = within(box, w.grid());
+      const BrickBox in = within(box, w.grid());
       for (const Field& f : w.fields()) {
         const FieldSummary s = summarize(f, w.grid(), in.lo, in.hi);
         const auto it = summaries.find(f.name);
@@ -208,9 +190,7 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
   const auto t_draw = Clock::now();
   try {
     summaries = all_merged(summaries, comm);  // every rank reaches this exchange
-    const std::vector<int> visible = brick_order(set, *octree, *cam);
-    drawn.position.assign(set.nodes.size(), 0);
-    for (size_t i = 0; i < visible.size(); ++i) drawn.position[size_t(visible[i])] = int(i);
+    drawn.position = brick_positions(set, *octree, *cam);
     rasterize(scene_planes_draw_list(scene, *grid, heights, frame), drawn.base, options);
     Framebuffer scratch(scene.width, scene.height, ColorFormat::Float32);
     for (BrickWindow& bw : windows) {

@@ -25,28 +25,13 @@ std::optional<Framebuffer> render_bricked(const SceneRenderer& renderer, int fra
     const BrickSet set = make_bricks(renderer.octree(), bricks);
     const std::vector<uint32_t> order = renderer.draw_order(frame);
     const std::vector<std::vector<uint32_t>> points = split_by_brick(set, renderer.volume().grid(), order);
-    // A brick's cost: its splats times their size on screen, which grows
-    // with the square of the pixels per unit length at the brick's centre
-    // (near bricks draw bigger splats). Points alone left a 128^3 frame's
-    // two ranks at 1.42 and 1.97 s.
     const Camera cam = renderer.camera(frame);
     const Grid& grid = renderer.volume().grid();
     std::vector<uint64_t> cost;
-    for (size_t b = 0; b < points.size(); ++b) {
-      const int side = 1 << set.level;
-      const glm::dvec3 lo = grid.position(std::min(set.nodes[b][0] * side, grid.dim(0) - 1),
-                                          std::min(set.nodes[b][1] * side, grid.dim(1) - 1),
-                                          std::min(set.nodes[b][2] * side, grid.dim(2) - 1));
-      const glm::dvec3 hi = grid.position(std::min((set.nodes[b][0] + 1) * side, grid.dim(0)) - 1,
-                                          std::min((set.nodes[b][1] + 1) * side, grid.dim(1)) - 1,
-                                          std::min((set.nodes[b][2] + 1) * side, grid.dim(2)) - 1);
-      const double ppw = cam.in_front(0.5 * (lo + hi)) ? cam.pixels_per_world_unit(0.5 * (lo + hi)) : 0.0;
-      cost.push_back(uint64_t(double(points[b].size()) * (1.0 + ppw * ppw)));
-    }
+    for (size_t b = 0; b < points.size(); ++b)
+      cost.push_back(brick_cost(points[b].size(), brick_box(set, b, grid), grid, cam));
     const std::vector<int> owner = assign_bricks(cost, ranks);
-    const std::vector<int> visible = brick_order(set, renderer.octree(), renderer.camera(frame));
-    position.assign(set.nodes.size(), 0);
-    for (size_t i = 0; i < visible.size(); ++i) position[size_t(visible[i])] = int(i);
+    position = brick_positions(set, renderer.octree(), cam);
     // The opaque part, on every rank: its depth is what the splats test
     // against, its colour what the bands fold over.
     base.emplace(w, h, ColorFormat::Float32);

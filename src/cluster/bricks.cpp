@@ -38,6 +38,30 @@ std::vector<int> brick_order(const BrickSet& bricks, const Octree& octree, const
   return order;
 }
 
+std::vector<int> brick_positions(const BrickSet& bricks, const Octree& octree, const Camera& camera) {
+  const std::vector<int> order = brick_order(bricks, octree, camera);
+  std::vector<int> position(bricks.nodes.size(), 0);
+  for (size_t i = 0; i < order.size(); ++i) position[size_t(order[i])] = int(i);
+  return position;
+}
+
+BrickBox brick_box(const BrickSet& bricks, size_t b, const Grid& grid) {
+  const int side = 1 << bricks.level;
+  BrickBox box;
+  for (int a = 0; a < 3; ++a) {
+    box.lo[size_t(a)] = bricks.nodes[b][size_t(a)] * side;
+    box.hi[size_t(a)] = std::min((bricks.nodes[b][size_t(a)] + 1) * side, grid.dim(a));
+  }
+  return box;
+}
+
+uint64_t brick_cost(uint64_t points, const BrickBox& box, const Grid& grid, const Camera& camera) {
+  const glm::dvec3 mid =
+      0.5 * (grid.position(box.lo[0], box.lo[1], box.lo[2]) + grid.position(box.hi[0] - 1, box.hi[1] - 1, box.hi[2] - 1));
+  const double ppw = camera.in_front(mid) ? camera.pixels_per_world_unit(mid) : 0.0;
+  return uint64_t(double(points) * (1.0 + ppw * ppw));
+}
+
 std::vector<std::vector<uint32_t>> split_by_brick(const BrickSet& bricks, const Grid& grid,
                                                   std::span<const uint32_t> order) {
   std::vector<std::vector<uint32_t>> out(bricks.nodes.size());

@@ -49,6 +49,21 @@ BrickSet make_bricks(const Octree& octree, int k);
 
 // The bricks in back-to-front order for the camera (indices into nodes).
 std::vector<int> brick_order(const BrickSet& bricks, const Octree& octree, const Camera& camera);
+// Each brick's place in that order.
+std::vector<int> brick_positions(const BrickSet& bricks, const Octree& octree, const Camera& camera);
+
+// The grid points [lo, hi) of brick b.
+struct BrickBox {
+  std::array<int, 3> lo, hi;
+  uint64_t points() const { return uint64_t(hi[0] - lo[0]) * uint64_t(hi[1] - lo[1]) * uint64_t(hi[2] - lo[2]); }
+};
+BrickBox brick_box(const BrickSet& bricks, size_t b, const Grid& grid);
+
+// A brick's cost for the assignment: `points` (its splats) times their size
+// on screen, which grows with the square of the pixels per unit length at
+// the box's centre (near bricks draw bigger splats). Points alone left a
+// 128^3 frame's two ranks at 1.42 and 1.97 s.
+uint64_t brick_cost(uint64_t points, const BrickBox& box, const Grid& grid, const Camera& camera);
 
 // The points of the drawing order, brick by brick, each brick's in the
 // order they come.
