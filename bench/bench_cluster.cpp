@@ -84,6 +84,26 @@ void BM_FrameJob(benchmark::State& state) {
   state.counters["wall_s"] = wall;  // with the launch
 }
 
+// The same frames as BM_FrameJob on 2 ranks, drawn by two plain processes
+// at once (--shard 0/2 and 1/2, no MPI): what the machine gives two
+// processes, against which the job's own overhead shows.
+void BM_FrameShards(benchmark::State& state) {
+  const char* example = kExamples[state.range(0)];
+  const fs::path out = scratch() / (std::string(example) + "-shards");
+  fs::create_directories(out);
+  std::string cmd = "(";
+  for (int k = 0; k < 2; ++k)
+    cmd += std::string(REFSPLAT_CLI) + " animate --example " + example + " --frames " + std::to_string(kFrames) +
+           " --threads 1 -q --shard " + std::to_string(k) + "/2 -o " + (out / "f_%02d.png").string() + " & ";
+  cmd += "wait)";
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run(cmd);
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.SetLabel(example);
+}
+
 // A 128^3 tornado frame (512^2, scalar splats) in 64 bricks, each rank
 // reading only its bricks' windows (range(1) = 0) or the whole volume (1).
 // peak_MB is the largest rank's peak resident memory (/usr/bin/time).
@@ -93,7 +113,7 @@ void BM_BrickedFrame(benchmark::State& state) {
   const std::string cmd = mpirun(ranks, "/usr/bin/time -f 'peak %M KB'") + " render " +
                           (scratch() / "tornado128.json").string() + " --bricks 64 --threads 1" +
                           (whole ? " --whole-volume" : "") + " -o " +
-                          (scratch() / ("bricked" + std::to_string(ranks) + ".png")).string() + " 2>&1";
+                          (scratch() / ("bricked" + std::to_string(ranks) + ".png")).string();
   double sent = 0, exchange = 0, fold = 0, peak = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -147,6 +167,12 @@ double best(const std::vector<double>& v) { return v.empty() ? 0 : *std::min_ele
 
 BENCHMARK(BM_FrameJob)
     ->ArgsProduct({{0, 1, 2}, {1, 2}})
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->ComputeStatistics("best", best);
+BENCHMARK(BM_FrameShards)
+    ->DenseRange(0, 2)
     ->UseManualTime()
     ->Unit(benchmark::kSecond)
     ->Iterations(1)

@@ -232,8 +232,7 @@ TimeSeries read(int ncid, const std::string& name, const VolumeReadOptions& opt)
     fail(name, e.what());
   }
   if (opt.grid_only) {
-    TimeSeries ts;
-    ts.grid = grid;
+    TimeSeries ts = io_detail::grid_alone(grid);
     ts.z_positive_down = z_positive_down;
     return ts;
   }

@@ -170,17 +170,8 @@ TimeSeries read_nrrd(const uint8_t* data, size_t size, const std::string& name, 
       if (l > 0) sp[a] = std::sqrt(l);
     }
   for (int a = 0; a < 3 && a < int(origin.size()); ++a) org[a] = origin[size_t(a)];
-  std::shared_ptr<const Grid> grid;
-  try {
-    grid = std::make_shared<const Grid>(Grid::regular({int(d[0]), int(d[1]), int(d[2])}, org, sp));
-  } catch (const std::invalid_argument& e) {
-    fail(name, e.what());
-  }
-  if (part.grid_only) {
-    TimeSeries ts;
-    ts.grid = grid;
-    return ts;
-  }
+  const std::shared_ptr<const Grid> grid = io_detail::regular_grid(name, d, org, sp);
+  if (part.grid_only) return io_detail::grid_alone(grid);
   const io_detail::PointWindow keep(name, {d[0], d[1], d[2]}, part.window);
 
   // The data: attached after the blank line, or in a detached file (mapped

@@ -60,18 +60,9 @@ TimeSeries read_raw_json(const std::string& text, const std::string& name, const
     if (!j["fill_value"].is_number()) fail(name, "fill_value must be a number");
     fill = j["fill_value"].get<float>();
   }
-  std::shared_ptr<const Grid> grid;
-  try {
-    grid = std::make_shared<const Grid>(
-        Grid::regular({int(d[0]), int(d[1]), int(d[2])}, vec3("origin", glm::dvec3(0)), vec3("spacing", glm::dvec3(1))));
-  } catch (const std::invalid_argument& e) {
-    fail(name, e.what());
-  }
-  if (part.grid_only) {
-    TimeSeries ts;
-    ts.grid = grid;
-    return ts;
-  }
+  const std::shared_ptr<const Grid> grid =
+      io_detail::regular_grid(name, {d[0], d[1], d[2]}, vec3("origin", glm::dvec3(0)), vec3("spacing", glm::dvec3(1)));
+  if (part.grid_only) return io_detail::grid_alone(grid);
   const io_detail::PointWindow keep(name, {d[0], d[1], d[2]}, part.window);
   // A window's rows are read from the mapped data file; otherwise the
   // file is read whole.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <cstdlib>
 #include <cstring>
@@ -214,6 +215,23 @@ class PointWindow {
   std::array<int64_t, 3> dims_, lo_{0, 0, 0}, hi_;
   bool windowed_ = false;
 };
+
+// A regular grid of a file's header; a bad one is the file's error.
+inline std::shared_ptr<const Grid> regular_grid(const std::string& name, const std::array<int64_t, 3>& d,
+                                                glm::dvec3 origin, glm::dvec3 spacing) {
+  try {
+    return std::make_shared<const Grid>(Grid::regular({int(d[0]), int(d[1]), int(d[2])}, origin, spacing));
+  } catch (const std::invalid_argument& e) {
+    fail(name, e.what());
+  }
+}
+
+// A file's grid alone (VolumeReadOptions::grid_only): no time steps.
+inline TimeSeries grid_alone(std::shared_ptr<const Grid> grid) {
+  TimeSeries ts;
+  ts.grid = std::move(grid);
+  return ts;
+}
 
 // A file with one time step.
 inline TimeSeries single_step(Volume&& v) {

@@ -182,11 +182,7 @@ TimeSeries read_vtk(const uint8_t* data, size_t size, const std::string& name, c
           fail(name, e.what());
         }
       }
-      if (part.grid_only) {
-        TimeSeries ts;
-        ts.grid = std::make_shared<const Grid>(*grid);
-        return ts;
-      }
+      if (part.grid_only) return io_detail::grid_alone(std::make_shared<const Grid>(*grid));
       keep.emplace(name, std::array<int64_t, 3>{dims[0], dims[1], dims[2]}, part.window);
       vol = std::make_unique<Volume>(keep->grid(*grid));
     } else if (tok == "SCALARS" || tok == "VECTORS") {
