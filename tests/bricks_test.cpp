@@ -293,7 +293,7 @@ TEST(Bricks, WindowsOfTheVolumeDrawTheWholeVolumesBytes) {
       {"tornado-vands", [](Scene&) {}, ""},
       {"tornado-line-bundles", [](Scene& s) { s.projection = Projection::Perspective; s.orbit_frames = 7; }, "perspective, orbited"},
       {"tornado-noise", [](Scene&) {}, ""},
-      {"tornado-hairs", [](Scene& s) { s.hairs.draw_surface = false; s.hairs.splat_size = 1.5; }, "contour hairs reaching 2 nodes"},
+      {"tornado-hairs", [](Scene& s) { s.hairs.draw_surface = false; s.hairs.splat_size = 1.5; }, "contour hairs whose starts reach a node beyond the brick"},
       {"tornado-hairs-time", [](Scene&) {}, "the next time step"},
   };
   for (const Case& c : cases) {
