@@ -5,6 +5,8 @@
 // bricks_mpi runs the same frames through mpirun.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <barrier>
 #include <cmath>
 #include <cstring>
@@ -330,7 +332,7 @@ Volume pressure_tornado(int n) {
 // and, through mpirun, by ctest's bricks_mpi.
 TEST(Bricks, WindowsOfADataFileDrawTheWholeFilesBytes) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "refsplat_brick_windows";
+  const fs::path dir = fs::temp_directory_path() / ("refsplat_brick_windows-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string vtk = (dir / "tornado.vtk").string();
   write_vtk(pressure_tornado(19), vtk, true);
@@ -356,7 +358,7 @@ TEST(Bricks, WindowsOfADataFileDrawTheWholeFilesBytes) {
 // the middle and one node thin.
 TEST(Bricks, NetcdfWindowsAreTheWholeFilesWindows) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "refsplat_brick_windows_nc";
+  const fs::path dir = fs::temp_directory_path() / ("refsplat_brick_windows_nc-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   TimeSeries ts;
   const Volume v = pressure_tornado(13);

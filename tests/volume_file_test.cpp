@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -21,8 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A folder of this process's own: the sanitizer jobs run the suite twice at once.
 fs::path temp_dir(const char* name) {
-  const fs::path d = fs::temp_directory_path() / name;
+  const fs::path d = fs::temp_directory_path() / (std::string(name) + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
