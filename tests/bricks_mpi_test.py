@@ -65,12 +65,17 @@ if shutil.which("ncgen"):
         for j in range(ny):
             for i in range(nx):
                 values.append(f"{((i - 10) ** 2 + (j - 9) ** 2) / 200.0 + 0.05 * k:.4f}")
+    # A wind whose vertical component is in other units: the readers of
+    # the windows notice it, and rank 0 says it once.
+    wind = "".join(f"float {n}(level, lat, lon) ; {n}:standard_name = \"{sn}\" ; {n}:units = \"{u}\" ; "
+                   for n, sn, u in (("u", "eastward_wind", "m s-1"), ("v", "northward_wind", "m s-1"),
+                                    ("w", "upward_air_velocity", "Pa s-1")))
     cdl = ("netcdf p { dimensions: level = %d ; lat = %d ; lon = %d ; variables: "
            "float level(level) ; level:units = \"hPa\" ; level:positive = \"down\" ; "
-           "float lat(lat) ; float lon(lon) ; float t(level, lat, lon) ; t:units = \"K\" ; "
-           "data: level = %s ; lat = %s ; lon = %s ; t = %s ; }" % (
-               nz, ny, nx, ", ".join(f"{v:.1f}" for v in levels), ", ".join(str(30 + 2 * j) for j in range(ny)),
-               ", ".join(str(100 + 2 * i) for i in range(nx)), ", ".join(values)))
+           "float lat(lat) ; float lon(lon) ; float t(level, lat, lon) ; t:units = \"K\" ; %s"
+           "data: level = %s ; lat = %s ; lon = %s ; t = %s ; u = %s ; v = %s ; w = %s ; }" % (
+               nz, ny, nx, wind, ", ".join(f"{v:.1f}" for v in levels), ", ".join(str(30 + 2 * j) for j in range(ny)),
+               ", ".join(str(100 + 2 * i) for i in range(nx)), *([", ".join(values)] * 4)))
     with open(os.path.join(work, "p.cdl"), "w") as f:
         f.write(cdl)
     nc = os.path.join(work, "p.nc")
@@ -90,6 +95,9 @@ if shutil.which("ncgen"):
         check(same and 0 < read < 2 * nx * ny * nz,
               f"NetCDF subarrays, 64 bricks, np {n}: {read} nodes read in all, the same bytes as the whole volume "
               f"{r.stderr.strip()[-300:]}")
+        warned = [line for line in r.stderr.splitlines() if line.startswith("refsplat: warning:")]
+        check(len(warned) == 1 and "different units" in warned[0],
+              f"NetCDF subarrays, np {n}: the reader's warning once: {warned}")
 
 # A scene with an isosurface falls back to the whole volume, and says so.
 iso = os.path.join(work, "iso.json")

@@ -70,6 +70,7 @@ int run_bricked_render(const CommandLine& cl) {
     }
   }
   if (!lead) return 0;
+  for (const std::string& w : report.warnings) std::fprintf(stderr, "refsplat: warning: %s\n", w.c_str());
   write_image(*fb, cl.render.out, cl.render.flags.alpha);  // its failure: main's catch, exit 1
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("{}: {}x{}, {} bricks ({} with points) on {} rank{}, {:.3f} s, hash {}\n", cl.render.out, fb->width(),

@@ -134,6 +134,7 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
   std::optional<std::pair<float, float>> heights;
   std::vector<BrickWindow> windows;
   FieldSummaries summaries;
+  std::vector<std::string> warnings;
   const auto t0 = Clock::now();
   try {
     if (scene_isosurface(scene))
@@ -161,7 +162,10 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
       const BrickBox box = brick_box(set, b, g);
       const BrickBox read = grown(box, ghost + 1, g), kept = grown(box, ghost, g);
       // One node beyond the ghost nodes, for their gradients.
-      Volume v = source->window(read.lo, read.hi);
+      std::vector<std::string> said;
+      Volume v = source->window(read.lo, read.hi, &said);
+      for (const std::string& w : said)
+        if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
       mine.held_points += read.points();
       add_scene_fields(scene, v);
       const BrickBox k = within(kept, v.grid());
@@ -212,7 +216,9 @@ std::optional<Framebuffer> render_bricked_windows(const Scene& scene_in, int fra
   agree(comm, error);
   mine.wait_seconds = seconds_since(t_drawn);
   drawn.report = mine;
-  return composite_bricks(drawn, scene.framebuffer, comm, report);
+  std::optional<Framebuffer> image = composite_bricks(drawn, scene.framebuffer, comm, report);
+  if (report && image) report->warnings = std::move(warnings);
+  return image;
 }
 
 }  // namespace refsplat

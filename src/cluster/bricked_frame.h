@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cluster/comm.h"
@@ -36,6 +37,10 @@ struct RankReport {
 struct BrickedReport {
   int bricks = 0;  // bricks with points
   std::vector<RankReport> ranks;
+  // render_bricked_windows() only: what the data reader noticed but did
+  // not refuse, on rank 0's windows (which always include the costliest
+  // brick), each once.
+  std::vector<std::string> warnings;
 };
 
 // Collective: every rank calls it with the same scene. Rank 0 gets the frame

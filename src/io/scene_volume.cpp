@@ -83,7 +83,7 @@ SceneVolumeWindows::SceneVolumeWindows(const Scene& s) : scene_(s) {
     drawn_ = std::make_shared<const Grid>(remap_vertical(data, s.vertical, s.z_scale, down));
 }
 
-Volume SceneVolumeWindows::window(std::array<int, 3> lo, std::array<int, 3> hi) const {
+Volume SceneVolumeWindows::window(std::array<int, 3> lo, std::array<int, 3> hi, std::vector<std::string>* warnings) const {
   if (made_) return window_of(*made_, lo, hi);
   const Scene& s = scene_;
   VolumeReadOptions o = read_options(s);
@@ -91,6 +91,7 @@ Volume SceneVolumeWindows::window(std::array<int, 3> lo, std::array<int, 3> hi) 
   o.time_end = s.time_step + (scene_needs_next_step(s) ? 2 : 1);
   o.window = VolumeReadOptions::Window{lo, hi};
   const TimeSeries series = read_volume_file(s.file, o);
+  if (warnings) warnings->insert(warnings->end(), series.warnings.begin(), series.warnings.end());
   Volume v = scaled_step(s, series, 0);
   if (scene_needs_next_step(s)) {
     if (series.steps.size() < 2)

@@ -42,8 +42,9 @@ class SceneVolumeWindows {
   std::pair<float, float> heights() const { return heights_; }
   // The nodes [lo, hi) of load_scene_volume(scene), equal to its window_of()
   // bit for bit. Only the window's values are read (NetCDF subarrays,
-  // binary rows; text and gzip data are scanned: io/volume_file.h).
-  Volume window(std::array<int, 3> lo, std::array<int, 3> hi) const;
+  // binary rows; text and gzip data are scanned: io/volume_file.h). The
+  // reader's warnings are appended to `warnings` when given.
+  Volume window(std::array<int, 3> lo, std::array<int, 3> hi, std::vector<std::string>* warnings = nullptr) const;
 
  private:
   Scene scene_;
