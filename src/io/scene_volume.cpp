@@ -19,24 +19,13 @@ VolumeReadOptions read_options(const Scene& s) {
   return o;
 }
 
-}  // namespace
-
-Volume load_scene_volume(const Scene& s, std::vector<std::string>* warnings) {
-  if (s.file.empty()) return procedural_scene_volume(s);
+// The scene's time step, and the next one where it needs it.
+VolumeReadOptions step_read_options(const Scene& s) {
   VolumeReadOptions o = read_options(s);
   o.time_begin = s.time_step;
   o.time_end = s.time_step + (scene_needs_next_step(s) ? 2 : 1);
-  const TimeSeries series = read_volume_file(s.file, o);
-  if (warnings) warnings->insert(warnings->end(), series.warnings.begin(), series.warnings.end());
-  return scene_volume_of_step(s, series, 0);
+  return o;
 }
-
-TimeSeries load_scene_time_series(const Scene& s) {
-  if (s.file.empty()) throw std::runtime_error("a time series needs a scene with a data file");
-  return read_volume_file(s.file, read_options(s));
-}
-
-namespace {
 
 Volume scaled_step(const Scene& s, const TimeSeries& series, size_t step) {
   Volume v(series.grid);
@@ -48,9 +37,9 @@ Volume scaled_step(const Scene& s, const TimeSeries& series, size_t step) {
   return v;
 }
 
-}  // namespace
-
-Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t step) {
+// The fields of a step as the scene uses them, before they are drawn:
+// scaled vectors, and the next step's beside them where the scene needs it.
+Volume step_fields(const Scene& s, const TimeSeries& series, size_t step) {
   Volume v = scaled_step(s, series, step);
   if (scene_needs_next_step(s)) {
     if (step + 1 >= series.steps.size())
@@ -59,7 +48,25 @@ Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t ste
           " (the file has none: time-evolving hairs show a vector field and its next time step, thesis 7.4)");
     add_next_step(v, scaled_step(s, series, step + 1));
   }
-  return drawn_volume(std::move(v), s.vertical, s.z_scale, s.z_positive_down.value_or(series.z_positive_down));
+  return v;
+}
+
+}  // namespace
+
+Volume load_scene_volume(const Scene& s, std::vector<std::string>* warnings) {
+  if (s.file.empty()) return procedural_scene_volume(s);
+  const TimeSeries series = read_volume_file(s.file, step_read_options(s));
+  if (warnings) warnings->insert(warnings->end(), series.warnings.begin(), series.warnings.end());
+  return scene_volume_of_step(s, series, 0);
+}
+
+TimeSeries load_scene_time_series(const Scene& s) {
+  if (s.file.empty()) throw std::runtime_error("a time series needs a scene with a data file");
+  return read_volume_file(s.file, read_options(s));
+}
+
+Volume scene_volume_of_step(const Scene& s, const TimeSeries& series, size_t step) {
+  return drawn_volume(step_fields(s, series, step), s.vertical, s.z_scale, s.z_positive_down.value_or(series.z_positive_down));
 }
 
 SceneVolumeWindows::SceneVolumeWindows(const Scene& s) : scene_(s) {
@@ -76,29 +83,18 @@ SceneVolumeWindows::SceneVolumeWindows(const Scene& s) : scene_(s) {
   const Grid& data = *series.grid;
   heights_ = {float(data.coord(2, 0)), float(data.coord(2, data.dim(2) - 1))};  // as drawn_volume() keeps them
   const bool down = s.z_positive_down.value_or(series.z_positive_down);
-  // As drawn_volume() does it: a volume drawn as it is keeps its grid.
-  if (s.vertical == VerticalAxis::Coordinate && s.z_scale == 1 && !down)
-    drawn_ = series.grid;
-  else
-    drawn_ = std::make_shared<const Grid>(remap_vertical(data, s.vertical, s.z_scale, down));
+  drawn_ = remaps_vertical(s.vertical, s.z_scale, down)
+               ? std::make_shared<const Grid>(remap_vertical(data, s.vertical, s.z_scale, down))
+               : series.grid;
 }
 
 Volume SceneVolumeWindows::window(std::array<int, 3> lo, std::array<int, 3> hi, std::vector<std::string>* warnings) const {
   if (made_) return window_of(*made_, lo, hi);
-  const Scene& s = scene_;
-  VolumeReadOptions o = read_options(s);
-  o.time_begin = s.time_step;
-  o.time_end = s.time_step + (scene_needs_next_step(s) ? 2 : 1);
+  VolumeReadOptions o = step_read_options(scene_);
   o.window = VolumeReadOptions::Window{lo, hi};
-  const TimeSeries series = read_volume_file(s.file, o);
+  const TimeSeries series = read_volume_file(scene_.file, o);
   if (warnings) warnings->insert(warnings->end(), series.warnings.begin(), series.warnings.end());
-  Volume v = scaled_step(s, series, 0);
-  if (scene_needs_next_step(s)) {
-    if (series.steps.size() < 2)
-      throw std::runtime_error(s.file + ": hairs.time_evolving needs the time step after " + std::to_string(s.time_step));
-    add_next_step(v, scaled_step(s, series, 1));
-  }
-  return drawn_window(std::move(v), *drawn_);
+  return drawn_window(step_fields(scene_, series, 0), *drawn_);
 }
 
 }  // namespace refsplat

@@ -53,12 +53,6 @@ std::string only_vector_field(const Volume& v) {
 }
 
 
-std::optional<std::pair<float, float>> whole_range(const WholeVolume& whole, const Field& scalar) {
-  const auto it = whole.fields.find(scalar.name);
-  if (it == whole.fields.end()) throw std::invalid_argument("no summary of the whole volume's '" + scalar.name + "'");
-  return it->second.range;
-}
-
 // The drawn z as an affine function of the data's z, through the first
 // and last levels ("height" keeps the data's z: volume/vertical.h), whose
 // heights are h. A volume drawn as it is keeps float(z) == height exactly:
@@ -116,7 +110,7 @@ void SceneRenderer::prepare(Volume volume) {
   if (scene_.range) {
     range = *scene_.range;
   } else {
-    const auto r = whole_ ? whole_range(*whole_, *scalar_) : value_range(*scalar_);
+    const auto r = whole_ ? summary_of(whole_->fields, *scalar_).range : value_range(*scalar_);
     if (!r)
       throw std::invalid_argument("'" + scene_.scalar + "' has no values (all missing)" +
                                   (scene_.file.empty() ? std::string() : " in " + scene_.file));

@@ -11,23 +11,12 @@ const Field& scene_vector_field(const TechniqueInputs& in) {
   return f;
 }
 
-namespace {
-
-const FieldSummary& whole_summary(const TechniqueInputs& in, const Field& f) {
-  const auto it = in.whole->find(f.name);
-  if (it == in.whole->end() || it->second.kind != f.kind)
-    throw std::logic_error("no summary of the whole volume's '" + f.name + "'");
-  return it->second;
-}
-
-}  // namespace
-
 std::optional<std::pair<float, float>> whole_value_range(const TechniqueInputs& in, const Field& scalar) {
-  return in.whole ? whole_summary(in, scalar).range : value_range(scalar);
+  return in.whole ? summary_of(*in.whole, scalar).range : value_range(scalar);
 }
 
 double whole_largest_magnitude(const TechniqueInputs& in, const Field& vectors) {
-  return in.whole ? whole_summary(in, vectors).largest_magnitude : largest_magnitude(vectors);
+  return in.whole ? summary_of(*in.whole, vectors).largest_magnitude : largest_magnitude(vectors);
 }
 
 AnyTechnique prepare_technique(const TechniqueInputs& in, Selection& selection) {

@@ -156,6 +156,12 @@ FieldSummary summarize(const Field& f, const Grid& g, std::array<int, 3> lo, std
   return s;
 }
 
+const FieldSummary& summary_of(const FieldSummaries& s, const Field& f) {
+  const auto it = s.find(f.name);
+  if (it == s.end() || it->second.kind != f.kind) throw std::logic_error("no summary of the whole volume's '" + f.name + "'");
+  return it->second;
+}
+
 FieldSummary merged(const FieldSummary& a, const FieldSummary& b) {
   if (a.kind != b.kind) throw std::invalid_argument("field summaries of a scalar and a vector do not merge");
   FieldSummary m = a;

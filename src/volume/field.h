@@ -110,5 +110,8 @@ FieldSummary summarize(const Field& f, const Grid& g, std::array<int, 3> lo, std
 FieldSummary merged(const FieldSummary& a, const FieldSummary& b);
 // Summaries by field name.
 using FieldSummaries = std::map<std::string, FieldSummary>;
+// The summary of the field named f.name; throws std::logic_error when there
+// is none of its kind (the summaries are of another volume).
+const FieldSummary& summary_of(const FieldSummaries& s, const Field& f);
 
 }  // namespace refsplat

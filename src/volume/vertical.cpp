@@ -82,7 +82,7 @@ Volume drawn_window(Volume data_window, const Grid& drawn) {
 
 Volume drawn_volume(Volume v, VerticalAxis axis, double scale, bool positive_down) {
   std::vector<float> h = heights(v.grid());
-  if (axis != VerticalAxis::Coordinate || scale != 1 || positive_down) {
+  if (remaps_vertical(axis, scale, positive_down)) {
     Volume drawn(remap_vertical(v.grid(), axis, scale, positive_down));
     for (const Field& f : v.fields()) drawn.add(f);
     v = std::move(drawn);

@@ -33,6 +33,10 @@ Grid remap_vertical(const Grid& g, VerticalAxis axis, double scale, bool positiv
 // "height" (the altitude of thesis figure 6-6), then the z axis remapped by
 // `axis` and `scale` (no copy of the grid when they change nothing).
 Volume drawn_volume(Volume data, VerticalAxis axis, double scale, bool positive_down = false);
+// Whether drawn_volume() remaps the grid (otherwise it keeps it as it is).
+inline bool remaps_vertical(VerticalAxis axis, double scale, bool positive_down) {
+  return axis != VerticalAxis::Coordinate || scale != 1 || positive_down;
+}
 
 // drawn_volume() of a window (Grid::window) of the data's volume, with
 // `drawn` the whole data grid's remap_vertical(): the window's fields on the
