@@ -31,6 +31,7 @@ add_executable(refsplat_tests
   memory_limit_test.cpp
   conformance_test.cpp
   bricks_test.cpp
+  streamed_frame_test.cpp
 )
 target_link_libraries(refsplat_tests PRIVATE refsplat refsplat_demo refsplat_conformance refsplat_cluster PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
 target_include_directories(refsplat_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)

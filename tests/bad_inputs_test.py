@@ -100,6 +100,7 @@ for cut in (1, 15, len(good_scene) - 2):
     scene(f"cut{cut}.json", good_scene[:cut])
 scene("unknownkey.json", '{"data": {"procedural": "tornado"}, "splatt": {}}')
 scene("width0.json", '{"image": {"width": 0, "height": 32}}')
+scene("chunk_text.json", '{"drawlist_chunk_mb": "big"}')
 scene("wide.json", '{"image": {"width": 100000, "height": 100000}}')
 scene("big.json", '{"data": {"procedural": "tornado", "size": 4}, "image": {"width": 16384, "height": 16384}}')
 scene("negsize.json", '{"splat": {"size": -1}}')
@@ -193,6 +194,8 @@ cases = [
     ("scene-cut-end", ["render", path(f"cut{len(good_scene) - 2}.json"), "-o", O("x.png")], 1,
      path(f"cut{len(good_scene) - 2}.json") + ": scene: not valid JSON"),
     ("scene-unknown-key", ["render", path("unknownkey.json"), "-o", O("x.png")], 1, path("unknownkey.json") + ': scene.splatt: unknown key (did you mean "splat"?)'),
+    ("scene-drawlist-chunk-text", ["render", path("chunk_text.json"), "-o", O("x.png")], 1,
+     path("chunk_text.json") + ": scene.drawlist_chunk_mb"),
     ("scene-width-0", ["render", path("width0.json"), "-o", O("x.png")], 1, path("width0.json") + ": scene.image.width"),
     ("scene-image-100000^2", ["render", path("wide.json"), "-o", O("x.png")], 1, path("wide.json") + ": scene.image.width"),
     ("scene-image-over-memory-limit", ["--memory-limit", "1G", "render", path("big.json"), "-o", O("x.png")], 1,
@@ -233,6 +236,8 @@ cases = [
     ("flag-unknown-subcommand", ["paint"], USAGE, "unknown command 'paint' (the commands: render, record, info"),
     ("flag-no-subcommand", [], USAGE, "A subcommand is required"),
     ("flag-threads-negative", ["render", *EX, "-o", O("x.png"), "--threads", "-1"], USAGE, "--threads: Value -1 not in range"),
+    ("flag-drawlist-chunk-negative", ["render", *EX, "-o", O("x.png"), "--drawlist-chunk-mb", "-1"], USAGE,
+     "--drawlist-chunk-mb: Value -1 not in range"),
     ("flag-tile-3", ["render", *EX, "-o", O("x.png"), "--tile", "3"], USAGE, "--tile: Value 3 not in range"),
     ("flag-frames-0", ["animate", *EX, "--frames", "0", "-o", O("f%d.png")], USAGE, "--frames: Value 0 not in range"),
     ("flag-path-unknown", ["render", *EX, "-o", O("x.png"), "--path", "fast"], USAGE, "--path: fast not in {reference,scalar,simd}"),

@@ -39,9 +39,9 @@ grep -q "warning" "$d/err" && fail "a warning for a framed scene: $(cat "$d/err"
 if command -v script >/dev/null; then
   echo '{"technique": "line-bundles", "data": {"procedural": "tornado", "size": 48}, "image": {"width": 768, "height": 768}}' >"$d/slow.json"
   script -qc "'$refsplat' render '$d/slow.json' -o '$d/slow.png' --threads 1" /dev/null >"$d/tty" 2>&1 || fail "render under a terminal"
-  grep -aq 'raster \[\|building the DrawList' "$d/tty" || fail "no progress on a terminal: $(tr '\r' '\n' <"$d/tty" | tail -3)"
+  grep -aq 'drawing \[' "$d/tty" || fail "no progress on a terminal: $(tr '\r' '\n' <"$d/tty" | tail -3)"
   script -qc "'$refsplat' render '$d/slow.json' -o '$d/slow.png' --threads 1 --quiet" /dev/null >"$d/tty" 2>&1
-  grep -aq 'raster \[' "$d/tty" && fail "progress despite --quiet"
+  grep -aq 'drawing \[' "$d/tty" && fail "progress despite --quiet"
   "$refsplat" render "$d/slow.json" -o "$d/slow.png" --threads 1 >"$d/out" 2>"$d/err"
   grep -q $'\r' "$d/err" "$d/out" && fail "progress written to a pipe"
 fi

@@ -150,6 +150,7 @@ int run_animate_command(CommandLine& cl) {
                                "this run");
     scene = load_scene(an.scene);
     if (an.flags.threads) scene.threads = an.flags.threads;
+    if (an.drawlist_chunk_mb >= 0) scene.drawlist_chunk_bytes = size_t(an.drawlist_chunk_mb) << 20;
     scene.framebuffer = an.flags.color_format(scene.framebuffer);
     std::optional<Stage> preparing(std::in_place, "preparing the scene");
     if (an.time_series) {

@@ -52,6 +52,15 @@ void add_raster_flags(CLI::App* cmd, RasterFlags& f, bool with_format = true) {
         ->check(CLI::IsMember({"float", "unorm8"}));
 }
 
+// The scene's drawlist_chunk_mb, overridden.
+void add_chunk_flag(CLI::App* cmd, int& mb) {
+  cmd->add_option("--drawlist-chunk-mb", mb,
+                  "draw the splats in DrawLists of about this many MiB, one after another, so that memory does not "
+                  "grow with the splat count (0: all at once; default: the scene's drawlist_chunk_mb, 256); the "
+                  "same image either way")
+      ->check(CLI::Range(0, 1 << 20));
+}
+
 void add_scene_source(CLI::App* cmd, SceneSource& s, const char* what) {
   cmd->add_option("scene", s.file, what)->check(CLI::ExistingFile);
   cmd->add_option("--example", s.example, "a built-in scene instead of a file: tornado")
@@ -89,6 +98,7 @@ CommandLineParser::CommandLineParser(CommandLine& cl)
                    "with --bricks: every rank reads and prepares the whole volume, instead of only its bricks' "
                    "windows (the same bytes)")
       ->needs(bricks);
+  add_chunk_flag(render, cl.render.drawlist_chunk_mb);
   add_raster_flags(render, cl.render.flags);
 
   auto* record = app.add_subcommand("record", "write the DrawList a scene draws (.rsdl, docs/drawlist-format.md)");
@@ -115,6 +125,7 @@ CommandLineParser::CommandLineParser(CommandLine& cl)
   animate->add_flag("--resume", an.resume,
                     "keep the frames an earlier run of the same job finished (checked by hash against its manifest) "
                     "and render the rest");
+  add_chunk_flag(animate, an.drawlist_chunk_mb);
   add_raster_flags(animate, an.flags);
 
   auto* diff = app.add_subcommand("diff", "compare two images (exit 0 pass, 1 warn, 2 fail, 3 sizes differ, 4 unreadable)");

@@ -47,6 +47,7 @@ struct CommandLine {
     int frame = 0;
     int bricks = 0;  // 0: not bricked
     bool whole_volume = false;  // bricks: every rank holds the whole volume
+    int drawlist_chunk_mb = -1;  // -1: the scene's
     RasterFlags flags;
   } render;
   struct {
@@ -65,6 +66,7 @@ struct CommandLine {
     bool time_series = false;
     std::string shard;  // "K/N"
     bool resume = false;
+    int drawlist_chunk_mb = -1;  // -1: the scene's
     RasterFlags flags;
   } animate;
   struct {

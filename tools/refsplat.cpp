@@ -126,17 +126,25 @@ int main(int argc, char** argv) {
     } else if (command == "render") {
       Scene scene = load_scene(cl.render.scene);
       if (cl.render.flags.threads) scene.threads = cl.render.flags.threads;
+      if (cl.render.drawlist_chunk_mb >= 0) scene.drawlist_chunk_bytes = size_t(cl.render.drawlist_chunk_mb) << 20;
       scene.framebuffer = cl.render.flags.color_format(scene.framebuffer);
-      const auto t0 = std::chrono::steady_clock::now();
-      std::optional<Stage> stage(std::in_place, "preparing the scene and building the DrawList");
+      std::optional<Stage> stage(std::in_place, "preparing the scene");
       const SceneRenderer sr(scene, scene_volume_warned(scene));
-      FrameInfo fi;
-      const DrawList dl = sr.draw_list(cl.render.frame, &fi);
       stage.reset();
-      const double t_build = seconds_since(t0);
-      fmt::print("{} points, {} selected, {} splats, {} opaque triangles, DrawList built in {:.3f} s\n", fi.points,
-                 fi.selected, fi.splats, fi.opaque_triangles, t_build);
-      render_drawlist(dl, cl.render.flags, scene.framebuffer, cl.render.out);
+      RasterOptions opt = cl.render.flags.options();
+      std::optional<Progress> bar(std::in_place, "drawing");
+      opt.progress = [&](uint64_t d, uint64_t t) { (*bar)(d, t); };
+      FrameInfo fi;
+      const Framebuffer fb = sr.render(cl.render.frame, opt, &fi);
+      bar.reset();  // clears its line before the summary
+      fmt::print("{} points, {} selected, {} splats, {} opaque triangles, DrawList built in {:.3f} s{}\n", fi.points,
+                 fi.selected, fi.splats, fi.opaque_triangles, fi.build_seconds,
+                 fi.chunks > 1 ? fmt::format(" ({} chunks of up to {:.1f} MB)", fi.chunks, fi.largest_chunk_bytes / 1e6)
+                               : std::string());
+      write_image(fb, cl.render.out, cl.render.flags.alpha);
+      fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", cl.render.out, fb.width(),
+                 fb.height(), fi.primitives, fi.culled, fi.fragments, fi.raster_seconds, hex64(hash_framebuffer(fb)));
+      warn_if_culled(fi.culled, fi.primitives);
     } else if (command == "record") {
       const Scene scene = load_scene(cl.record.scene);
       const SceneRenderer sr(scene, scene_volume_warned(scene));
@@ -164,8 +172,10 @@ int main(int argc, char** argv) {
     } else if (command == "info") {
       const Scene scene = load_scene(cl.info.scene);
       const SceneRenderer sr(scene, scene_volume_warned(scene));
+      // Counted chunk by chunk, as render draws it: the whole DrawList of a
+      // large frame would not fit where its chunks do.
       FrameInfo fi;
-      const DrawList dl = sr.draw_list(0, &fi);
+      sr.draw_chunks(0, [](const DrawList&, const SceneRenderer::ChunkPosition&) {}, &fi);
       const Grid& g = sr.volume().grid();
       if (scene.file.empty())
         fmt::print("data: procedural {}, {} points a side{}\n", scene.procedural, scene.size,
@@ -179,16 +189,26 @@ int main(int argc, char** argv) {
       fmt::print("draws: {}, of {} selected points; {} opaque triangles\n", technique_summary(scene, fi), fi.selected,
                  fi.opaque_triangles);
       const Framebuffer fb(scene.width, scene.height, scene.framebuffer);
-      const double scene_mb = double(sr.memory_bytes()) / 1e6, dl_mb = double(dl.memory_bytes()) / 1e6,
-                   fb_mb = double(fb.memory_bytes()) / 1e6;
       fmt::print("image: {}x{} {}, {} primitives\n", scene.width, scene.height, to_string(scene.framebuffer),
-                 dl.primitive_count());
-      // The generators' parts are freed as they are copied into the DrawList,
-      // so the peak is about the sum (measured: 823 MB reported, 830 MB of
-      // resident memory above the program's own for a 2048^2 line-bundle frame).
-      fmt::print("memory: scene {:.1f} MB, DrawList {:.1f} MB ({:.1f} MB as a file), framebuffer {:.1f} MB; "
-                 "about {:.1f} MB in all, besides the program's own\n",
-                 scene_mb, dl_mb, encode_drawlist(dl).size() / 1e6, fb_mb, scene_mb + dl_mb + fb_mb);
+                 fi.primitives);
+      const double scene_mb = double(sr.memory_bytes()) / 1e6, fb_mb = double(fb.memory_bytes()) / 1e6,
+                   chunk_mb = double(fi.largest_chunk_bytes) / 1e6;
+      // A chunk and the generators' parts it is copied from are held at once
+      // (measured: 1.09 GB peak resident for a 256^3 frame of 422 MB of scene
+      // and 268 MB chunks).
+      if (fi.chunks <= 1) {
+        const DrawList dl = sr.draw_list(0);
+        const double dl_mb = double(dl.memory_bytes()) / 1e6;
+        fmt::print("memory: scene {:.1f} MB, DrawList {:.1f} MB ({:.1f} MB as a file), framebuffer {:.1f} MB; "
+                   "about {:.1f} MB in all, besides the program's own\n",
+                   scene_mb, dl_mb, encode_drawlist(dl).size() / 1e6, fb_mb, scene_mb + 2 * dl_mb + fb_mb);
+      } else {
+        fmt::print("memory: scene {:.1f} MB, DrawList {:.1f} MB drawn in {} chunks of up to {:.1f} MB "
+                   "(drawlist_chunk_mb; record writes it whole), framebuffer {:.1f} MB; about {:.1f} MB in all, "
+                   "besides the program's own\n",
+                   scene_mb, double(fi.drawlist_bytes) / 1e6, fi.chunks, chunk_mb, fb_mb,
+                   scene_mb + 2 * chunk_mb + fb_mb);
+      }
     } else if (command == "animate") {
       return run_animate_command(cl);  // reports its own errors, once for all ranks
     } else if (command == "diff") {

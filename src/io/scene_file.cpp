@@ -26,7 +26,8 @@ Scene parse(const json& root) {
   Scene s;
   const Obj top(root, "scene");
   top.only({"refsplat_scene", "technique", "data", "scalar", "vector", "transfer_function", "selection", "splat",
-            "line_bundles", "textured", "hairs", "noise", "optical_model", "order", "camera", "image", "opaque", "seed", "threads"});
+            "line_bundles", "textured", "hairs", "noise", "optical_model", "order", "camera", "image", "opaque", "seed", "threads",
+            "drawlist_chunk_mb"});
   top.integer("refsplat_scene", 1, 1, 1);
   {
     const std::string t =
@@ -244,6 +245,7 @@ Scene parse(const json& root) {
   }
   s.seed = uint64_t(top.integer("seed", 0, INT64_MAX, 1));
   s.threads = int(top.integer("threads", 0, 1024, 0));
+  s.drawlist_chunk_bytes = size_t(top.integer("drawlist_chunk_mb", 0, 1 << 20, 256)) << 20;
   return s;
 }
 

@@ -248,10 +248,14 @@ uint64_t DrawList::primitive_count() const {
   return n;
 }
 
+size_t DrawList::table_bytes() const {
+  return commands_.capacity() * sizeof(Command) + states_.capacity() * sizeof(PipelineState) +
+         clears_.capacity() * sizeof(ClearValues) + vertices_.capacity() * sizeof(Vertex) +
+         line_vertices_.capacity() * sizeof(LineVertex);
+}
+
 size_t DrawList::memory_bytes() const {
-  size_t n = commands_.capacity() * sizeof(Command) + states_.capacity() * sizeof(PipelineState) +
-             clears_.capacity() * sizeof(ClearValues) + vertices_.capacity() * sizeof(Vertex) +
-             line_vertices_.capacity() * sizeof(LineVertex);
+  size_t n = table_bytes();
   for (const auto& t : textures_)
     n += t->u8_texels().size() + (t->f32_texels().size() + size_t(t->width()) * t->height() * t->channels()) * sizeof(float);
   return n;

@@ -117,6 +117,9 @@ class DrawList {
   // Bytes the DrawList holds (its tables as allocated; shared textures
   // count in full).
   size_t memory_bytes() const;
+  // The bytes of its own tables alone (commands, states, clears, vertices):
+  // what grows with the primitives.
+  size_t table_bytes() const;
 
   // Primitives as GL and the rasterizer count them (RasterStats::primitives):
   // triangles, with a quad as its two triangles, lines and points.

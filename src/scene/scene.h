@@ -106,6 +106,12 @@ struct Scene {
 
   uint64_t seed = 1;
   int threads = 0;
+  // SceneRenderer::render() draws the splats in DrawLists of about this many
+  // bytes (the scene file's drawlist_chunk_mb, in MiB), each generated and
+  // rasterized before the next, so that a frame's memory does not grow with
+  // its splat count; 0: the whole DrawList at once. The image is the same
+  // bits either way.
+  size_t drawlist_chunk_bytes = size_t(256) << 20;
 };
 
 // Every field the scene reads by name (derived ones included, so that the

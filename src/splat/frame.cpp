@@ -1,6 +1,8 @@
 #include "splat/frame.h"
 
 #include <algorithm>
+#include <chrono>
+#include <functional>
 #include <stdexcept>
 
 #include "scene/hair_params.h"
@@ -246,13 +248,81 @@ DrawList SceneRenderer::draw_list(int frame, FrameInfo* info) const {
   return dl;
 }
 
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The first chunk's points, before a chunk's bytes per point are known:
+// 16 KB a point, more than any technique's default draws (a line bundle of
+// 25 lines is 1.4 KB, a point's 10 hairs of 8 segments 4.5 KB), up to 4096.
+size_t first_chunk_points(size_t budget) { return std::clamp<size_t>(budget / 16384, 1, 4096); }
+
+}  // namespace
+
+void SceneRenderer::draw_chunks(int frame, const std::function<void(const DrawList&, const ChunkPosition&)>& take,
+                                FrameInfo* info) const {
+  FrameInfo fi;
+  const Camera cam = camera(frame);
+  const std::vector<uint32_t> order = draw_order(frame);
+  {
+    const DrawList opaque = opaque_draw_list(frame);
+    fi.primitives += opaque.primitive_count();
+    take(opaque, ChunkPosition{0, 0, order.size()});
+  }
+  const size_t budget = scene_.drawlist_chunk_bytes > 0 ? scene_.drawlist_chunk_bytes : SIZE_MAX;
+  size_t n = budget == SIZE_MAX ? order.size() : first_chunk_points(budget);
+  for (size_t done = 0; done < order.size();) {
+    n = std::min(n, order.size() - done);
+    DrawList dl(scene_.width, scene_.height);
+    const SplatPoints points(volume_->grid(), std::span<const uint32_t>(order).subspan(done, n));
+    fi.splats += emit(technique_->technique, dl, FrameInputs{cam, points, frame, scene_.threads});
+    const size_t bytes = dl.table_bytes();
+    fi.largest_chunk_bytes = std::max(fi.largest_chunk_bytes, bytes);
+    fi.drawlist_bytes += bytes;
+    fi.primitives += dl.primitive_count();
+    ++fi.chunks;
+    take(dl, ChunkPosition{done, n, order.size()});
+    done += n;
+    // The next chunk's points from this one's bytes per point.
+    if (budget != SIZE_MAX) n = std::max<size_t>(1, budget / std::max<size_t>(1, bytes / n));
+  }
+  fi.points = volume_->grid().point_count();
+  fi.selected = order.size();
+  fi.opaque_triangles = mesh_.positions.size() / 3 + 2 * scene_.planes.size();
+  if (info) *info = fi;
+}
+
 Framebuffer SceneRenderer::render(int frame, const RasterOptions& options, FrameInfo* info) const {
-  const DrawList dl = draw_list(frame, info);
-  Framebuffer fb(scene_.width, scene_.height, scene_.framebuffer);
   RasterOptions opt = options;
   if (opt.threads == 0) opt.threads = scene_.threads;
-  const RasterStats stats = rasterize(dl, fb, opt);
-  if (info) info->culled = stats.culled;
+  Framebuffer fb(scene_.width, scene_.height, scene_.framebuffer);
+  RasterStats sum;
+  double raster_seconds = 0;
+  const auto start = std::chrono::steady_clock::now();
+  FrameInfo fi;
+  draw_chunks(
+      frame,
+      [&](const DrawList& dl, const ChunkPosition& c) {
+        // The raster's progress through a chunk, as points of the frame.
+        if (options.progress && c.count > 0)
+          opt.progress = [&](uint64_t d, uint64_t t) { options.progress(c.first + c.count * d / std::max<uint64_t>(t, 1), c.total); };
+        else
+          opt.progress = nullptr;
+        const auto t0 = std::chrono::steady_clock::now();
+        const RasterStats s = rasterize(dl, fb, opt);
+        raster_seconds += seconds_since(t0);
+        sum.culled += s.culled;
+        sum.fragments += s.fragments;
+        if (options.progress && c.count > 0) options.progress(c.first + c.count, c.total);
+      },
+      &fi);
+  fi.culled = sum.culled;
+  fi.fragments = sum.fragments;
+  fi.raster_seconds = raster_seconds;
+  fi.build_seconds = seconds_since(start) - raster_seconds;
+  if (info) *info = fi;
   return fb;
 }
 

@@ -7,6 +7,7 @@
 // touches no files.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -28,7 +29,15 @@ struct FrameInfo {
   size_t splats = 0;    // splats (or bundles) drawn
   size_t opaque_triangles = 0;
   uint64_t primitives = 0;  // DrawList::primitive_count(): triangles (a quad is two), lines, points
-  uint64_t culled = 0;      // render() only: primitives the raster dropped (RasterStats::culled)
+  // render() and draw_chunks() only:
+  size_t chunks = 0;               // DrawLists the splats were drawn in (Scene::drawlist_chunk_bytes)
+  size_t largest_chunk_bytes = 0;  // DrawList::table_bytes() of the largest
+  size_t drawlist_bytes = 0;       // of all the chunks: about the whole DrawList's
+  // render() only:
+  uint64_t culled = 0;         // primitives the raster dropped (RasterStats::culled)
+  uint64_t fragments = 0;      // RasterStats::fragments
+  double build_seconds = 0;    // traversal and DrawList generation
+  double raster_seconds = 0;
 };
 
 // What a SceneRenderer of a window of a volume (Grid::window: a rank's
@@ -91,6 +100,22 @@ class SceneRenderer {
   DrawList splat_draw_list(int frame, std::span<const uint32_t> points) const;
   const Octree& octree() const { return *octree_; }
   const Selection& selection() const { return selection_; }
+  // Where a chunk of draw_chunks() is in the frame's drawing order: the
+  // selected points [first, first + count) of total (count 0: the opaque one).
+  struct ChunkPosition {
+    size_t first, count, total;
+  };
+  // The frame's DrawLists as render() draws them: the clear and the opaque
+  // geometry, then the splats in chunks of about Scene::drawlist_chunk_bytes
+  // in drawing order, each handed to `take` before the next is made (and
+  // freed after). Fills info as draw_list() does, and its chunk counts.
+  void draw_chunks(int frame, const std::function<void(const DrawList&, const ChunkPosition&)>& take,
+                   FrameInfo* info = nullptr) const;
+  // Draws the frame: the opaque DrawList, then the splats in DrawLists of
+  // about Scene::drawlist_chunk_bytes each, in drawing order, each
+  // rasterized before the next is made. The image is draw_list()'s, bit for
+  // bit, for every chunk size. options.progress is called after each chunk
+  // with the selected points drawn and their total.
   Framebuffer render(int frame, const RasterOptions& options, FrameInfo* info = nullptr) const;
   // Bytes held by the prepared scene (fields, octree, mesh).
   size_t memory_bytes() const;
