@@ -12,7 +12,8 @@ using namespace refsplat;
 
 namespace {
 
-// Renders frame 0 of the scene each iteration; reports the splats (or
+// Renders frame 0 of the scene each iteration as `refsplat render` does
+// (SceneRenderer::render: the DrawList in chunks); reports the splats (or
 // bundles) and fragments per second, or DrawList primitives for lines.
 void run_scene(benchmark::State& state, Scene s, bool count_primitives) {
   const int threads = int(state.range(0));
@@ -22,17 +23,16 @@ void run_scene(benchmark::State& state, Scene s, bool count_primitives) {
   RasterOptions opt;
   opt.threads = threads;
   FrameInfo info;
-  RasterStats rs;
   for (auto _ : state) {
-    const DrawList dl = sr.draw_list(0, &info);
-    Framebuffer fb(dl.width(), dl.height());
-    rs = rasterize(dl, fb, opt);
+    const Framebuffer fb = sr.render(0, opt, &info);
     benchmark::DoNotOptimize(fb.plane_f32(0));
   }
   state.counters["splats"] = double(info.splats);
   state.counters["splats/s"] = benchmark::Counter(double(info.splats), benchmark::Counter::kIsIterationInvariantRate);
   state.counters[count_primitives ? "lines/s" : "fragments/s"] = benchmark::Counter(
-      double(count_primitives ? rs.primitives : rs.fragments), benchmark::Counter::kIsIterationInvariantRate);
+      double(count_primitives ? info.primitives : info.fragments), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["build_s"] = info.build_seconds;
+  state.counters["raster_s"] = info.raster_seconds;
 }
 
 // Velocity magnitude volume-rendered with texture splats, every point.

@@ -3,27 +3,86 @@
 #include <sys/mman.h>
 
 #include <cstdlib>
+#include <map>
+#include <mutex>
+#include <unordered_map>
 
 namespace refsplat {
 
 namespace {
+
 constexpr size_t kHugePage = size_t(2) << 20;
+// Blocks from this size on go through the cache below: the generators'
+// parts (2,048 splats, 327 KB for texture splats) are this size, and glibc
+// gives blocks of them back to the kernel as readily as the large ones.
+constexpr size_t kCachedBlock = size_t(64) << 10;
+// Freed blocks kept for reuse, at most this many bytes. A frame drawn in
+// chunks (splat/frame.h) frees and allocates the same few block sizes for
+// every chunk, and animations for every frame: given back to the kernel,
+// each one's pages were faulted and cleared afresh, a third of a 128^3 frame
+// (perf: clear_page_erms and the fault path).
+constexpr size_t kCacheBytes = size_t(1) << 30;
+
+struct BlockCache {
+  std::mutex mutex;
+  std::multimap<size_t, void*> free_blocks;  // by size
+  std::unordered_map<void*, size_t> sizes;   // every block handed out: its size
+  size_t cached = 0;
+
+  void release_all() {
+    for (const auto& [bytes, p] : free_blocks) std::free(p);
+    free_blocks.clear();
+    cached = 0;
+  }
+};
+
+BlockCache& cache() {
+  static BlockCache* c = new BlockCache;  // never destroyed: blocks may be freed during exit
+  return *c;
 }
 
+}  // namespace
+
 void* bulk_allocate(size_t bytes) {
-  if (bytes < kHugePage) return ::operator new(bytes);
-  const size_t rounded = (bytes + kHugePage - 1) & ~(kHugePage - 1);
-  void* p = std::aligned_alloc(kHugePage, rounded);
+  if (bytes < kCachedBlock) return ::operator new(bytes);
+  const size_t align = bytes < kHugePage ? kCachedBlock : kHugePage;
+  const size_t rounded = (bytes + align - 1) & ~(align - 1);
+  BlockCache& c = cache();
+  std::lock_guard lock(c.mutex);
+  // A cached block of this size up to twice it; when there is none, the
+  // cache is emptied first, so that memory never holds both.
+  if (auto it = c.free_blocks.lower_bound(rounded); it != c.free_blocks.end() && it->first <= 2 * rounded) {
+    void* p = it->second;
+    c.cached -= it->first;
+    c.sizes[p] = it->first;
+    c.free_blocks.erase(it);
+    return p;
+  }
+  c.release_all();
+  void* p = std::aligned_alloc(align, rounded);
   if (p == nullptr) throw std::bad_alloc();
-  madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without transparent huge pages it changes nothing
+  // A hint: without transparent huge pages it changes nothing.
+  if (align == kHugePage) madvise(p, rounded, MADV_HUGEPAGE);
+  c.sizes[p] = rounded;
   return p;
 }
 
 void bulk_free(void* p, size_t bytes) noexcept {
-  if (bytes < kHugePage)
+  if (bytes < kCachedBlock) {
     ::operator delete(p);
-  else
+    return;
+  }
+  BlockCache& c = cache();
+  std::lock_guard lock(c.mutex);
+  const auto it = c.sizes.find(p);
+  const size_t size = it->second;
+  c.sizes.erase(it);
+  if (c.cached + size > kCacheBytes) {
     std::free(p);
+    return;
+  }
+  c.free_blocks.emplace(size, p);
+  c.cached += size;
 }
 
 }  // namespace refsplat
