@@ -36,6 +36,12 @@ bool write(png_structp png, png_infop info, const uint8_t* rgba, int width, int 
   text.key = const_cast<char*>("Software");
   text.text = const_cast<char*>("refsplat");
   png_set_text(png, info, &text, 1);
+  // Speed over the last few per cent of size. libpng's default (zlib level
+  // 6, every filter tried on every row) made a 512^2 `refsplat render
+  // --example tornado` take 0.190 s (median of 15) for a 91 KB file; level
+  // 4 with the Paeth filter alone, 0.175 s for 98 KB.
+  png_set_compression_level(png, 4);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
   png_write_info(png, info);
   if (!alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows stay RGBA; libpng drops the 4th byte
   for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgba + size_t(y) * size_t(width) * 4));

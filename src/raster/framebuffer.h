@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "raster/state.h"
+#include "util/bulk_allocator.h"
 
 namespace refsplat {
 
@@ -57,9 +58,11 @@ class Framebuffer {
  private:
   int width_, height_;
   ColorFormat format_;
-  std::vector<float> f32_;
-  std::vector<uint8_t> u8_;
-  std::vector<float> depth_;
+  // Bulk blocks: huge pages, and reused from frame to frame (first touches
+  // of fresh 4 KB pages were 8 % of a 512^2 `refsplat render`).
+  std::vector<float, BulkAllocator<float>> f32_;
+  std::vector<uint8_t, BulkAllocator<uint8_t>> u8_;
+  std::vector<float, BulkAllocator<float>> depth_;
 };
 
 // GL's conversion of a colour component to 8-bit unorm: clamp to [0, 1],
