@@ -9,6 +9,7 @@
 //   ./build/bench/bench_scaling --benchmark_format=json >scaling.json
 //   python3 scripts/scaling_table.py scaling.json docs/   # the table and plot of docs/performance.md
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <fstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "io/scene_volume.h"
 #include "scene/examples.h"
 #include "splat/frame.h"
+#include "util/bulk_allocator.h"
 
 using namespace refsplat;
 
@@ -33,6 +35,9 @@ double peak_rss_bytes() {
 void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 void BM_Scaling(benchmark::State& state) {
+  // What the cases before this one left behind is given back first.
+  bulk_release_cached();
+  malloc_trim(0);
   reset_peak_rss();
   Scene s = example_scene("tornado");
   s.size = int(state.range(0));
@@ -62,8 +67,13 @@ void BM_Scaling(benchmark::State& state) {
 
 }  // namespace
 
+// Smaller volumes first: what a case leaves in the process (the raster's
+// per-thread buffers, the allocator's heap) is then never a larger case's.
 BENCHMARK(BM_Scaling)
-    ->ArgsProduct({{32, 64, 128, 256}, {256, 512, 1024, 2048}})
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (int size : {32, 64, 128, 256})
+        for (int pixels : {256, 512, 1024, 2048}) b->Args({size, pixels});
+    })
     ->ArgNames({"size", "pixels"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -43,6 +43,12 @@ BlockCache& cache() {
 
 }  // namespace
 
+void bulk_release_cached() noexcept {
+  BlockCache& c = cache();
+  std::lock_guard lock(c.mutex);
+  c.release_all();
+}
+
 void* bulk_allocate(size_t bytes) {
   if (bytes < kCachedBlock) return ::operator new(bytes);
   const size_t align = bytes < kHugePage ? kCachedBlock : kHugePage;

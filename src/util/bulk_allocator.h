@@ -20,6 +20,10 @@ namespace refsplat {
 // 2 MB, 2 MB aligned and advised as huge pages from there on.
 void* bulk_allocate(size_t bytes);
 void bulk_free(void* p, size_t bytes) noexcept;
+// Freed blocks of 64 KB and more are kept for reuse, up to 1 GiB, so that a
+// frame's chunks and an animation's frames do not fault their pages in
+// afresh; this gives them back to the system now.
+void bulk_release_cached() noexcept;
 
 template <class T>
 struct BulkAllocator {
