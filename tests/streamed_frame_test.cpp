@@ -24,7 +24,9 @@ Scene small(const char* example) {
 std::string whole_frame_hash(const SceneRenderer& sr, int frame) {
   const DrawList dl = sr.draw_list(frame);
   Framebuffer fb(dl.width(), dl.height(), sr.scene().framebuffer);
-  rasterize(dl, fb, RasterOptions{.threads = 1});
+  RasterOptions one_thread;
+  one_thread.threads = 1;
+  rasterize(dl, fb, one_thread);
   return hex64(hash_framebuffer(fb));
 }
 
@@ -62,8 +64,12 @@ TEST(StreamedFrame, ChunksDrawTheWholeDrawListsBytes) {
       const Framebuffer fb = sr.render(frame, RasterOptions{}, &fi);
       EXPECT_EQ(hex64(hash_framebuffer(fb)), want) << c.example << " (" << c.what << "), budget " << budget
                                                    << " bytes, " << threads << " threads, " << fi.chunks << " chunks";
-      if (budget == 1) EXPECT_EQ(fi.chunks, fi.selected) << c.example << " (" << c.what << ")";
-      if (budget == 0) EXPECT_EQ(fi.chunks, fi.selected > 0 ? 1u : 0u) << c.example << " (" << c.what << ")";
+      if (budget == 1) {
+        EXPECT_EQ(fi.chunks, fi.selected) << c.example << " (" << c.what << ")";
+      }
+      if (budget == 0) {
+        EXPECT_EQ(fi.chunks, fi.selected > 0 ? 1u : 0u) << c.example << " (" << c.what << ")";
+      }
     }
   }
 }

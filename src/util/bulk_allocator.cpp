@@ -21,7 +21,19 @@ constexpr size_t kCachedBlock = size_t(64) << 10;
 // every chunk, and animations for every frame: given back to the kernel,
 // each one's pages were faulted and cleared afresh, a third of a 128^3 frame
 // (perf: clear_page_erms and the fault path).
+// Under AddressSanitizer nothing is kept: a block reused is a block whose
+// use after free it could no longer see.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr size_t kCacheBytes = 0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr size_t kCacheBytes = 0;
+#else
 constexpr size_t kCacheBytes = size_t(1) << 30;
+#endif
+#else
+constexpr size_t kCacheBytes = size_t(1) << 30;
+#endif
 
 struct BlockCache {
   std::mutex mutex;
