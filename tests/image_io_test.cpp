@@ -122,6 +122,35 @@ TEST(ImageIo, APngChunkClaimingGigabytesIsRefusedWithoutAllocatingIt) {
   }, "chunk data is too large");
 }
 
+// Found by the image fuzzer: a damaged PNG named .ppm went to OpenImageIO,
+// which reads a PNG by its content under any name and leaked on it. A file
+// with a PNG's signature is read by the checked reader, whatever its name:
+// the same pixels as under .png, and this reader's message when damaged.
+TEST(ImageIo, APngUnderAnotherNameIsReadAsAPng) {
+  const fs::path dir = fs::temp_directory_path() / ("refsplat_image_io_named_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string png = (dir / "a.png").string(), ppm = (dir / "a.ppm").string();
+  const Framebuffer fb = test::render(make_demo_drawlist(16, 12));
+  write_image(fb, png, true);
+  fs::copy_file(png, ppm);
+  const ImageF a = read_image(png), b = read_image(ppm);
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.rgba, b.rgba);
+  // Damaged: a text chunk claiming 1.7 GB, refused by libpng's limits here.
+  std::ifstream in(png, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes.insert(33, std::string("\x67\x64\x00\x00tEXtComment", 15) + std::string(16, 'x'));
+  const std::string bad = (dir / "bad.ppm").string();
+  std::ofstream(bad, std::ios::binary) << bytes;
+  try {
+    read_image(bad);
+    ADD_FAILURE() << "the damaged PNG named .ppm was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("chunk data is too large"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 // Found by the image fuzzer: an EXR whose string attribute claims 2 GB.
 // OpenEXR allocates attributes at their claimed size. The rule: every
 // attribute of the header must fit in the file, checked before OpenEXR

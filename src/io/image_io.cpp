@@ -88,9 +88,30 @@ std::vector<uint8_t> encode_png_rgba8(const std::vector<uint8_t>& rgba, int widt
   return detail::encode_png(rgba.data(), width, height, alpha, "an inline PNG");
 }
 
+namespace {
+
+// ".png" or ".exr" when the file's first bytes are that format's signature,
+// whatever its name says; "" otherwise (or when it cannot be opened: the
+// reader says why). OpenImageIO reads a PNG by its content under any name,
+// and its PNG reader leaks on a damaged file (the fuzzer found it with a
+// PNG named .ppm): such files take the checked readers here instead.
+std::string sniffed_extension(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8] = {};
+  if (!in.read(reinterpret_cast<char*>(head), sizeof head)) return "";
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+  static const unsigned char kExr[4] = {0x76, 0x2f, 0x31, 0x01};
+  if (std::memcmp(head, kPng, 8) == 0) return ".png";
+  if (std::memcmp(head, kExr, 4) == 0) return ".exr";
+  return "";
+}
+
+}  // namespace
+
 ImageF read_image(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  if (ext != ".png" && ext != ".exr") return detail::image_plugin().read_image(path);
+  std::string ext = lower_extension(path);
+  if (ext != ".png" && ext != ".exr") ext = sniffed_extension(path);
+  if (ext.empty()) return detail::image_plugin().read_image(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
   std::error_code ec;
