@@ -56,6 +56,36 @@ TEST(Determinism, RandomStreamsUnorm8Framebuffer) {
   }
 }
 
+// The counts too: with more than one thread the raster cuts a batch's heavy
+// tiles into strips of rows (renderer.cpp, plan_work()); a tile's primitives
+// still count once, and every fragment once.
+TEST(Determinism, CountsDoNotDependOnTheThreadCount) {
+  for (uint64_t seed : {1, 2, 3}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const DrawList dl = test::random_drawlist(seed, 200, 150, 3000);
+    RasterStats one;
+    for (int threads : {1, 2, 3, 8}) {
+      RasterOptions opt;
+      opt.threads = threads;
+      Framebuffer fb(dl.width(), dl.height(), ColorFormat::Float32);
+      const RasterStats s = rasterize(dl, fb, opt);
+      if (threads == 1) {
+        one = s;
+        EXPECT_GT(s.fragments, 0u);
+        EXPECT_GT(s.fast_path_primitives, 0u);
+        continue;
+      }
+      SCOPED_TRACE("threads " + std::to_string(threads));
+      EXPECT_EQ(s.primitives, one.primitives);
+      EXPECT_EQ(s.culled, one.culled);
+      EXPECT_EQ(s.fragments, one.fragments);
+      EXPECT_EQ(s.batches, one.batches);
+      EXPECT_EQ(s.fast_path_primitives, one.fast_path_primitives);
+      EXPECT_EQ(s.paired_quads, one.paired_quads);
+    }
+  }
+}
+
 TEST(Determinism, RepeatedRunsGiveTheSameHash) {
   const DrawList dl = test::random_drawlist(9, 128, 128, 2000);
   const uint64_t h = hash_framebuffer(test::render(dl));

@@ -119,6 +119,11 @@ bool setup_triangle(const Vertex* const v[3], const Vertex& provoking, const Pip
     t.color_perspective = perspective;
   }
 
+  // Untextured triangles get zero texture planes: the pairing test compares
+  // them, and stale ones left by an earlier batch made whether a quad was
+  // paired (and so RasterStats) depend on the buffer's history.
+  t.s = constant_plane(0.0f);
+  t.t = constant_plane(0.0f);
   t.tex_perspective = false;
   t.filter = st.mag_filter;
   t.filter_per_fragment = false;
