@@ -12,7 +12,9 @@
 #include "raster/renderer.h"
 
 #include <tbb/global_control.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <cstdlib>
@@ -91,6 +93,17 @@ struct ChunkBins {
   std::vector<uint32_t> cursor;
 };
 
+// One raster task: rows y0..y1 of a tile (the whole tile, or a strip of a
+// heavy one; first marks the tile's first strip).
+struct WorkUnit {
+  uint32_t tile;
+  int y0, y1;
+  bool first;
+};
+// Strips are at least this many rows: a primitive drawn by several strips
+// pays its per-call work (clipping, column taps) in each.
+constexpr int kMinStripRows = 8;
+
 // The per-batch working memory. It is kept between rasterize() calls (one
 // set per calling thread): fresh allocations every frame cost page faults
 // that measured 10-15 % of a frame.
@@ -101,6 +114,8 @@ struct BatchBuffers {
   std::vector<LineSetup> lines;
   std::vector<PointSetup> points;
   std::vector<ChunkBins> bins;
+  std::vector<WorkUnit> work;
+  std::vector<uint64_t> tile_load;
 };
 
 class Rasterizer {
@@ -114,7 +129,9 @@ class Rasterizer {
         triangles_(buffers.triangles),
         lines_(buffers.lines),
         points_(buffers.points),
-        bins_(buffers.bins) {
+        bins_(buffers.bins),
+        work_(buffers.work),
+        tile_load_(buffers.tile_load) {
     pending_.clear();
     ts_ = opt.tile_size;
     tiles_x_ = (fb.width() + ts_ - 1) / ts_;
@@ -302,64 +319,102 @@ class Rasterizer {
       for (const auto& e : b.scratch) b.ids[b.cursor[e.first]++] = e.second;
     });
 
-    std::vector<uint64_t> frags(tiles, 0), fast(tiles, 0);
-    tbb::parallel_for(size_t(0), tiles, [&](size_t tile) {
-      enforce_fp_environment();
-      const int tx = int(tile % tiles_x_), ty = int(tile / tiles_x_);
-      const PixelRect clip{tx * ts_, ty * ts_, std::min(fb_.width(), (tx + 1) * ts_) - 1,
-                           std::min(fb_.height(), (ty + 1) * ts_) - 1};
-      uint64_t nf = 0, nfast = 0;
-      for (size_t k = 0; k < chunks; ++k) {
-        const ChunkBins& b = bins_[k];
-        for (uint32_t e = b.offsets[tile]; e < b.offsets[tile + 1]; ++e) {
-          const uint32_t id = b.ids[e];
-          const uint32_t index = id & ((1u << kKindShift) - 1);
-          switch (PrimKind(id >> kKindShift)) {
-            case PrimKind::Triangle: {
-              const TriangleSetup& t = triangles_[index];
-              const PipelineState& st = dl_.states()[t.state];
-              const detail::StateKernels& k = kernels_[t.state];
-              if (k.triangle != nullptr) {
-                nf += k.triangle(t, st, texture_of(st), k.taps, fb_, clip);
-                ++nfast;
-              } else {
-                nf += detail::raster_triangle_reference(t, st, texture_of(st), fb_, clip);
-              }
-              break;
-            }
-            case PrimKind::Line: {
-              const LineSetup& l = lines_[index];
-              const PipelineState& st = dl_.states()[l.state];
-              if (detail::LineRasterFn f = kernels_[l.state].line) {
-                nf += f(l, st, fb_, clip);
-                ++nfast;
-              } else {
-                nf += detail::raster_line(l, st, fb_, clip);
-              }
-              break;
-            }
-            case PrimKind::Point: {
-              const PointSetup& p = points_[index];
-              nf += detail::raster_point(p, dl_.states()[p.state], fb_, clip);
-              break;
-            }
-          }
-        }
-      }
-      frags[tile] = nf;
-      fast[tile] = nfast;
-    });
+    plan_work(chunks, tiles);
+    std::vector<uint64_t> frags(work_.size(), 0), fast(work_.size(), 0);
+    // One task per unit: the default partitioner would hand a heavy tile's
+    // neighbouring strips to one thread together.
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, work_.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+      for (size_t unit = range.begin(); unit != range.end(); ++unit) draw_unit(unit, chunks, frags, fast);
+    }, tbb::simple_partitioner());
 
     stats_.primitives += n;
     stats_.batches += 1;
     if (opt_.progress) opt_.progress(stats_.primitives, total_primitives_);
     for (uint64_t c : culled) stats_.culled += c;
     for (uint64_t c : paired) stats_.paired_quads += c;
-    for (size_t t = 0; t < tiles; ++t) {
-      stats_.fragments += frags[t];
-      stats_.fast_path_primitives += fast[t];
+    for (size_t u = 0; u < work_.size(); ++u) {
+      stats_.fragments += frags[u];
+      stats_.fast_path_primitives += fast[u];
     }
     pending_.clear();
+  }
+
+  // Draws one work unit: its tile's bins, in submission order, clipped to its rows.
+  void draw_unit(size_t unit, size_t chunks, std::vector<uint64_t>& frags, std::vector<uint64_t>& fast) {
+    enforce_fp_environment();
+    const WorkUnit& u = work_[unit];
+    const size_t tile = u.tile;
+    const int tx = int(tile % tiles_x_);
+    const PixelRect clip{tx * ts_, u.y0, std::min(fb_.width(), (tx + 1) * ts_) - 1, u.y1};
+    uint64_t nf = 0, nfast = 0;
+    for (size_t k = 0; k < chunks; ++k) {
+      const ChunkBins& b = bins_[k];
+      for (uint32_t e = b.offsets[tile]; e < b.offsets[tile + 1]; ++e) {
+        const uint32_t id = b.ids[e];
+        const uint32_t index = id & ((1u << kKindShift) - 1);
+        switch (PrimKind(id >> kKindShift)) {
+          case PrimKind::Triangle: {
+            const TriangleSetup& t = triangles_[index];
+            const PipelineState& st = dl_.states()[t.state];
+            const detail::StateKernels& sk = kernels_[t.state];
+            if (sk.triangle != nullptr) {
+              nf += sk.triangle(t, st, texture_of(st), sk.taps, fb_, clip);
+              ++nfast;
+            } else {
+              nf += detail::raster_triangle_reference(t, st, texture_of(st), fb_, clip);
+            }
+            break;
+          }
+          case PrimKind::Line: {
+            const LineSetup& l = lines_[index];
+            const PipelineState& st = dl_.states()[l.state];
+            if (detail::LineRasterFn f = kernels_[l.state].line) {
+              nf += f(l, st, fb_, clip);
+              ++nfast;
+            } else {
+              nf += detail::raster_line(l, st, fb_, clip);
+            }
+            break;
+          }
+          case PrimKind::Point: {
+            const PointSetup& p = points_[index];
+            nf += detail::raster_point(p, dl_.states()[p.state], fb_, clip);
+            break;
+          }
+        }
+      }
+    }
+    frags[unit] = nf;
+    fast[unit] = u.first ? nfast : 0;  // a tile's primitives count once, however many strips draw it
+  }
+
+  // The raster tasks of one batch: a tile each, and heavy tiles cut into
+  // strips of rows. A batch's primitives are neighbours in the octree order,
+  // so most of its work falls in a few tiles; one task per tile left the
+  // other threads idle at each batch's end (two threads drew the tornado
+  // splats only 1.5x as fast as one). Strips are disjoint pixels, and each
+  // walks its tile's bin in submission order, so every pixel still sees its
+  // primitives in order: the image does not depend on the cut.
+  void plan_work(size_t chunks, size_t tiles) {
+    work_.clear();
+    const int threads = tbb::this_task_arena::max_concurrency();
+    uint64_t total = 0;
+    tile_load_.assign(tiles, 0);
+    for (size_t t = 0; t < tiles; ++t) {
+      for (size_t k = 0; k < chunks; ++k) tile_load_[t] += bins_[k].offsets[t + 1] - bins_[k].offsets[t];
+      total += tile_load_[t];
+    }
+    // A task of more than 1/(4 threads) of the batch's bin entries is cut.
+    const uint64_t heavy = std::max<uint64_t>(1, total / (4 * uint64_t(threads)));
+    for (size_t t = 0; t < tiles; ++t) {
+      if (tile_load_[t] == 0) continue;
+      const int y0 = int(t / tiles_x_) * ts_, y1 = std::min(fb_.height(), y0 + ts_) - 1;
+      const int rows = y1 - y0 + 1;
+      const uint64_t want = threads > 1 ? (tile_load_[t] + heavy - 1) / heavy : 1;
+      const int strips = int(std::min<uint64_t>(want, uint64_t(std::max(1, rows / kMinStripRows))));
+      for (int k = 0; k < strips; ++k)
+        work_.push_back({uint32_t(t), y0 + rows * k / strips, y0 + rows * (k + 1) / strips - 1, k == 0});
+    }
   }
 
   const DrawList& dl_;
@@ -373,6 +428,8 @@ class Rasterizer {
   std::vector<LineSetup>& lines_;
   std::vector<PointSetup>& points_;
   std::vector<ChunkBins>& bins_;
+  std::vector<WorkUnit>& work_;
+  std::vector<uint64_t>& tile_load_;
   RasterStats stats_;
   uint64_t total_primitives_ = 0;  // as RasterStats counts them (a quad is two triangles)
 };
