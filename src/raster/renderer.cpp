@@ -26,6 +26,7 @@
 #include "raster/setup_functions_p.h"
 #include "raster/texture_taps_p.h"
 #include "raster/tile_raster_p.h"
+#include "util/bulk_allocator.h"
 #include "util/fp_env.h"
 #include "util/threads.h"
 
@@ -86,10 +87,17 @@ constexpr uint32_t kKindShift = 30;
 static_assert(kMaxBatchPrimitives <= (size_t(1) << kKindShift), "bin entries must hold any batch index");
 static_assert(int(PrimKind::Point) < (1 << (32 - kKindShift)), "bin entries must hold every primitive kind");
 
+// The batch tables: bulk blocks, so that the large ones are huge pages (on
+// the project's virtual machines a 4 KB page's first touch costs about
+// 16 us: 36 ms for a 32,768-primitive batch's set-ups, in a process that
+// draws one frame).
+template <class T>
+using BatchVector = std::vector<T, BulkAllocator<T>>;
+
 struct ChunkBins {
   std::vector<uint32_t> offsets;  // per tile, into ids (size tiles + 1)
-  std::vector<uint32_t> ids;      // (kind << 30) | index into the batch's setups
-  std::vector<std::pair<uint32_t, uint32_t>> scratch;  // (tile, id)
+  BatchVector<uint32_t> ids;      // (kind << 30) | index into the batch's setups
+  BatchVector<std::pair<uint32_t, uint32_t>> scratch;  // (tile, id)
   std::vector<uint32_t> cursor;
 };
 
@@ -108,11 +116,11 @@ constexpr int kMinStripRows = 8;
 // set per calling thread): fresh allocations every frame cost page faults
 // that measured 10-15 % of a frame.
 struct BatchBuffers {
-  std::vector<PendingPrim> pending;
-  std::vector<uint32_t> slot;
-  std::vector<TriangleSetup> triangles;
-  std::vector<LineSetup> lines;
-  std::vector<PointSetup> points;
+  BatchVector<PendingPrim> pending;
+  BatchVector<uint32_t> slot;
+  BatchVector<TriangleSetup> triangles;
+  BatchVector<LineSetup> lines;
+  BatchVector<PointSetup> points;
   std::vector<ChunkBins> bins;
   std::vector<WorkUnit> work;
   std::vector<uint64_t> tile_load;
@@ -133,7 +141,7 @@ class Rasterizer {
         work_(buffers.work),
         tile_load_(buffers.tile_load) {
     pending_.clear();
-    ts_ = opt.tile_size;
+    ts_ = opt_.tile_size;
     tiles_x_ = (fb.width() + ts_ - 1) / ts_;
     tiles_y_ = (fb.height() + ts_ - 1) / ts_;
     // Kernels are chosen once per state, not per pixel (fast_paths_p.h);
@@ -422,11 +430,11 @@ class Rasterizer {
   RasterOptions opt_;
   int ts_, tiles_x_, tiles_y_;
   std::vector<detail::StateKernels> kernels_;  // per DrawList state
-  std::vector<PendingPrim>& pending_;
-  std::vector<uint32_t>& slot_;
-  std::vector<TriangleSetup>& triangles_;
-  std::vector<LineSetup>& lines_;
-  std::vector<PointSetup>& points_;
+  BatchVector<PendingPrim>& pending_;
+  BatchVector<uint32_t>& slot_;
+  BatchVector<TriangleSetup>& triangles_;
+  BatchVector<LineSetup>& lines_;
+  BatchVector<PointSetup>& points_;
   std::vector<ChunkBins>& bins_;
   std::vector<WorkUnit>& work_;
   std::vector<uint64_t>& tile_load_;
