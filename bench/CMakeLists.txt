@@ -18,3 +18,6 @@ if(REFSPLAT_WITH_MPI)
 endif()
 add_executable(bench_scaling bench_scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE refsplat benchmark::benchmark)
+# The machine's thread-scaling ceiling (SMT siblings show here).
+add_executable(bench_machine bench_machine.cpp)
+target_link_libraries(bench_machine PRIVATE benchmark::benchmark)
