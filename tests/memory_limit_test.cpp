@@ -11,6 +11,7 @@
 #include "raster/framebuffer.h"
 #include "splat/kernels.h"
 #include "splat/vector_icons.h"
+#include "util/bulk_allocator.h"
 #include "util/memory_limit.h"
 #include "volume/procedural.h"
 
@@ -90,4 +91,48 @@ TEST(MemoryLimit, AMalformedLimitIsAnErrorNotTheDefault) {
 }
 
 }  // namespace
+}  // namespace refsplat
+
+namespace refsplat {
+
+// The bulk blocks kept for reuse (util/bulk_allocator.h): a block freed is
+// handed out again for a request of its size (up to twice it), and before a
+// fresh block is allocated as many bytes are given back, smallest first, as
+// it takes, so that the cache never raises the peak and a small miss does
+// not drop the large blocks.
+TEST(BulkBlocks, AreReusedAndNeverHeldBesideAFreshBlock) {
+  if (bulk_cache_limit() == 0) GTEST_SKIP() << "AddressSanitizer: nothing is kept";
+  bulk_release_cached();
+  const size_t kb = size_t(1) << 10, mb = size_t(1) << 20;
+  void* a = bulk_allocate(3 * mb);
+  static_cast<char*>(a)[0] = 1;
+  bulk_free(a, 3 * mb);
+  EXPECT_EQ(bulk_cached_bytes(), 4 * mb);  // rounded to huge pages
+  void* b = bulk_allocate(3 * mb + 1);
+  EXPECT_EQ(b, a);
+  EXPECT_EQ(bulk_cached_bytes(), 0u);
+  bulk_free(b, 3 * mb + 1);
+  // 320 KB blocks (rounded to 64 KB): the 4 MB one is more than twice that,
+  // so it is given back for the first of them.
+  void* d = bulk_allocate(300 * kb);
+  void* d2 = bulk_allocate(300 * kb);
+  EXPECT_EQ(bulk_cached_bytes(), 0u);
+  void* c = bulk_allocate(9 * mb);
+  bulk_free(d, 300 * kb);
+  bulk_free(d2, 300 * kb);
+  bulk_free(c, 9 * mb);
+  EXPECT_EQ(bulk_cached_bytes(), 640 * kb + 10 * mb);
+  // A 128 KB miss gives back one 320 KB block, not the 10 MB one.
+  void* g = bulk_allocate(128 * kb);
+  EXPECT_EQ(bulk_cached_bytes(), 320 * kb + 10 * mb);
+  bulk_free(g, 128 * kb);
+  EXPECT_EQ(bulk_cached_bytes(), 448 * kb + 10 * mb);
+  // Blocks under 64 KB are not kept.
+  void* e = bulk_allocate(1000);
+  bulk_free(e, 1000);
+  EXPECT_EQ(bulk_cached_bytes(), 448 * kb + 10 * mb);
+  bulk_release_cached();
+  EXPECT_EQ(bulk_cached_bytes(), 0u);
+}
+
 }  // namespace refsplat

@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -41,10 +42,17 @@ struct BlockCache {
   std::unordered_map<void*, size_t> sizes;   // every block handed out: its size
   size_t cached = 0;
 
-  void release_all() {
-    for (const auto& [bytes, p] : free_blocks) std::free(p);
-    free_blocks.clear();
-    cached = 0;
+  void release_all() { release(SIZE_MAX); }
+  // Gives back the smallest blocks until at least `bytes` are freed.
+  void release(size_t bytes) {
+    size_t freed = 0;
+    while (freed < bytes && !free_blocks.empty()) {
+      const auto it = free_blocks.begin();
+      std::free(it->second);
+      freed += it->first;
+      cached -= it->first;
+      free_blocks.erase(it);
+    }
   }
 };
 
@@ -61,14 +69,23 @@ void bulk_release_cached() noexcept {
   c.release_all();
 }
 
+size_t bulk_cache_limit() noexcept { return kCacheBytes; }
+
+size_t bulk_cached_bytes() noexcept {
+  BlockCache& c = cache();
+  std::lock_guard lock(c.mutex);
+  return c.cached;
+}
+
 void* bulk_allocate(size_t bytes) {
   if (bytes < kCachedBlock) return ::operator new(bytes);
   const size_t align = bytes < kHugePage ? kCachedBlock : kHugePage;
   const size_t rounded = (bytes + align - 1) & ~(align - 1);
   BlockCache& c = cache();
   std::lock_guard lock(c.mutex);
-  // A cached block of this size up to twice it; when there is none, the
-  // cache is emptied first, so that memory never holds both.
+  // A cached block of this size up to twice it; when there is none, as
+  // many bytes are given back first as are allocated afresh, so that the
+  // cache never raises the peak that the blocks once in use set.
   if (auto it = c.free_blocks.lower_bound(rounded); it != c.free_blocks.end() && it->first <= 2 * rounded) {
     void* p = it->second;
     c.cached -= it->first;
@@ -76,7 +93,7 @@ void* bulk_allocate(size_t bytes) {
     c.free_blocks.erase(it);
     return p;
   }
-  c.release_all();
+  c.release(rounded);
   void* p = std::aligned_alloc(align, rounded);
   if (p == nullptr) throw std::bad_alloc();
   // A hint: without transparent huge pages it changes nothing.

@@ -24,6 +24,10 @@ void bulk_free(void* p, size_t bytes) noexcept;
 // frame's chunks and an animation's frames do not fault their pages in
 // afresh; this gives them back to the system now.
 void bulk_release_cached() noexcept;
+// The bytes kept now, and at most (1 GiB; 0 under AddressSanitizer, where
+// nothing is kept).
+size_t bulk_cached_bytes() noexcept;
+size_t bulk_cache_limit() noexcept;
 
 template <class T>
 struct BulkAllocator {
