@@ -199,15 +199,11 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
                                                  : plane_v(t.color[k], X, Y));
         }
         if constexpr (kTextured) {
-          // Every lane's taps are loaded, the lanes past the span's end too:
-          // their coordinates went through the wrap like the others', so
-          // their entries lie in the table (raw in [-1, n - 1]).
-          __m256 e[8];
+          alignas(32) int off[8];
           __m256 cw0, cw1;
           if (aligned) {
-            const float* row_taps = tap_data + row_base;
-            const int* co = col_off + (px - r.x0);
-            for (int k = 0; k < 8; ++k) e[k] = _mm256_loadu_ps(row_taps + co[k]);
+            const __m256i co = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(col_off + (px - r.x0)));
+            _mm256_store_si256(reinterpret_cast<__m256i*>(off), _mm256_add_epi32(co, _mm256_set1_epi32(row_base)));
             cw0 = _mm256_loadu_ps(col_w0 + (px - r.x0));
             cw1 = _mm256_loadu_ps(col_w1 + (px - r.x0));
           } else {
@@ -229,10 +225,10 @@ __attribute__((target("avx2"))) uint64_t raster_avx2(const TriangleSetup& t, con
             const __m256i entry =
                 _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(ti, one_i), _mm256_set1_epi32(row_entries)),
                                  _mm256_add_epi32(si, one_i));
-            alignas(32) int off[8];
             _mm256_store_si256(reinterpret_cast<__m256i*>(off), _mm256_mullo_epi32(entry, _mm256_set1_epi32(stride)));
-            for (int k = 0; k < 8; ++k) e[k] = _mm256_loadu_ps(tap_data + off[k]);
           }
+          __m256 e[8];
+          for (int k = 0; k < 8; ++k) e[k] = _mm256_loadu_ps(tap_data + off[k < valid ? k : 0]);
           transpose8(e);  // e[0..7] = t00L t00A t10L t10A t01L t01A t11L t11A
           const __m256 w00 = _mm256_mul_ps(cw0, rw0), w10 = _mm256_mul_ps(cw1, rw0);
           const __m256 w01 = _mm256_mul_ps(cw0, rw1), w11 = _mm256_mul_ps(cw1, rw1);

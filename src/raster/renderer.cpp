@@ -11,8 +11,8 @@
 //     does not depend on thread count, tile size, chunking or batching.
 #include "raster/renderer.h"
 
-#include <tbb/global_control.h>
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -141,7 +141,7 @@ class Rasterizer {
         work_(buffers.work),
         tile_load_(buffers.tile_load) {
     pending_.clear();
-    ts_ = opt_.tile_size;
+    ts_ = opt.tile_size;
     tiles_x_ = (fb.width() + ts_ - 1) / ts_;
     tiles_y_ = (fb.height() + ts_ - 1) / ts_;
     // Kernels are chosen once per state, not per pixel (fast_paths_p.h);
@@ -399,8 +399,9 @@ class Rasterizer {
   // The raster tasks of one batch: a tile each, and heavy tiles cut into
   // strips of rows. A batch's primitives are neighbours in the octree order,
   // so most of its work falls in a few tiles; one task per tile left the
-  // other threads idle at each batch's end (two threads drew the tornado
-  // splats only 1.5x as fast as one). Strips are disjoint pixels, and each
+  // other threads idle at each batch's end (in the tornado splat frame the
+  // largest tile, summed over the batches, was half the raster's work).
+  // Strips are disjoint pixels, and each
   // walks its tile's bin in submission order, so every pixel still sees its
   // primitives in order: the image does not depend on the cut.
   void plan_work(size_t chunks, size_t tiles) {
