@@ -97,8 +97,10 @@ TEST(Determinism, PathFromEnvironment) {
   ::setenv("REFSPLAT_REFERENCE", "1", 1);
   EXPECT_EQ(raster_path_from_environment(), RasterPath::Reference);
   ::setenv("REFSPLAT_REFERENCE", "0", 1);
-  EXPECT_EQ(raster_path_from_environment(), RasterPath::Simd);
+  EXPECT_EQ(raster_path_from_environment(), RasterPath::Wide);
   ::unsetenv("REFSPLAT_REFERENCE");
+  EXPECT_EQ(raster_path_from_environment(), RasterPath::Wide);
+  ::setenv("REFSPLAT_RASTER_PATH", "simd", 1);
   EXPECT_EQ(raster_path_from_environment(), RasterPath::Simd);
   ::setenv("REFSPLAT_RASTER_PATH", "scalar", 1);
   EXPECT_EQ(raster_path_from_environment(), RasterPath::Scalar);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "raster/fast_paths_p.h"
 #include "test_util.h"
 
 using namespace refsplat;
@@ -95,7 +96,7 @@ TEST(RasterPaths, FastEqualsReferenceOnRandomSplatStreams) {
       const RasterStats sa = rasterize(dl, a, ref);
       EXPECT_EQ(sa.fast_path_primitives, 0u);
       EXPECT_EQ(sa.paired_quads, 0u);
-      for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd}) {
+      for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd, RasterPath::Wide}) {
         RasterOptions fast;
         fast.threads = 2;
         fast.tile_size = 32;
@@ -111,6 +112,39 @@ TEST(RasterPaths, FastEqualsReferenceOnRandomSplatStreams) {
       }
     }
   }
+}
+
+// Each tier draws with its own table, so that the tier comparisons above
+// really compare different code, wherever the CPU runs it.
+TEST(RasterPaths, EachTierSelectsItsOwnKernels) {
+  using namespace detail;
+  const Texture tex = Texture::from_u8(TexFormat::LuminanceAlpha, 4, 4, std::vector<uint8_t>(32, 128));
+  PipelineState st;
+  st.blend_enable = true;
+  st.blend_src = BlendFactor::SrcAlpha;
+  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  st.texture_enable = true;
+  st.env_mode = TexEnvMode::Blend;
+  st.depth_test = true;
+  st.depth_func = CompareFunc::Less;
+  st.depth_write = true;
+  st.min_filter = st.mag_filter = TexFilter::Linear;
+  const size_t i = triangle_index(TexKind::LA_Blend, BlendKind::Over, DepthKind::LessWrite, false);
+  EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Reference).triangle, nullptr);
+  EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Scalar).triangle, kScalarTriangleKernels[i]);
+  const TriangleRasterFn scalar = kScalarTriangleKernels[i];
+  const TriangleRasterFn simd = cpu_has_simd() ? kSimdTriangleKernels[i] : scalar;
+  const TriangleRasterFn wide = cpu_has_wide() ? kWideTriangleKernels[i] : simd;
+  EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Simd).triangle, simd);
+  EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Wide).triangle, wide);
+  if (cpu_has_simd()) EXPECT_NE(simd, scalar);
+  if (cpu_has_wide()) EXPECT_NE(wide, simd);
+  // A class only the scalar tier covers falls back to it from both SIMD tiers.
+  st.env_mode = TexEnvMode::Modulate;
+  const Texture rgba = Texture::from_u8(TexFormat::Rgba, 2, 2, std::vector<uint8_t>(16, 200));
+  const size_t j = triangle_index(TexKind::RGBA_Modulate, BlendKind::Over, DepthKind::LessWrite, false);
+  EXPECT_EQ(select_kernels(st, &rgba, ColorFormat::Float32, RasterPath::Wide).triangle, kScalarTriangleKernels[j]);
+  if (!cpu_has_wide()) GTEST_SKIP() << "this CPU has no AVX-512: the wide tier ran as the simd tier";
 }
 
 // Smooth lines alone, the geometry the row kernel finds hardest: axis-aligned
@@ -164,7 +198,7 @@ TEST(RasterPaths, SmoothLinesFastEqualsReference) {
     ref.path = RasterPath::Reference;
     Framebuffer a(dl.width(), dl.height(), f);
     const RasterStats sa = rasterize(dl, a, ref);
-    for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd})
+    for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd, RasterPath::Wide})
       for (int tile : {16, 256}) {
         RasterOptions fast;
         fast.tile_size = tile;

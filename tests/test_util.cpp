@@ -152,7 +152,7 @@ std::string compare_tiers(const DrawList& dl, ColorFormat format, const std::str
   RasterOptions ref = base;
   ref.path = RasterPath::Reference;
   std::string out;
-  for (RasterPath p : {RasterPath::Scalar, RasterPath::Simd}) {
+  for (RasterPath p : {RasterPath::Scalar, RasterPath::Simd, RasterPath::Wide}) {
     RasterOptions o = base;
     o.path = p;
     const std::string r = compare_renders(dl, format, ref, o, name + "-" + to_string(p));

@@ -40,7 +40,7 @@ std::string first_difference(const Framebuffer& a, const Framebuffer& b);
 DrawList drawlist_prefix(const DrawList& dl, uint64_t primitives);
 
 // Every raster tier, for tests that run them against each other.
-constexpr RasterPath kAllPaths[] = {RasterPath::Reference, RasterPath::Scalar, RasterPath::Simd};
+constexpr RasterPath kAllPaths[] = {RasterPath::Reference, RasterPath::Scalar, RasterPath::Simd, RasterPath::Wide};
 
 // Renders dl under options a and b. When the framebuffers agree (colour and
 // depth, byte for byte) returns "". Otherwise bisects the DrawList to the

@@ -44,8 +44,8 @@ void add_raster_flags(CLI::App* cmd, RasterFlags& f, bool with_format = true) {
   cmd->add_option("--tile", f.tile, "tile size in pixels")->check(CLI::Range(4, 1024))->capture_default_str();
   cmd->add_option("--batch", f.batch, "primitives per binning batch")->check(CLI::Range(1, 1 << 28))->capture_default_str();
   cmd->add_flag("--reference", f.reference, "force the generic reference raster path (the same as --path reference)");
-  cmd->add_option("--path", f.path, "raster kernel tier: reference, scalar or simd (default: simd, or REFSPLAT_RASTER_PATH)")
-      ->check(CLI::IsMember({"reference", "scalar", "simd"}));
+  cmd->add_option("--path", f.path, "raster kernel tier: reference, scalar, simd or wide (default: wide, or REFSPLAT_RASTER_PATH)")
+      ->check(CLI::IsMember({"reference", "scalar", "simd", "wide"}));
   cmd->add_flag("--alpha", f.alpha, "keep the framebuffer's alpha channel in the image (default: RGB)");
   if (with_format)
     cmd->add_option("--framebuffer", f.format, "colour buffer: float (32-bit) or unorm8 (8-bit, as a GPU read-back)")

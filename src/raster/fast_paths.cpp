@@ -30,20 +30,33 @@ bool cpu_has_simd() {
 #endif
 }
 
+bool cpu_has_wide() {
+#if defined(__x86_64__)
+  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+  return avx512;
+#else
+  return false;
+#endif
+}
+
 StateKernels select_kernels(const PipelineState& st, const Texture* tex, ColorFormat fb_format, RasterPath path) {
   StateKernels k;
   StateKey key;
   if (path == RasterPath::Reference || !classify_fragment_state(st, key.blend, key.depth)) return k;
   key.unorm8 = fb_format == ColorFormat::Unorm8;
   key.smooth = st.line_smooth;
-  const bool simd = path == RasterPath::Simd && cpu_has_simd();
+  const bool wide = path == RasterPath::Wide && cpu_has_wide();
+  const bool simd = (path == RasterPath::Simd || path == RasterPath::Wide) && cpu_has_simd();
   const size_t li = line_index(key.blend, key.depth, key.unorm8, key.smooth);
   if (simd) k.line = kSimdLineKernels[li];
   if (k.line == nullptr) k.line = kScalarLineKernels[li];
   if (!classify_texture(st, tex, key.tex)) return k;
   if (key.tex != TexKind::None) k.taps = tap_table_for(*tex, st.wrap_s, st.wrap_t, st.border_color);
   const size_t ti = triangle_index(key.tex, key.blend, key.depth, key.unorm8);
-  if (simd && (key.tex == TexKind::None || k.taps != nullptr)) k.triangle = kSimdTriangleKernels[ti];
+  const bool have_taps = key.tex == TexKind::None || k.taps != nullptr;
+  if (wide && have_taps) k.triangle = kWideTriangleKernels[ti];
+  if (k.triangle == nullptr && simd && have_taps) k.triangle = kSimdTriangleKernels[ti];
   if (k.triangle == nullptr) k.triangle = kScalarTriangleKernels[ti];
   return k;
 }

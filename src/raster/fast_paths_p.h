@@ -4,13 +4,14 @@
 // per state (never per pixel) and indexes one table per primitive kind and
 // tier, built at compile time by the file that holds the kernels:
 //
-//   tier     triangles                                lines
-//   scalar   kScalarTriangleKernels (fast_triangle)   kScalarLineKernels (line_raster)
-//   simd     kSimdTriangleKernels (fast_triangle_avx2) kSimdLineKernels (line_raster, smooth_line_avx2)
+//   tier     triangles                                   lines
+//   scalar   kScalarTriangleKernels (fast_triangle)      kScalarLineKernels (line_raster)
+//   simd     kSimdTriangleKernels (fast_triangle_avx2)   kSimdLineKernels (line_raster, smooth_line_avx2)
+//   wide     kWideTriangleKernels (fast_triangle_avx512) none yet: the simd tier's
 //
 // select_kernels() looks a state up in the tables of the requested tier
-// (RasterOptions::path) and falls back tier by tier: simd -> scalar ->
-// reference. Every kernel computes exactly the reference path's bits
+// (RasterOptions::path) and falls back tier by tier: wide -> simd -> scalar
+// -> reference. Every kernel computes exactly the reference path's bits
 // (tests/raster_paths_test.cpp runs all tiers against each other).
 #pragma once
 
@@ -79,11 +80,14 @@ using LineKernels = std::array<LineRasterFn, kLineKeys>;
 // kernels of textured classes read the texture's tap table and need one.
 extern const TriangleKernels kScalarTriangleKernels;
 extern const TriangleKernels kSimdTriangleKernels;
+extern const TriangleKernels kWideTriangleKernels;
 extern const LineKernels kScalarLineKernels;
 extern const LineKernels kSimdLineKernels;
 
-// True when this CPU runs the SIMD tier's kernels (AVX2).
+// True when this CPU runs the simd tier's kernels (AVX2).
 bool cpu_has_simd();
+// True when this CPU runs the wide tier's kernels (AVX-512 F, BW, DQ, VL).
+bool cpu_has_wide();
 
 struct StateKernels {
   TriangleRasterFn triangle = nullptr;  // null: the reference path

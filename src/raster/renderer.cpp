@@ -40,6 +40,8 @@ const char* to_string(RasterPath p) {
       return "scalar";
     case RasterPath::Simd:
       return "simd";
+    case RasterPath::Wide:
+      return "wide";
   }
   return "?";
 }
@@ -48,7 +50,8 @@ RasterPath raster_path_from_string(const std::string& name) {
   if (name == "reference") return RasterPath::Reference;
   if (name == "scalar") return RasterPath::Scalar;
   if (name == "simd") return RasterPath::Simd;
-  throw std::invalid_argument("unknown raster path '" + name + "' (known: reference, scalar, simd)");
+  if (name == "wide") return RasterPath::Wide;
+  throw std::invalid_argument("unknown raster path '" + name + "' (known: reference, scalar, simd, wide)");
 }
 
 RasterPath raster_path_from_environment() {
@@ -56,7 +59,7 @@ RasterPath raster_path_from_environment() {
     return raster_path_from_string(v);
   const char* r = std::getenv("REFSPLAT_REFERENCE");
   if (r != nullptr && r[0] != '\0' && std::string(r) != "0") return RasterPath::Reference;
-  return RasterPath::Simd;
+  return RasterPath::Wide;
 }
 
 RasterPath default_raster_path() {

@@ -17,14 +17,15 @@ namespace refsplat {
 enum class RasterPath : uint8_t {
   Reference,  // the generic reference path for every primitive
   Scalar,     // the specialised scalar kernels where a state class has one
-  Simd,       // the SIMD (AVX2) kernels where the class and the CPU have one, else scalar
+  Simd,       // the 8-lane SIMD (AVX2) kernels where the class and the CPU have one, else scalar
+  Wide,       // the 16-lane SIMD (AVX-512) kernels where the class and the CPU have one, else simd
 };
 const char* to_string(RasterPath p);
-// Throws std::invalid_argument for a name other than reference, scalar, simd.
+// Throws std::invalid_argument for a name other than reference, scalar, simd, wide.
 RasterPath raster_path_from_string(const std::string& name);
 
-// The default tier: simd, unless the environment says otherwise:
-// REFSPLAT_RASTER_PATH=reference|scalar|simd, or REFSPLAT_REFERENCE=1 (the
+// The default tier: wide, unless the environment says otherwise:
+// REFSPLAT_RASTER_PATH=reference|scalar|simd|wide, or REFSPLAT_REFERENCE=1 (the
 // older spelling of reference). Read once per process.
 RasterPath default_raster_path();
 
@@ -60,7 +61,7 @@ struct RasterStats {
 RasterStats rasterize(const DrawList& dl, Framebuffer& fb, const RasterOptions& options = {});
 
 // The tier REFSPLAT_RASTER_PATH / REFSPLAT_REFERENCE ask for, read now
-// (default_raster_path() reads it once); simd when they ask for nothing.
+// (default_raster_path() reads it once); wide when they ask for nothing.
 // Throws std::invalid_argument for an unknown REFSPLAT_RASTER_PATH.
 RasterPath raster_path_from_environment();
 

@@ -23,7 +23,7 @@ namespace {
 
 void print_hashes(const std::string& name, const DrawList& dl) {
   const std::pair<RasterPath, const char*> paths[] = {
-      {RasterPath::Reference, "reference"}, {RasterPath::Scalar, "scalar"}, {RasterPath::Simd, "simd"}};
+      {RasterPath::Reference, "reference"}, {RasterPath::Scalar, "scalar"}, {RasterPath::Simd, "simd"}, {RasterPath::Wide, "wide"}};
   for (const auto& [path, path_name] : paths)
     for (const ColorFormat format : {ColorFormat::Float32, ColorFormat::Unorm8}) {
       Framebuffer fb(dl.width(), dl.height(), format);

@@ -1,0 +1,150 @@
+// The wide tier's span kernels: fast_triangle_simd_p.h at sixteen lanes,
+// compiled for AVX-512 (F, BW, DQ, VL; no FMA: mul and add stay separate).
+// A splat's rows of up to 16 pixels take one group instead of two, masks are
+// registers and masked loads and stores are single instructions.
+//
+// As in fast_triangle_avx2.cpp, every header is included before the target
+// region opens and the kernels have internal linkage; they are selected
+// only when the CPU reports the four extensions (cpu_has_wide()).
+#include <cstdint>
+#include <utility>
+
+#include "raster/fast_paths_p.h"
+#include "raster/fragment_classes_p.h"
+#include "raster/texture_sample_p.h"
+#include "raster/texture_taps_p.h"
+#include "raster/tile_raster_p.h"
+
+#if defined(__x86_64__)
+
+#if !defined(__clang__)
+// GCC 12's AVX-512 intrinsics start from _mm512_undefined_*() and trip a
+// false -Wmaybe-uninitialized (GCC bug 105593, fixed in GCC 13).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <immintrin.h>
+
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,avx512f,avx512bw,avx512dq,avx512vl"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2,avx512f,avx512bw,avx512dq,avx512vl")
+#endif
+
+namespace refsplat::detail {
+
+namespace {
+
+#define OP [[gnu::always_inline]] static inline
+
+// Sixteen lanes; a mask is a mask register, one bit per lane.
+struct Avx512 {
+  static constexpr int W = 16;
+  using V = __m512;
+  using I = __m512i;
+  using M = __mmask16;
+
+  OP V set1(float v) { return _mm512_set1_ps(v); }
+  OP I seti(int v) { return _mm512_set1_epi32(v); }
+  OP V iota() { return _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15); }
+  OP V add(V a, V b) { return _mm512_add_ps(a, b); }
+  OP V sub(V a, V b) { return _mm512_sub_ps(a, b); }
+  OP V mul(V a, V b) { return _mm512_mul_ps(a, b); }
+  OP V div(V a, V b) { return _mm512_div_ps(a, b); }
+  OP V floor(V a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+  OP V abs(V a) { return _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(a), _mm512_set1_epi32(0x7fffffff))); }
+  OP I cvtt(V a) { return _mm512_cvttps_epi32(a); }
+  OP V cvt(I a) { return _mm512_cvtepi32_ps(a); }
+  OP I iadd(I a, I b) { return _mm512_add_epi32(a, b); }
+  OP I imul(I a, I b) { return _mm512_mullo_epi32(a, b); }
+  OP void store_i(int* p, I v) { _mm512_store_si512(p, v); }
+
+  OP M lt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  OP M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+  OP M le(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+  OP V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
+  OP M both(M a, M b) { return M(a & b); }
+  OP bool none(M m) { return m == 0; }
+  OP bool all(M m) { return m == 0xffff; }
+  OP M first(int valid) { return M((1u << valid) - 1u); }  // valid in 1..16
+  OP V load(const float* p, M m, bool full) { return full ? _mm512_loadu_ps(p) : _mm512_maskz_loadu_ps(m, p); }
+  OP void store(float* p, M m, V v, bool full) {
+    if (full)
+      _mm512_storeu_ps(p, v);
+    else
+      _mm512_mask_storeu_ps(p, m, v);
+  }
+
+  // One 32-byte load per pixel (lanes past the span load pixel 0's entry):
+  // pixels k and k + 8 share a register, the 128-bit lanes are transposed
+  // 4x4 as in the eight-lane kernel, and one two-source permute per output
+  // puts the sixteen pixels in order.
+  OP void load_taps(const float* data, const int* off, int valid, V e[8]) {
+    V r[8];
+    for (int k = 0; k < 8; ++k) {
+      const __m256 lo = _mm256_loadu_ps(data + off[k < valid ? k : 0]);
+      const __m256 hi = _mm256_loadu_ps(data + off[k + 8 < valid ? k + 8 : 0]);
+      r[k] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
+    }
+    const V t0 = _mm512_unpacklo_ps(r[0], r[1]), t1 = _mm512_unpackhi_ps(r[0], r[1]);
+    const V t2 = _mm512_unpacklo_ps(r[2], r[3]), t3 = _mm512_unpackhi_ps(r[2], r[3]);
+    const V t4 = _mm512_unpacklo_ps(r[4], r[5]), t5 = _mm512_unpackhi_ps(r[4], r[5]);
+    const V t6 = _mm512_unpacklo_ps(r[6], r[7]), t7 = _mm512_unpackhi_ps(r[6], r[7]);
+    const V s0 = _mm512_shuffle_ps(t0, t2, 0x44), s1 = _mm512_shuffle_ps(t0, t2, 0xee);
+    const V s2 = _mm512_shuffle_ps(t1, t3, 0x44), s3 = _mm512_shuffle_ps(t1, t3, 0xee);
+    const V s4 = _mm512_shuffle_ps(t4, t6, 0x44), s5 = _mm512_shuffle_ps(t4, t6, 0xee);
+    const V s6 = _mm512_shuffle_ps(t5, t7, 0x44), s7 = _mm512_shuffle_ps(t5, t7, 0xee);
+    // s0's 128-bit lanes: value 0 of pixels 0-3, value 4 of 0-3, value 0 of
+    // 8-11, value 4 of 8-11; s4 the same for pixels 4-7 and 12-15.
+    const I even = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
+    const I odd = _mm512_setr_epi32(4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31);
+    e[0] = _mm512_permutex2var_ps(s0, even, s4);
+    e[1] = _mm512_permutex2var_ps(s1, even, s5);
+    e[2] = _mm512_permutex2var_ps(s2, even, s6);
+    e[3] = _mm512_permutex2var_ps(s3, even, s7);
+    e[4] = _mm512_permutex2var_ps(s0, odd, s4);
+    e[5] = _mm512_permutex2var_ps(s1, odd, s5);
+    e[6] = _mm512_permutex2var_ps(s2, odd, s6);
+    e[7] = _mm512_permutex2var_ps(s3, odd, s7);
+  }
+
+  // The destination bytes of a group as sixteen ints (zero past the span).
+  OP I load_u8(const uint8_t* p, int valid) {
+    const __m128i b = valid == 16 ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)) : _mm_maskz_loadu_epi8(first(valid), p);
+    return _mm512_cvtepu8_epi32(b);
+  }
+  // result (0..255, so the narrowing is exact) where pass; other bytes untouched.
+  OP void store_u8(uint8_t* p, I /*old*/, I result, M pass, int /*valid*/) {
+    _mm_mask_storeu_epi8(p, pass, _mm512_cvtepi32_epi8(result));
+  }
+};
+
+#undef OP
+
+}  // namespace
+
+}  // namespace refsplat::detail
+
+#include "raster/fast_triangle_simd_p.h"
+
+namespace refsplat::detail {
+
+constinit const TriangleKernels kWideTriangleKernels = make_simd_table<Avx512>(std::make_index_sequence<kTriangleKeys>{});
+
+}  // namespace refsplat::detail
+
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+
+#else  // not x86-64: no AVX-512 kernels; every entry empty, so the simd or scalar tier draws (the same bytes)
+
+namespace refsplat::detail {
+
+constinit const TriangleKernels kWideTriangleKernels{};
+
+}  // namespace refsplat::detail
+
+#endif
