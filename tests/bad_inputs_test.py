@@ -240,7 +240,7 @@ cases = [
      "--drawlist-chunk-mb: Value -1 not in range"),
     ("flag-tile-3", ["render", *EX, "-o", O("x.png"), "--tile", "3"], USAGE, "--tile: Value 3 not in range"),
     ("flag-frames-0", ["animate", *EX, "--frames", "0", "-o", O("f%d.png")], USAGE, "--frames: Value 0 not in range"),
-    ("flag-path-unknown", ["render", *EX, "-o", O("x.png"), "--path", "fast"], USAGE, "--path: fast not in {reference,scalar,simd}"),
+    ("flag-path-unknown", ["render", *EX, "-o", O("x.png"), "--path", "fast"], USAGE, "--path: fast not in {reference,scalar,simd,wide}"),
     ("flag-memory-limit-bad", ["--memory-limit", "lots", "render", *EX, "-o", O("x.png")], USAGE,
      "--memory-limit: 'lots' is not a size"),
     ("flag-render-no-output", ["render", *EX], USAGE, "--output is required"),
