@@ -12,18 +12,14 @@
 #include "raster/fragment_classes_p.h"
 #include "raster/texture_sample_p.h"
 #include "raster/texture_taps_p.h"
+#include "raster/simd_target_p.h"
 #include "raster/tile_raster_p.h"
 
 #if defined(__x86_64__)
 
 #include <immintrin.h>
 
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2")
-#endif
+REFSPLAT_TARGET_PUSH("avx2")
 
 namespace refsplat::detail {
 
@@ -129,19 +125,12 @@ struct Avx2 {
 
 }  // namespace refsplat::detail
 
-#include "raster/fast_triangle_simd_p.h"
+#include "raster/fast_triangle_simd_p.h"  // the kernels, for Avx2
 
-namespace refsplat::detail {
+constinit const refsplat::detail::TriangleKernels refsplat::detail::kSimdTriangleKernels =
+    make_simd_table<Avx2>(std::make_index_sequence<kTriangleKeys>{});
 
-constinit const TriangleKernels kSimdTriangleKernels = make_simd_table<Avx2>(std::make_index_sequence<kTriangleKeys>{});
-
-}  // namespace refsplat::detail
-
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+REFSPLAT_TARGET_POP()
 
 #else  // not x86-64: no AVX2 kernels; every entry empty, so the scalar tier draws (the same bytes)
 

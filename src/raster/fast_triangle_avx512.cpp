@@ -13,6 +13,7 @@
 #include "raster/fragment_classes_p.h"
 #include "raster/texture_sample_p.h"
 #include "raster/texture_taps_p.h"
+#include "raster/simd_target_p.h"
 #include "raster/tile_raster_p.h"
 
 #if defined(__x86_64__)
@@ -24,12 +25,7 @@
 #endif
 #include <immintrin.h>
 
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2,avx512f,avx512bw,avx512dq,avx512vl"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2,avx512f,avx512bw,avx512dq,avx512vl")
-#endif
+REFSPLAT_TARGET_PUSH("avx2,avx512f,avx512bw,avx512dq,avx512vl")
 
 namespace refsplat::detail {
 
@@ -125,19 +121,12 @@ struct Avx512 {
 
 }  // namespace refsplat::detail
 
-#include "raster/fast_triangle_simd_p.h"
+#include "raster/fast_triangle_simd_p.h"  // the kernels, for Avx512
 
-namespace refsplat::detail {
+constinit const refsplat::detail::TriangleKernels refsplat::detail::kWideTriangleKernels =
+    make_simd_table<Avx512>(std::make_index_sequence<kTriangleKeys>{});
 
-constinit const TriangleKernels kWideTriangleKernels = make_simd_table<Avx512>(std::make_index_sequence<kTriangleKeys>{});
-
-}  // namespace refsplat::detail
-
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+REFSPLAT_TARGET_POP()
 
 #else  // not x86-64: no AVX-512 kernels; every entry empty, so the simd or scalar tier draws (the same bytes)
 
