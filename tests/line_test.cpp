@@ -102,6 +102,38 @@ TEST(AliasedLine, ZeroLengthProducesNothing) {
   EXPECT_TRUE(hits(test::render(dl)).empty());
 }
 
+// The fast tiers test only the minor candidates a column's piece of the
+// segment can reach, the reference a whole row more on each side
+// (line_raster.cpp, minor_candidates()). Lines on the hardest geometry for
+// that bound: ends on pixel centres, edges and sub-pixel steps, axis-aligned,
+// exact diagonal, k/4 and random directions, several widths. Counting blend,
+// so that a missed or an extra fragment shows.
+TEST(AliasedLine, NarrowCandidatesDrawTheReferencesFragments) {
+  test::Rng rng{77};
+  DrawList dl(300, 200);
+  const float grid[] = {0.0f, 0.5f, 1.0f / 256, 0.25f, 127.0f / 256, 129.0f / 256, 0.75f};
+  for (int width : {1, 2, 3, 4}) {
+    dl.set_state(counting(float(width)));
+    for (int k = 0; k < 600; ++k) {
+      const float ax = float(rng.index(290)) + grid[rng.index(7)], ay = float(rng.index(190)) + grid[rng.index(7)];
+      const int dir = rng.index(5);
+      const float len = float(rng.index(12)) + grid[rng.index(7)];
+      float dx = rng.range(-1, 1), dy = rng.range(-1, 1);
+      if (dir == 0) dy = 0;                             // horizontal
+      if (dir == 1) dx = 0;                             // vertical
+      if (dir == 2) dy = rng.coin() ? dx : -dx;         // exact diagonal
+      if (dir == 3) dy = dx * float(rng.index(5)) / 4;  // slopes k/4
+      const float n = std::max(std::fabs(dx), std::fabs(dy));
+      if (n == 0) continue;
+      dl.line(L(ax, ay), L(ax + len * dx / n, ay + len * dy / n));
+    }
+  }
+  for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+    const std::string r = test::compare_tiers(dl, f, "aliased-candidates");
+    EXPECT_TRUE(r.empty()) << r;
+  }
+}
+
 TEST(AliasedLine, WideLinesReplicateInTheMinorDirection) {
   DrawList dl(32, 32);
   dl.set_state(counting(3));

@@ -10,9 +10,9 @@
 
 #include "raster/fast_paths_p.h"
 #include "raster/fragment_classes_p.h"
+#include "raster/simd_target_p.h"
 #include "raster/texture_sample_p.h"
 #include "raster/texture_taps_p.h"
-#include "raster/simd_target_p.h"
 #include "raster/tile_raster_p.h"
 
 #if defined(__x86_64__)

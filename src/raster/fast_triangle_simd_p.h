@@ -11,8 +11,8 @@
 // the kernels agree with the reference bit for bit at every width
 // (raster_paths_test).
 //
-// Include this header only inside a `#pragma GCC target` region, after
-// every other header: everything here is compiled for that region's ISA and
+// Include this header only inside a REFSPLAT_TARGET_PUSH() region
+// (simd_target_p.h), after every other header: everything here is compiled for that region's ISA and
 // has internal linkage, so no code of one width can be merged into callers
 // on CPUs that lack it. O provides, for float vectors V, int vectors I and
 // lane masks M:

@@ -69,7 +69,28 @@ bool segment_meets_diamond(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64
   return crossing(-u0, du) || crossing(-v0, dv);
 }
 
-template <class Write>
+// The minor candidates of a column whose segment piece spans minor
+// coordinates [ymin, ymax] (1/2048 units, in double). A diamond's points lie
+// strictly inside its pixel, so only rows j with jU < ymax and (j+1)U > ymin
+// can be met: j in [floor(ymin/U), ceil(ymax/U) - 1]. The fast paths take
+// that range widened by one unit for the doubles' rounding (window
+// coordinates below 32768 pixels are below 2^26 units and the slope is at
+// most about 1 in size, so their error stays below 2^-20 units); the reference keeps
+// the original range padded by a whole row on each side. The exact test then
+// decides, so both give the same fragments, and the tiers' comparisons
+// (RasterPaths.*, Determinism.*) check the narrow range against the wide.
+template <bool kNarrow>
+REFSPLAT_INLINE void minor_candidates(double ymin, double ymax, int64_t& j0, int64_t& j1) {
+  if constexpr (kNarrow) {
+    j0 = floor_div(int64_t(std::floor(ymin)) - 1, kUnit);
+    j1 = floor_div(int64_t(std::ceil(ymax)) + 1 + kUnit - 1, kUnit) - 1;
+  } else {
+    j0 = floor_div(int64_t(std::floor(ymin)), kUnit) - 1;
+    j1 = floor_div(int64_t(std::ceil(ymax)), kUnit) + 1;
+  }
+}
+
+template <bool kNarrow, class Write>
 uint64_t raster_aliased_line(const LineSetup& l, const PixelRect& r, Write&& write) {
   if (l.ax == l.bx && l.ay == l.by) return 0;  // a zero-length line produces nothing
   // Work in (major, minor) coordinates so one loop serves both orientations.
@@ -88,8 +109,8 @@ uint64_t raster_aliased_line(const LineSetup& l, const PixelRect& r, Write&& wri
     // Minor-coordinate range of the segment across this column.
     const double m0 = double(std::max(mmin, i * kUnit)), m1 = double(std::min(mmax, (i + 1) * kUnit));
     const double y0 = double(an) + (m0 - double(am)) * slope, y1 = double(an) + (m1 - double(am)) * slope;
-    const int64_t j0 = floor_div(int64_t(std::floor(std::min(y0, y1))), kUnit) - 1;
-    const int64_t j1 = floor_div(int64_t(std::ceil(std::max(y0, y1))), kUnit) + 1;
+    int64_t j0, j1;
+    minor_candidates<kNarrow>(std::min(y0, y1), std::max(y0, y1), j0, j1);
     for (int64_t j = j0; j <= j1; ++j) {
       const int64_t cm = i * kUnit + kHalf, cn = j * kUnit + kHalf;
       if (!segment_meets_diamond(am, an, bm, bn, cm, cn)) continue;
@@ -114,16 +135,17 @@ uint64_t raster_aliased_line(const LineSetup& l, const PixelRect& r, Write&& wri
   return n;
 }
 
-template <class Write>
+template <bool kNarrow, class Write>
 uint64_t raster_line_with(const LineSetup& l, const PixelRect& clip, Write&& write) {
   const PixelRect r = intersect(l.box, clip);
   if (r.empty()) return 0;
-  return l.smooth ? raster_smooth_line(l, r, write) : raster_aliased_line(l, r, write);
+  return l.smooth ? raster_smooth_line(l, r, write) : raster_aliased_line<kNarrow>(l, r, write);
 }
 
 template <BlendKind BK, DepthKind DK>
 uint64_t raster_line_fast(const LineSetup& l, const PipelineState&, Framebuffer& fb, const PixelRect& clip) {
-  return raster_line_with(l, clip, [&](int x, int y, const float c[4], float z) { write_fragment<BK, DK>(fb, x, y, c, z); });
+  return raster_line_with<true>(l, clip,
+                                [&](int x, int y, const float c[4], float z) { write_fragment<BK, DK>(fb, x, y, c, z); });
 }
 
 template <size_t... I>
@@ -135,7 +157,7 @@ constexpr LineKernels make_table(std::index_sequence<I...>) {
 }  // namespace
 
 uint64_t raster_line(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
-  return raster_line_with(l, clip, [&](int x, int y, const float c[4], float z) {
+  return raster_line_with<false>(l, clip, [&](int x, int y, const float c[4], float z) {
     float cc[4] = {c[0], c[1], c[2], c[3]};
     fragment_ops(st, fb, x, y, cc, z);
   });
