@@ -137,8 +137,12 @@ TEST(RasterPaths, EachTierSelectsItsOwnKernels) {
   const TriangleRasterFn wide = cpu_has_wide() ? kWideTriangleKernels[i] : simd;
   EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Simd).triangle, simd);
   EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Wide).triangle, wide);
-  if (cpu_has_simd()) EXPECT_NE(simd, scalar);
-  if (cpu_has_wide()) EXPECT_NE(wide, simd);
+  if (cpu_has_simd()) {
+    EXPECT_NE(simd, scalar);
+  }
+  if (cpu_has_wide()) {
+    EXPECT_NE(wide, simd);
+  }
   // A class only the scalar tier covers falls back to it from both SIMD tiers.
   st.env_mode = TexEnvMode::Modulate;
   const Texture rgba = Texture::from_u8(TexFormat::Rgba, 2, 2, std::vector<uint8_t>(16, 200));
