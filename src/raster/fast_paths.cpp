@@ -49,7 +49,8 @@ StateKernels select_kernels(const PipelineState& st, const Texture* tex, ColorFo
   const bool wide = path == RasterPath::Wide && cpu_has_wide();
   const bool simd = (path == RasterPath::Simd || path == RasterPath::Wide) && cpu_has_simd();
   const size_t li = line_index(key.blend, key.depth, key.unorm8, key.smooth);
-  if (simd) k.line = kSimdLineKernels[li];
+  if (wide) k.line = kWideLineKernels[li];
+  if (k.line == nullptr && simd) k.line = kSimdLineKernels[li];
   if (k.line == nullptr) k.line = kScalarLineKernels[li];
   if (!classify_texture(st, tex, key.tex)) return k;
   if (key.tex != TexKind::None) k.taps = tap_table_for(*tex, st.wrap_s, st.wrap_t, st.border_color);

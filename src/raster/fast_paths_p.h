@@ -7,7 +7,7 @@
 //   tier     triangles                                   lines
 //   scalar   kScalarTriangleKernels (fast_triangle)      kScalarLineKernels (line_raster)
 //   simd     kSimdTriangleKernels (fast_triangle_avx2)   kSimdLineKernels (line_raster, smooth_line_avx2)
-//   wide     kWideTriangleKernels (fast_triangle_avx512) none yet: the simd tier's
+//   wide     kWideTriangleKernels (fast_triangle_avx512) kWideLineKernels (smooth_line_avx512; aliased: the simd tier's)
 //
 // select_kernels() looks a state up in the tables of the requested tier
 // (RasterOptions::path) and falls back tier by tier: wide -> simd -> scalar
@@ -83,6 +83,7 @@ extern const TriangleKernels kSimdTriangleKernels;
 extern const TriangleKernels kWideTriangleKernels;
 extern const LineKernels kScalarLineKernels;
 extern const LineKernels kSimdLineKernels;
+extern const LineKernels kWideLineKernels;
 
 // True when this CPU runs the simd tier's kernels (AVX2).
 bool cpu_has_simd();

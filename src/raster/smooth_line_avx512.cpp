@@ -1,0 +1,414 @@
+// The wide tier's smooth-line kernel (AVX-512 F, BW, DQ, VL; no FMA).
+//
+// A short line's rows hold a few pixels each: the simd tier's row groups of
+// eight are mostly empty on a steep line. Here a line's candidate pixels
+// (each row's span, smooth_row_span()) are first packed into one list across
+// rows, and the list is computed sixteen lanes at a time, each lane with its
+// own row. The lanes an end of the rectangle crosses are queued and clipped
+// after the rest (clip_area16(), sixteen polygons at a time). The fragments
+// of one line are distinct pixels, so the order they are written in within a
+// line does not change a bit; lines are drawn in order.
+//
+// Every lane performs the scalar operations of coverage(), parameter(),
+// line_color() and line_depth() in the same order (mul and add apart,
+// compares and selects exact), so the fragments are the reference's bit for
+// bit (raster_paths_test). As in fast_triangle_avx512.cpp, every header is
+// included before the target region opens and the kernels have internal
+// linkage; they are selected only when the CPU reports the four extensions.
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+
+#include "raster/fast_paths_p.h"
+#include "raster/fragment_classes_p.h"
+#include "raster/line_coverage_p.h"
+#include "raster/simd_target_p.h"
+#include "raster/smooth_line_row_p.h"
+#include "raster/tile_raster_p.h"
+
+#if defined(__x86_64__)
+
+#if !defined(__clang__)
+// GCC 12's AVX-512 intrinsics start from _mm512_undefined_*() and trip a
+// false -Wmaybe-uninitialized (GCC bug 105593, fixed in GCC 13).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <immintrin.h>
+
+REFSPLAT_TARGET_PUSH("avx2,avx512f,avx512bw,avx512dq,avx512vl")
+
+namespace refsplat::detail {
+
+namespace {
+
+#define WIDE [[gnu::always_inline]] inline
+
+using V = __m512;
+using M = __mmask16;
+
+WIDE V set1(float v) { return _mm512_set1_ps(v); }
+WIDE V add(V a, V b) { return _mm512_add_ps(a, b); }
+WIDE V sub(V a, V b) { return _mm512_sub_ps(a, b); }
+WIDE V mul(V a, V b) { return _mm512_mul_ps(a, b); }
+WIDE V div(V a, V b) { return _mm512_div_ps(a, b); }
+WIDE M lt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+WIDE M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+WIDE M le(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+WIDE M ge(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+WIDE V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
+
+WIDE V clamp01_w(V v) {
+  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
+  const V one = set1(1.0f), zero = _mm512_setzero_ps();
+  return select(gt(v, zero), select(lt(v, one), v, one), zero);
+}
+
+// square_cdf() for sixteen values of c, its per-line constants (those of the
+// normal) set once: every branch computed, then chosen in the scalar's
+// order of precedence (the last select wins).
+struct Cdf {
+  V a, b, lo, total, two_ab, half_a;
+
+  WIDE explicit Cdf(float nx, float ny) {
+    const float ax = std::fabs(nx), ay = std::fabs(ny);
+    float ka = ax < ay ? ax : ay;
+    const float kb = ax < ay ? ay : ax;
+    if (ka < 1e-6f) ka = 0.0f;
+    a = set1(ka), b = set1(kb), total = set1(ka + kb), two_ab = set1(2.0f * ka * kb), half_a = set1(0.5f * ka);
+    lo = set1((nx < 0.0f ? nx : 0.0f) + (ny < 0.0f ? ny : 0.0f));
+  }
+
+  WIDE V operator()(V c) const {
+    const V one = set1(1.0f), zero = _mm512_setzero_ps();
+    const V v = sub(c, lo);
+    const V r = sub(total, v);
+    V res = sub(one, div(mul(r, r), two_ab));
+    res = select(le(v, b), div(sub(v, half_a), b), res);
+    res = select(lt(v, a), div(mul(v, v), two_ab), res);
+    res = select(ge(v, total), one, res);
+    return select(le(v, zero), zero, res);
+  }
+};
+
+// clipped_area() of sixteen pixels at once. The scalar clip compacts each
+// polygon as it clips; sixteen polygons of different lengths cannot be
+// compacted in registers, so here a polygon keeps a fixed number of slots,
+// and a slot the clip removes becomes a filler: a copy of the next vertex
+// the clip keeps, round the polygon.
+// - A filler adds an edge of length zero to the area's sum: its cross
+//   product is +0, and a sum from +0 never becomes -0, so the sum is the
+//   compacted polygon's bit for bit.
+// - A filler and its vertex have the same distance to every plane, so they
+//   never make a crossing.
+// - Where the scalar clip is left with fewer than three vertices (and
+//   returns 0), the sum here is 0 too: two points' edges there and back
+//   are r and -r exactly.
+// Each clip keeps slot i's vertex if inside and turns it into a filler
+// otherwise, and puts its one exit crossing after the exit slot. That
+// assumes one exit and one entry (a convex polygon): a lane the rounding
+// makes cross a plane more often is returned in `fallback` for the scalar
+// clip, as are lanes whose offsets are not finite and below 1e30 (so that
+// every distance, difference and crossing is finite).
+struct Polygon16 {
+  V x[8], y[8];
+  int n = 4;
+
+  WIDE Polygon16() {
+    const float sx[4] = {0, 1, 1, 0}, sy[4] = {0, 0, 1, 1};
+    for (int i = 0; i < 4; ++i) x[i] = set1(sx[i]), y[i] = set1(sy[i]);
+  }
+
+  // clip_half_plane() by d(p) = p.x*kx + p.y*ky + k0 >= 0 in the lanes of
+  // `on` (the others keep their polygon), for a polygon of N slots.
+  template <int N>
+  WIDE void clip_n(V kx, V ky, V k0, M on, M& fallback) {
+    const V zero = _mm512_setzero_ps();
+    V d[N];
+    M in[N];
+    for (int i = 0; i < N; ++i) {
+      d[i] = add(add(mul(x[i], kx), mul(y[i], ky)), k0);
+      in[i] = M(ge(d[i], zero) | ~on);
+    }
+    V exit_x = zero, exit_y = zero, entry_x = x[0], entry_y = y[0];
+    __m512i exit_at = _mm512_set1_epi32(N);
+    M exits = 0, entries = 0;
+    for (int i = 0; i < N; ++i) {
+      const int j = i + 1 < N ? i + 1 : 0;
+      const M exit = M(in[i] & ~in[j]), entry = M(~in[i] & in[j]);
+      if (!(exit | entry)) continue;
+      const V t = div(d[i], sub(d[i], d[j]));
+      const V cx = add(x[i], mul(t, sub(x[j], x[i]))), cy = add(y[i], mul(t, sub(y[j], y[i])));
+      fallback |= M((exits & exit) | (entries & entry));
+      exits |= exit, entries |= entry;
+      exit_x = _mm512_mask_mov_ps(exit_x, exit, cx), exit_y = _mm512_mask_mov_ps(exit_y, exit, cy);
+      entry_x = _mm512_mask_mov_ps(entry_x, entry, cx), entry_y = _mm512_mask_mov_ps(entry_y, entry, cy);
+      exit_at = _mm512_mask_mov_epi32(exit_at, exit, _mm512_set1_epi32(i));
+    }
+    // Slot i: its vertex if inside, else the entry crossing (the entry slot's
+    // own output, and the filler of every slot before it round the polygon).
+    // Slot N repeats slot 0: the filler at the polygon's end. The exit
+    // crossing goes after the exit slot; the slots after it move up one.
+    V px[N + 1], py[N + 1];
+    for (int i = 0; i < N; ++i) px[i] = select(in[i], x[i], entry_x), py[i] = select(in[i], y[i], entry_y);
+    px[N] = px[0], py[N] = py[0];
+    const __m512i after_exit = _mm512_add_epi32(exit_at, _mm512_set1_epi32(1));
+    x[0] = px[0], y[0] = py[0];
+    for (int i = 1; i <= N; ++i) {
+      const M keep = _mm512_cmpgt_epi32_mask(after_exit, _mm512_set1_epi32(i));
+      const M is_exit = _mm512_cmpeq_epi32_mask(after_exit, _mm512_set1_epi32(i));
+      x[i] = select(keep, px[i], select(is_exit, exit_x, px[i - 1]));
+      y[i] = select(keep, py[i], select(is_exit, exit_y, py[i - 1]));
+    }
+    n = N + 1;
+  }
+
+  WIDE void clip(V kx, V ky, V k0, M on, M& fallback) {
+    switch (n) {
+      case 4: return clip_n<4>(kx, ky, k0, on, fallback);
+      case 5: return clip_n<5>(kx, ky, k0, on, fallback);
+      case 6: return clip_n<6>(kx, ky, k0, on, fallback);
+      default: return clip_n<7>(kx, ky, k0, on, fallback);  // the fourth clip: 7 -> 8
+    }
+  }
+
+  // The area of the polygon (the shoelace sum in the scalar's order),
+  // clamped to [0, 1].
+  WIDE V area() const {
+    V twice = _mm512_setzero_ps();
+    for (int i = 0; i < n; ++i) {
+      const int j = i + 1 < n ? i + 1 : 0;
+      twice = add(twice, sub(mul(x[i], y[j]), mul(x[j], y[i])));
+    }
+    const V a = mul(set1(0.5f), twice), zero = _mm512_setzero_ps();
+    return select(gt(a, zero), select(lt(a, set1(1.0f)), a, set1(1.0f)), zero);
+  }
+};
+
+// Candidate pixels per pass, and the lists a pass fills (each with room for
+// one group past its end: groups store sixteen lanes).
+constexpr int kPass = 512;
+
+struct Lists {
+  alignas(64) int cx[kPass + 16], cy[kPass + 16];    // candidates
+  alignas(64) int qx[kPass + 16], qy[kPass + 16];    // queued for the clip
+  alignas(64) int fx[kPass + 16], fy[kPass + 16];    // fragments
+  alignas(64) float fr[kPass + 16], fg[kPass + 16], fb[kPass + 16], fa[kPass + 16], fz[kPass + 16];
+  int candidates = 0, queued = 0, fragments = 0;
+};
+
+struct LineLanes {
+  const LineSetup& l;
+  Cdf cdf;
+  V ux, uy, len, hw, neg_hw, x0, y0, ku_min, ku_max, kn_min, kn_max;
+
+  WIDE explicit LineLanes(const LineSetup& line) : l(line), cdf(-line.geom.uy, line.geom.ux) {
+    const SmoothLineGeometry& g = l.geom;
+    const float nx = -g.uy, ny = g.ux;
+    ux = set1(g.ux), uy = set1(g.uy), len = set1(g.len), hw = set1(g.hw), neg_hw = set1(-g.hw);
+    x0 = set1(g.x0), y0 = set1(g.y0);
+    ku_min = set1((g.ux < 0.0f ? g.ux : 0.0f) + (g.uy < 0.0f ? g.uy : 0.0f));
+    ku_max = set1((g.ux > 0.0f ? g.ux : 0.0f) + (g.uy > 0.0f ? g.uy : 0.0f));
+    kn_min = set1((nx < 0.0f ? nx : 0.0f) + (ny < 0.0f ? ny : 0.0f));
+    kn_max = set1((nx > 0.0f ? nx : 0.0f) + (ny > 0.0f ? ny : 0.0f));
+  }
+
+  // parameter(), line_color() and line_depth() of the lanes in `emit`,
+  // appended to the fragment list.
+  WIDE void emit_fragments(Lists& f, __m512i xi, __m512i yi, V cov, M emit) const {
+    const V one = set1(1.0f), zero = _mm512_setzero_ps(), half = set1(0.5f);
+    const V cx = sub(add(_mm512_cvtepi32_ps(xi), half), x0);
+    const V cy = sub(add(_mm512_cvtepi32_ps(yi), half), y0);
+    V t = div(add(mul(cx, ux), mul(cy, uy)), len);
+    t = select(gt(t, zero), select(lt(t, one), t, one), zero);
+    const V omt = sub(one, t);
+    auto lerp = [&](float a, float b) { return clamp01_w(add(mul(set1(a), omt), mul(set1(b), t))); };
+    const int n = f.fragments;
+    _mm512_mask_compressstoreu_epi32(f.fx + n, emit, xi);
+    _mm512_mask_compressstoreu_epi32(f.fy + n, emit, yi);
+    _mm512_mask_compressstoreu_ps(f.fr + n, emit, lerp(l.c0[0], l.c1[0]));
+    _mm512_mask_compressstoreu_ps(f.fg + n, emit, lerp(l.c0[1], l.c1[1]));
+    _mm512_mask_compressstoreu_ps(f.fb + n, emit, lerp(l.c0[2], l.c1[2]));
+    _mm512_mask_compressstoreu_ps(f.fa + n, emit, mul(lerp(l.c0[3], l.c1[3]), cov));
+    _mm512_mask_compressstoreu_ps(f.fz + n, emit, lerp(l.z0, l.z1));
+    f.fragments = n + __builtin_popcount(unsigned(emit));
+  }
+
+  // Candidates i..i+15: the closed form where no end crosses the pixel;
+  // the others are queued for the clip.
+  WIDE void candidates16(Lists& f, int i) const {
+    const V zero = _mm512_setzero_ps();
+    const M valid = M(f.candidates - i >= 16 ? 0xffff : (1u << (f.candidates - i)) - 1u);
+    const __m512i xi = _mm512_load_si512(f.cx + i), yi = _mm512_load_si512(f.cy + i);
+    // coverage(): the start point relative to the pixel, projected on u, n.
+    const V ox = sub(x0, _mm512_cvtepi32_ps(xi)), oy = sub(y0, _mm512_cvtepi32_ps(yi));
+    const V ou = add(mul(ox, ux), mul(oy, uy));
+    const V on = sub(mul(oy, ux), mul(ox, uy));
+    const V umin = sub(ku_min, ou), umax = sub(ku_max, ou);
+    const V nmin = sub(kn_min, on), nmax = sub(kn_max, on);
+    const M outside = M(le(umax, zero) | ge(umin, len) | le(nmax, neg_hw) | ge(nmin, hw));
+    const M between_ends = M(ge(umin, zero) & le(umax, len));
+    const M inside = M(valid & ~outside);
+    const M clipped = M(inside & ~between_ends);
+    if (clipped) {
+      _mm512_mask_compressstoreu_epi32(f.qx + f.queued, clipped, xi);
+      _mm512_mask_compressstoreu_epi32(f.qy + f.queued, clipped, yi);
+      f.queued += __builtin_popcount(unsigned(clipped));
+    }
+    const M closed = M(inside & between_ends);
+    if (!closed) return;
+    V area = sub(cdf(add(on, hw)), cdf(sub(on, hw)));
+    area = select(gt(area, zero), area, zero);
+    const M emit = M(closed & gt(area, zero));
+    if (emit) emit_fragments(f, xi, yi, area, emit);
+  }
+
+  // The queued pixels, an end crossing each: the polygon clip.
+  WIDE void queued16(Lists& f, int i) const {
+    const int count = std::min(16, f.queued - i);
+    const M valid = M(count == 16 ? 0xffff : (1u << count) - 1u);
+    const __m512i xi = _mm512_load_si512(f.qx + i), yi = _mm512_load_si512(f.qy + i);
+    // coverage()'s offsets again, and clipped_area()'s four planes.
+    const V zero = _mm512_setzero_ps();
+    const V ox = sub(x0, _mm512_cvtepi32_ps(xi)), oy = sub(y0, _mm512_cvtepi32_ps(yi));
+    const V ou = add(mul(ox, ux), mul(oy, uy));
+    const V on = sub(mul(oy, ux), mul(ox, uy));
+    const V umin = sub(ku_min, ou), umax = sub(ku_max, ou);
+    const V nmin = sub(kn_min, on), nmax = sub(kn_max, on);
+    const SmoothLineGeometry& g = l.geom;
+    const V nx = set1(-g.uy), ny = set1(g.ux);
+    const V neg = set1(-0.0f);
+    const auto negate = [&](V v) { return _mm512_xor_ps(v, neg); };
+    Polygon16 p;
+    const V big = set1(1e30f);
+    M fallback = M(valid & ~(lt(_mm512_abs_ps(ou), big) & lt(_mm512_abs_ps(on), big)));
+    if (!(g.hw < 1e30f && g.len < 1e30f)) fallback = valid;
+    const M start = M(valid & lt(umin, zero)), end = M(valid & gt(umax, len));
+    const M low = M(valid & lt(nmin, neg_hw)), high = M(valid & gt(nmax, hw));
+    if (start) p.clip(ux, uy, negate(ou), start, fallback);
+    if (end) p.clip(negate(ux), negate(uy), add(ou, len), end, fallback);
+    if (low) p.clip(nx, ny, sub(hw, on), low, fallback);
+    if (high) p.clip(negate(nx), negate(ny), add(hw, on), high, fallback);
+    V cov = p.area();
+    if (fallback & valid) {
+      alignas(64) float cv[16];
+      _mm512_store_ps(cv, cov);
+      for (unsigned m = fallback & valid; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        cv[k] = coverage(g, f.qx[i + k], f.qy[i + k]);
+      }
+      cov = _mm512_load_ps(cv);
+    }
+    const M emit = M(gt(cov, zero) & valid);
+    if (emit) emit_fragments(f, xi, yi, cov, emit);
+  }
+
+  // Computes the candidates gathered so far and writes their fragments.
+  template <class Write>
+  WIDE uint64_t drain(Lists& f, Write&& write) const {
+    f.queued = f.fragments = 0;
+    for (int i = 0; i < f.candidates; i += 16) candidates16(f, i);
+    for (int i = 0; i < f.queued; i += 16) queued16(f, i);
+    for (int k = 0; k < f.fragments; ++k) {
+      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
+      write(f.fx[k], f.fy[k], c, f.fz[k]);
+    }
+    f.candidates = 0;
+    return uint64_t(f.fragments);
+  }
+};
+
+WIDE __m512i floor_i(V v) { return _mm512_cvttps_epi32(_mm512_roundscale_ps(v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)); }
+WIDE V min_w(V a, V b) { return select(lt(b, a), b, a); }  // min2()
+WIDE V max_w(V a, V b) { return select(gt(b, a), b, a); }  // max2()
+
+// smooth_row_span() of rows py..py+15 (those <= r.y1): the lanes with
+// pixels, and their spans in lo and hi.
+WIDE M row_spans16(const LineSetup& l, int py, const PixelRect& r, int lo[16], int hi[16]) {
+  const V b0 = _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(py), _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)));
+  const V b1 = add(b0, set1(1.0f));
+  V xmin = set1(3.0e38f), xmax = set1(-3.0e38f);
+  auto widen = [&](M m, V x) {
+    xmin = _mm512_mask_mov_ps(xmin, m, min_w(xmin, x));
+    xmax = _mm512_mask_mov_ps(xmax, m, max_w(xmax, x));
+  };
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) & 3;
+    const V cx = set1(l.corner_x[i]), cy = set1(l.corner_y[i]), slope = set1(l.edge_slope[i]);
+    widen(M(ge(cy, b0) & le(cy, b1)), cx);
+    const V ylo = set1(min2(l.corner_y[i], l.corner_y[j])), yhi = set1(max2(l.corner_y[i], l.corner_y[j]));
+    widen(M(gt(b0, ylo) & lt(b0, yhi)), add(cx, mul(sub(b0, cy), slope)));
+    widen(M(gt(b1, ylo) & lt(b1, yhi)), add(cx, mul(sub(b1, cy), slope)));
+  }
+  const V bx0 = set1(float(l.box.x0) - 1.0f), bx1 = set1(float(l.box.x1) + 1.0f);
+  xmin = select(ge(xmin, bx0), xmin, bx0);
+  xmax = select(le(xmax, bx1), xmax, bx1);
+  const V slack = add(set1(1e-3f), mul(set1(1e-6f), max_w(_mm512_abs_ps(xmin), _mm512_abs_ps(xmax))));
+  const __m512i lo_i = _mm512_max_epi32(floor_i(sub(xmin, slack)), _mm512_set1_epi32(r.x0));
+  const __m512i hi_i = _mm512_min_epi32(floor_i(add(xmax, slack)), _mm512_set1_epi32(r.x1));
+  _mm512_storeu_si512(lo, lo_i);
+  _mm512_storeu_si512(hi, hi_i);
+  const int rows = std::min(16, r.y1 - py + 1);
+  return M(~gt(xmin, xmax) & _mm512_cmple_epi32_mask(lo_i, hi_i) & ((1u << rows) - 1u));
+}
+
+template <BlendKind BL, DepthKind DP>
+uint64_t raster_smooth_wide(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
+  if (l.geom.precise) return raster_line(l, st, fb, clip);  // long lines: double offsets, the reference's
+  const PixelRect r = intersect(l.box, clip);
+  if (r.empty()) return 0;
+  auto write = [&](int x, int y, const float c[4], float z) { write_fragment<BL, DP>(fb, x, y, c, z); };
+  const LineLanes lanes(l);
+  Lists f;
+  uint64_t n = 0;
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (int py0 = r.y0; py0 <= r.y1; py0 += 16) {
+    alignas(64) int lo[16], hi[16];
+    for (unsigned rows = row_spans16(l, py0, r, lo, hi); rows; rows &= rows - 1) {
+      const int k = __builtin_ctz(rows);
+      const __m512i row = _mm512_set1_epi32(py0 + k);
+      for (int x = lo[k]; x <= hi[k]; x += 16) {
+        if (f.candidates + 16 > kPass) n += lanes.drain(f, write);
+        _mm512_storeu_si512(f.cx + f.candidates, _mm512_add_epi32(_mm512_set1_epi32(x), iota));
+        _mm512_storeu_si512(f.cy + f.candidates, row);
+        f.candidates += std::min(16, hi[k] - x + 1);
+      }
+    }
+  }
+  if (f.candidates) n += lanes.drain(f, write);
+  return n;
+}
+
+// Aliased lines have no wide kernel (select_kernels() takes the simd
+// tier's table, then the scalar one).
+template <size_t I>
+constexpr LineRasterFn entry() {
+  if constexpr (!line_key_smooth(I))
+    return nullptr;
+  else
+    return &raster_smooth_wide<line_key_blend(I), line_key_depth(I)>;
+}
+
+template <size_t... I>
+constexpr LineKernels make_table(std::index_sequence<I...>) {
+  return {entry<I>()...};
+}
+
+#undef WIDE
+
+}  // namespace
+
+constinit const LineKernels kWideLineKernels = make_table(std::make_index_sequence<kLineKeys>{});
+
+}  // namespace refsplat::detail
+
+REFSPLAT_TARGET_POP()
+
+#else  // not x86-64: no AVX-512 kernels; every entry empty, so the simd or scalar tier draws (the same bytes)
+
+namespace refsplat::detail {
+
+constinit const LineKernels kWideLineKernels{};
+
+}  // namespace refsplat::detail
+
+#endif
