@@ -12,6 +12,7 @@ add_executable(refsplat_tests
   line_test.cpp
   determinism_test.cpp
   raster_paths_test.cpp
+  polygon16_test.cpp
   drawlist_file_test.cpp
   image_io_test.cpp
   golden_test.cpp

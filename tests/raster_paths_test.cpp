@@ -218,4 +218,52 @@ TEST(RasterPaths, SmoothLinesFastEqualsReference) {
   }
 }
 
+// The wide tier clips sixteen end pixels at a time, assuming each clip cuts
+// the pixel's polygon once (one exit, one entry); a polygon the rounding
+// makes cross a plane more often takes the scalar clip. Slivers are where
+// that happens: hair-thin and very short lines, directions a hair off an
+// axis or a diagonal, ends on pixel corners and edges.
+TEST(RasterPaths, SmoothLineSliversFastEqualsReference) {
+  test::Rng rng{2718};
+  DrawList dl(96, 64);
+  dl.clear({{0.1f, 0.2f, 0.3f, 0.5f}, 0.6f, true, true});
+  const float widths[] = {1e-4f, 1e-3f, 0.02f, 0.3f, 1.0f, 1.0f, 2.5f};
+  for (int i = 0; i < 20000; ++i) {
+    if (i % 400 == 0) {
+      PipelineState st;
+      st.line_smooth = true;
+      st.blend_enable = true;
+      st.blend_src = BlendFactor::One;
+      st.blend_dst = BlendFactor::One;  // every fragment counts
+      st.line_width = widths[rng.index(7)];
+      dl.set_state(st);
+    }
+    auto coord = [&](float lo, float hi) {
+      const float v = rng.range(lo, hi);
+      const int k = rng.index(4);
+      return k == 0 ? std::floor(v) : k == 1 ? std::floor(v) + 0.5f : k == 2 ? std::floor(v) + 1e-6f * float(rng.index(5)) : v;
+    };
+    const float x0 = coord(-2, 98), y0 = coord(-2, 66);
+    const float eps = rng.coin(0.5) ? rng.range(-1e-6f, 1e-6f) : rng.range(-1e-3f, 1e-3f);
+    const float ang = float(rng.index(8)) * 0.78539816f + (rng.coin(0.8) ? eps : rng.range(0, 6.2831853f));
+    const float len = rng.coin(0.5) ? rng.range(1e-5f, 0.5f) : rng.range(0.5f, 6.0f);
+    const LineVertex a{x0, y0, 0.5f, 0.01f, 0.02f, 0.03f, 0.01f};
+    const LineVertex b{x0 + len * std::cos(ang), y0 + len * std::sin(ang), 0.5f, 0.01f, 0.02f, 0.03f, 0.01f};
+    dl.line(a, b);
+  }
+  RasterOptions ref;
+  ref.path = RasterPath::Reference;
+  Framebuffer a(dl.width(), dl.height());
+  const RasterStats sa = rasterize(dl, a, ref);
+  for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd, RasterPath::Wide}) {
+    RasterOptions fast;
+    fast.path = path;
+    Framebuffer b(dl.width(), dl.height());
+    const RasterStats sb = rasterize(dl, b, fast);
+    EXPECT_EQ(sa.fragments, sb.fragments) << to_string(path);
+    if (!test::same_pixels(a, b))
+      ADD_FAILURE() << to_string(path) << ": " << test::compare_renders(dl, ColorFormat::Float32, ref, fast, "smooth-slivers");
+  }
+}
+
 }  // namespace
