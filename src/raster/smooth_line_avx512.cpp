@@ -195,17 +195,64 @@ struct LineLanes {
   }
 
   // Computes the candidates gathered so far and writes their fragments.
-  template <class Write>
-  WIDE uint64_t drain(Lists& f, Write&& write) const {
+  template <class Writes>
+  WIDE uint64_t drain(Lists& f, const Writes& writes) const {
     f.queued = f.fragments = 0;
     for (int i = 0; i < f.candidates; i += 16) candidates16(f, i);
     for (int i = 0; i < f.queued; i += 16) queued16(f, i);
-    for (int k = 0; k < f.fragments; ++k) {
-      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
-      write(f.fx[k], f.fy[k], c, f.fz[k]);
-    }
+    writes(f);
     f.candidates = 0;
     return uint64_t(f.fragments);
+  }
+};
+
+// The fragment list through write_fragment<BL, DP>(), one at a time (8-bit
+// framebuffers).
+template <BlendKind BL, DepthKind DP>
+struct ScalarWrites {
+  Framebuffer& fb;
+  WIDE void operator()(const Lists& f) const {
+    for (int k = 0; k < f.fragments; ++k) {
+      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
+      write_fragment<BL, DP>(fb, f.fx[k], f.fy[k], c, f.fz[k]);
+    }
+  }
+};
+
+// write_fragment<BL, DP>() into a float framebuffer without a branch on
+// the depth test: a fragment that fails it stores the values it loaded.
+// Random depths fail half the time, and a mispredicted branch per fragment
+// cost more than the stores.
+template <BlendKind BL, DepthKind DP>
+struct FloatWrites {
+  float* depth;
+  float* plane[4];
+  size_t width;
+
+  WIDE explicit FloatWrites(Framebuffer& fb)
+      : depth(fb.depth_data()), plane{fb.plane_f32(0), fb.plane_f32(1), fb.plane_f32(2), fb.plane_f32(3)}, width(size_t(fb.width())) {}
+
+  WIDE void operator()(const Lists& f) const {
+    for (int k = 0; k < f.fragments; ++k) {
+      const size_t pixel = size_t(f.fy[k]) * width + size_t(f.fx[k]);
+      const float z = f.fz[k];
+      bool pass = true;
+      if constexpr (DP != DepthKind::Off) {
+        const float d = depth[pixel];
+        pass = z < d;
+        if constexpr (DP == DepthKind::LessWrite) depth[pixel] = pass ? z : d;
+      }
+      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
+      for (int ch = 0; ch < 4; ++ch) {
+        const float dst = plane[ch][pixel];
+        float out = c[ch];
+        if constexpr (BL == BlendKind::Over) out = blend_channel(c[ch], c[3], dst, 1.0f - c[3]);
+        if constexpr (BL == BlendKind::PremultipliedOver) out = blend_channel(c[ch], 1.0f, dst, 1.0f - c[3]);
+        if constexpr (BL == BlendKind::Add) out = blend_channel(c[ch], 1.0f, dst, 1.0f);
+        if constexpr (BL == BlendKind::Absorb) out = blend_channel(c[ch], 0.0f, dst, 1.0f - c[3]);
+        plane[ch][pixel] = pass ? out : dst;
+      }
+    }
   }
 };
 
@@ -243,12 +290,8 @@ WIDE M row_spans16(const LineSetup& l, int py, const PixelRect& r, int lo[16], i
   return M(~gt(xmin, xmax) & _mm512_cmple_epi32_mask(lo_i, hi_i) & ((1u << rows) - 1u));
 }
 
-template <BlendKind BL, DepthKind DP>
-uint64_t raster_smooth_wide(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
-  if (l.geom.precise) return raster_line(l, st, fb, clip);  // long lines: double offsets, the reference's
-  const PixelRect r = intersect(l.box, clip);
-  if (r.empty()) return 0;
-  auto write = [&](int x, int y, const float c[4], float z) { write_fragment<BL, DP>(fb, x, y, c, z); };
+template <class Writes>
+uint64_t raster_smooth_wide(const LineSetup& l, const PixelRect& r, const Writes& write) {
   const LineLanes lanes(l);
   Lists f;
   uint64_t n = 0;
@@ -270,6 +313,17 @@ uint64_t raster_smooth_wide(const LineSetup& l, const PipelineState& st, Framebu
   return n;
 }
 
+template <BlendKind BL, DepthKind DP, bool U8>
+uint64_t raster_smooth_wide(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
+  if (l.geom.precise) return raster_line(l, st, fb, clip);  // long lines: double offsets, the reference's
+  const PixelRect r = intersect(l.box, clip);
+  if (r.empty()) return 0;
+  if constexpr (U8)
+    return raster_smooth_wide(l, r, ScalarWrites<BL, DP>{fb});
+  else
+    return raster_smooth_wide(l, r, FloatWrites<BL, DP>(fb));
+}
+
 // Aliased lines have no wide kernel (select_kernels() takes the simd
 // tier's table, then the scalar one).
 template <size_t I>
@@ -277,7 +331,7 @@ constexpr LineRasterFn entry() {
   if constexpr (!line_key_smooth(I))
     return nullptr;
   else
-    return &raster_smooth_wide<line_key_blend(I), line_key_depth(I)>;
+    return &raster_smooth_wide<line_key_blend(I), line_key_depth(I), line_key_u8(I)>;
 }
 
 template <size_t... I>
