@@ -16,9 +16,9 @@
 #include "test_util.h"
 
 #if defined(__x86_64__)
-#include <immintrin.h>
+#include "raster/avx512_p.h"
 
-REFSPLAT_TARGET_PUSH("avx2,avx512f,avx512bw,avx512dq,avx512vl")
+REFSPLAT_TARGET_PUSH(REFSPLAT_AVX512_TARGET)
 #include "raster/polygon16_avx512_p.h"
 
 namespace {
@@ -62,7 +62,7 @@ namespace {
 
 using refsplat::detail::P2;
 
-// clipped_area()'s steps, scalar: the compacting clip, then the shoelace sum.
+// clipped_area()'s steps, scalar: the compacting clip, then the area.
 float scalar_area(const P2 start[4], const Plane* planes, int uses) {
   P2 a[12] = {start[0], start[1], start[2], start[3]}, b[12];
   P2 *in = a, *out = b;
@@ -71,14 +71,7 @@ float scalar_area(const P2 start[4], const Plane* planes, int uses) {
     n = refsplat::detail::clip_half_plane(in, n, out, planes[c].kx, planes[c].ky, planes[c].k0);
     std::swap(in, out);
   }
-  if (n < 3) return 0.0f;
-  float twice = 0.0f;
-  for (int i = 0; i < n; ++i) {
-    const P2 p = in[i], q = in[i + 1 < n ? i + 1 : 0];
-    twice += p.x * q.y - q.x * p.y;
-  }
-  const float area = 0.5f * twice;
-  return area > 0.0f ? (area < 1.0f ? area : 1.0f) : 0.0f;
+  return refsplat::detail::clipped_polygon_area(in, n);
 }
 
 const P2 kSquare[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};

@@ -18,14 +18,9 @@
 
 #if defined(__x86_64__)
 
-#if !defined(__clang__)
-// GCC 12's AVX-512 intrinsics start from _mm512_undefined_*() and trip a
-// false -Wmaybe-uninitialized (GCC bug 105593, fixed in GCC 13).
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <immintrin.h>
+#include "raster/avx512_p.h"
 
-REFSPLAT_TARGET_PUSH("avx2,avx512f,avx512bw,avx512dq,avx512vl")
+REFSPLAT_TARGET_PUSH(REFSPLAT_AVX512_TARGET)
 
 namespace refsplat::detail {
 

@@ -51,6 +51,19 @@ REFSPLAT_INLINE int clip_half_plane(const P2* in, int n, P2* out, float kx, floa
   return m;
 }
 
+// The area of the polygon p[0..n) (the shoelace sum from p[0]), clamped to
+// [0, 1]; 0 for fewer than three vertices.
+REFSPLAT_INLINE float clipped_polygon_area(const P2* p, int n) {
+  if (n < 3) return 0.0f;
+  float twice = 0.0f;
+  for (int i = 0; i < n; ++i) {
+    const P2 a = p[i], b = p[i + 1 < n ? i + 1 : 0];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  const float area = 0.5f * twice;
+  return area > 0.0f ? (area < 1.0f ? area : 1.0f) : 0.0f;
+}
+
 // The pixel square clipped by the half-planes the rectangle's sides and ends
 // put across it: s and e are the start's and the end's offsets along u from
 // the pixel's corner, on the start's offset along n (all small where they
@@ -71,14 +84,7 @@ REFSPLAT_INLINE float clipped_area(const SmoothLineGeometry& g, float nx, float 
   if (clip_end) clip(-g.ux, -g.uy, e);   // (p-start).u <= len
   if (clip_low) clip(nx, ny, g.hw - on);  // (p-start).n >= -hw
   if (clip_high) clip(-nx, -ny, g.hw + on);  // (p-start).n <= hw
-  if (n < 3) return 0.0f;
-  float twice = 0.0f;
-  for (int i = 0; i < n; ++i) {
-    const P2 p = in[i], q = in[i + 1 < n ? i + 1 : 0];
-    twice += p.x * q.y - q.x * p.y;
-  }
-  const float area = 0.5f * twice;
-  return area > 0.0f ? (area < 1.0f ? area : 1.0f) : 0.0f;
+  return clipped_polygon_area(in, n);
 }
 
 // coverage() of a long line: the start's offsets from the pixel's corner,
