@@ -5,7 +5,7 @@
 // (each row's span, smooth_row_span()) are first packed into one list across
 // rows, and the list is computed sixteen lanes at a time, each lane with its
 // own row. The lanes an end of the rectangle crosses are queued and clipped
-// after the rest (clip_area16(), sixteen polygons at a time). The fragments
+// after the rest (Polygon16, sixteen polygons at a time). The fragments
 // of one line are distinct pixels, so the order they are written in within a
 // line does not change a bit; lines are drawn in order.
 //
@@ -120,61 +120,73 @@ struct LineLanes {
     f.fragments = n + __builtin_popcount(unsigned(emit));
   }
 
+  // coverage()'s classification of sixteen pixels: the start's and the
+  // end's offsets along u (s, e) and the start's along n (on) from each
+  // pixel's corner, and the masks of the tests on them.
+  struct Ends {
+    V s, e, on;
+    M outside, between, start, end;
+  };
+
+  WIDE Ends ends16(__m512i xi, __m512i yi) const {
+    const V zero = _mm512_setzero_ps();
+    Ends r;
+    const V ox = sub(x0, _mm512_cvtepi32_ps(xi)), oy = sub(y0, _mm512_cvtepi32_ps(yi));
+    const V ou = add(mul(ox, ux), mul(oy, uy));
+    r.on = sub(mul(oy, ux), mul(ox, uy));
+    const V umin = sub(ku_min, ou), umax = sub(ku_max, ou);
+    const V nmin = sub(kn_min, r.on), nmax = sub(kn_max, r.on);
+    r.outside = M(le(umax, zero) | ge(umin, len) | le(nmax, neg_hw) | ge(nmin, hw));
+    r.between = M(ge(umin, zero) & le(umax, len));
+    r.start = lt(umin, zero), r.end = gt(umax, len);
+    r.s = ou, r.e = add(ou, len);
+    return r;
+  }
+
   // Candidates i..i+15: the closed form where no end crosses the pixel;
   // the others are queued for the clip.
   WIDE void candidates16(Lists& f, int i) const {
     const V zero = _mm512_setzero_ps();
     const M valid = M(f.candidates - i >= 16 ? 0xffff : (1u << (f.candidates - i)) - 1u);
     const __m512i xi = _mm512_load_si512(f.cx + i), yi = _mm512_load_si512(f.cy + i);
-    // coverage(): the start point relative to the pixel, projected on u, n.
-    const V ox = sub(x0, _mm512_cvtepi32_ps(xi)), oy = sub(y0, _mm512_cvtepi32_ps(yi));
-    const V ou = add(mul(ox, ux), mul(oy, uy));
-    const V on = sub(mul(oy, ux), mul(ox, uy));
-    const V umin = sub(ku_min, ou), umax = sub(ku_max, ou);
-    const V nmin = sub(kn_min, on), nmax = sub(kn_max, on);
-    const M outside = M(le(umax, zero) | ge(umin, len) | le(nmax, neg_hw) | ge(nmin, hw));
-    const M between_ends = M(ge(umin, zero) & le(umax, len));
-    const M inside = M(valid & ~outside);
-    const M clipped = M(inside & ~between_ends);
+    const Ends d = ends16(xi, yi);
+    const M inside = M(valid & ~d.outside);
+    const M clipped = M(inside & ~d.between);
     if (clipped) {
       _mm512_mask_compressstoreu_epi32(f.qx + f.queued, clipped, xi);
       _mm512_mask_compressstoreu_epi32(f.qy + f.queued, clipped, yi);
       f.queued += __builtin_popcount(unsigned(clipped));
     }
-    const M closed = M(inside & between_ends);
+    const M closed = M(inside & d.between);
     if (!closed) return;
-    V area = sub(cdf(add(on, hw)), cdf(sub(on, hw)));
+    V area = sub(cdf(add(d.on, hw)), cdf(sub(d.on, hw)));
     area = select(gt(area, zero), area, zero);
     const M emit = M(closed & gt(area, zero));
     if (emit) emit_fragments(f, xi, yi, area, emit);
   }
 
-  // The queued pixels, an end crossing each: the polygon clip.
+  // The queued pixels, an end crossing each: clipped_area()'s four planes.
   WIDE void queued16(Lists& f, int i) const {
     const int count = std::min(16, f.queued - i);
     const M valid = M(count == 16 ? 0xffff : (1u << count) - 1u);
     const __m512i xi = _mm512_load_si512(f.qx + i), yi = _mm512_load_si512(f.qy + i);
-    // coverage()'s offsets again, and clipped_area()'s four planes.
     const V zero = _mm512_setzero_ps();
-    const V ox = sub(x0, _mm512_cvtepi32_ps(xi)), oy = sub(y0, _mm512_cvtepi32_ps(yi));
-    const V ou = add(mul(ox, ux), mul(oy, uy));
-    const V on = sub(mul(oy, ux), mul(ox, uy));
-    const V umin = sub(ku_min, ou), umax = sub(ku_max, ou);
-    const V nmin = sub(kn_min, on), nmax = sub(kn_max, on);
+    const Ends d = ends16(xi, yi);
+    const V nmin = sub(kn_min, d.on), nmax = sub(kn_max, d.on);
     const SmoothLineGeometry& g = l.geom;
     const V nx = set1(-g.uy), ny = set1(g.ux);
     const V neg = set1(-0.0f);
     const auto negate = [&](V v) { return _mm512_xor_ps(v, neg); };
     Polygon16 p;
     const V big = set1(1e30f);
-    M fallback = M(valid & ~(lt(_mm512_abs_ps(ou), big) & lt(_mm512_abs_ps(on), big)));
+    M fallback = M(valid & ~(lt(_mm512_abs_ps(d.s), big) & lt(_mm512_abs_ps(d.on), big)));
     if (!(g.hw < 1e30f && g.len < 1e30f)) fallback = valid;
-    const M start = M(valid & lt(umin, zero)), end = M(valid & gt(umax, len));
+    const M start = M(valid & d.start), end = M(valid & d.end);
     const M low = M(valid & lt(nmin, neg_hw)), high = M(valid & gt(nmax, hw));
-    if (start) p.clip(ux, uy, negate(ou), start, fallback);
-    if (end) p.clip(negate(ux), negate(uy), add(ou, len), end, fallback);
-    if (low) p.clip(nx, ny, sub(hw, on), low, fallback);
-    if (high) p.clip(negate(nx), negate(ny), add(hw, on), high, fallback);
+    if (start) p.clip(ux, uy, negate(d.s), start, fallback);
+    if (end) p.clip(negate(ux), negate(uy), d.e, end, fallback);
+    if (low) p.clip(nx, ny, sub(hw, d.on), low, fallback);
+    if (high) p.clip(negate(nx), negate(ny), add(hw, d.on), high, fallback);
     V cov = p.area();
     if (fallback & valid) {
       alignas(64) float cv[16];
