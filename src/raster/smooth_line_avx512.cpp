@@ -83,16 +83,22 @@ struct Lists {
   int candidates = 0, queued = 0, fragments = 0;
 };
 
+// Two halves of eight floats as one vector of sixteen.
+WIDE V join8(const __m256 v[2]) { return _mm512_insertf32x8(_mm512_castps256_ps512(v[0]), v[1], 1); }
+
 struct LineLanes {
   const LineSetup& l;
   Cdf cdf;
   V ux, uy, len, hw, neg_hw, x0, y0, ku_min, ku_max, kn_min, kn_max;
+  __m512d x0_d, y0_d, ux_d, uy_d, len_d;  // a long line's (coverage_precise())
 
   WIDE explicit LineLanes(const LineSetup& line) : l(line), cdf(-line.geom.uy, line.geom.ux) {
     const SmoothLineGeometry& g = l.geom;
     const float nx = -g.uy, ny = g.ux;
     ux = set1(g.ux), uy = set1(g.uy), len = set1(g.len), hw = set1(g.hw), neg_hw = set1(-g.hw);
     x0 = set1(g.x0), y0 = set1(g.y0);
+    x0_d = _mm512_set1_pd(double(g.x0)), y0_d = _mm512_set1_pd(double(g.y0));
+    ux_d = _mm512_set1_pd(g.ux_d), uy_d = _mm512_set1_pd(g.uy_d), len_d = _mm512_set1_pd(g.len_d);
     ku_min = set1((g.ux < 0.0f ? g.ux : 0.0f) + (g.uy < 0.0f ? g.uy : 0.0f));
     ku_max = set1((g.ux > 0.0f ? g.ux : 0.0f) + (g.uy > 0.0f ? g.uy : 0.0f));
     kn_min = set1((nx < 0.0f ? nx : 0.0f) + (ny < 0.0f ? ny : 0.0f));
@@ -122,7 +128,8 @@ struct LineLanes {
 
   // coverage()'s classification of sixteen pixels: the start's and the
   // end's offsets along u (s, e) and the start's along n (on) from each
-  // pixel's corner, and the masks of the tests on them.
+  // pixel's corner, and the masks of the tests on them. A long line takes
+  // coverage_precise()'s offsets, in double and then rounded.
   struct Ends {
     V s, e, on;
     M outside, between, start, end;
@@ -131,15 +138,33 @@ struct LineLanes {
   WIDE Ends ends16(__m512i xi, __m512i yi) const {
     const V zero = _mm512_setzero_ps();
     Ends r;
-    const V ox = sub(x0, _mm512_cvtepi32_ps(xi)), oy = sub(y0, _mm512_cvtepi32_ps(yi));
-    const V ou = add(mul(ox, ux), mul(oy, uy));
-    r.on = sub(mul(oy, ux), mul(ox, uy));
-    const V umin = sub(ku_min, ou), umax = sub(ku_max, ou);
+    if (!l.geom.precise) {
+      const V ox = sub(x0, _mm512_cvtepi32_ps(xi)), oy = sub(y0, _mm512_cvtepi32_ps(yi));
+      const V ou = add(mul(ox, ux), mul(oy, uy));
+      r.on = sub(mul(oy, ux), mul(ox, uy));
+      const V umin = sub(ku_min, ou), umax = sub(ku_max, ou);
+      const V nmin = sub(kn_min, r.on), nmax = sub(kn_max, r.on);
+      r.outside = M(le(umax, zero) | ge(umin, len) | le(nmax, neg_hw) | ge(nmin, hw));
+      r.between = M(ge(umin, zero) & le(umax, len));
+      r.start = lt(umin, zero), r.end = gt(umax, len);
+      r.s = ou, r.e = add(ou, len);
+      return r;
+    }
+    __m256 s8[2], e8[2], on8[2];
+    for (int h = 0; h < 2; ++h) {
+      const __m256i xh = h ? _mm512_extracti32x8_epi32(xi, 1) : _mm512_castsi512_si256(xi);
+      const __m256i yh = h ? _mm512_extracti32x8_epi32(yi, 1) : _mm512_castsi512_si256(yi);
+      const __m512d ox = _mm512_sub_pd(x0_d, _mm512_cvtepi32_pd(xh)), oy = _mm512_sub_pd(y0_d, _mm512_cvtepi32_pd(yh));
+      const __m512d ou = _mm512_add_pd(_mm512_mul_pd(ox, ux_d), _mm512_mul_pd(oy, uy_d));
+      s8[h] = _mm512_cvtpd_ps(ou);
+      e8[h] = _mm512_cvtpd_ps(_mm512_add_pd(ou, len_d));
+      on8[h] = _mm512_cvtpd_ps(_mm512_sub_pd(_mm512_mul_pd(oy, ux_d), _mm512_mul_pd(ox, uy_d)));
+    }
+    r.s = join8(s8), r.e = join8(e8), r.on = join8(on8);
     const V nmin = sub(kn_min, r.on), nmax = sub(kn_max, r.on);
-    r.outside = M(le(umax, zero) | ge(umin, len) | le(nmax, neg_hw) | ge(nmin, hw));
-    r.between = M(ge(umin, zero) & le(umax, len));
-    r.start = lt(umin, zero), r.end = gt(umax, len);
-    r.s = ou, r.e = add(ou, len);
+    r.outside = M(le(ku_max, r.s) | ge(ku_min, r.e) | le(nmax, neg_hw) | ge(nmin, hw));
+    r.between = M(ge(ku_min, r.s) & le(ku_max, r.e));
+    r.start = lt(ku_min, r.s), r.end = gt(ku_max, r.e);
     return r;
   }
 
@@ -179,7 +204,7 @@ struct LineLanes {
     const auto negate = [&](V v) { return _mm512_xor_ps(v, neg); };
     Polygon16 p;
     const V big = set1(1e30f);
-    M fallback = M(valid & ~(lt(_mm512_abs_ps(d.s), big) & lt(_mm512_abs_ps(d.on), big)));
+    M fallback = M(valid & ~(lt(_mm512_abs_ps(d.s), big) & lt(_mm512_abs_ps(d.e), big) & lt(_mm512_abs_ps(d.on), big)));
     if (!(g.hw < 1e30f && g.len < 1e30f)) fallback = valid;
     const M start = M(valid & d.start), end = M(valid & d.end);
     const M low = M(valid & lt(nmin, neg_hw)), high = M(valid & gt(nmax, hw));
@@ -321,8 +346,7 @@ uint64_t raster_smooth_wide(const LineSetup& l, const PixelRect& r, const Writes
 }
 
 template <BlendKind BL, DepthKind DP, bool U8>
-uint64_t raster_smooth_wide(const LineSetup& l, const PipelineState& st, Framebuffer& fb, const PixelRect& clip) {
-  if (l.geom.precise) return raster_line(l, st, fb, clip);  // long lines: double offsets, the reference's
+uint64_t raster_smooth_wide(const LineSetup& l, const PipelineState&, Framebuffer& fb, const PixelRect& clip) {
   const PixelRect r = intersect(l.box, clip);
   if (r.empty()) return 0;
   if constexpr (U8)
