@@ -236,6 +236,51 @@ TEST(RasterPaths, SmoothLinesFastEqualsReference) {
   }
 }
 
+// Lines longer than kPreciseLineLength find their offsets in double
+// (coverage_precise()); the wide tier computes them eight lanes at a time.
+TEST(RasterPaths, LongSmoothLinesFastEqualsReference) {
+  test::Rng rng{4096};
+  DrawList dl(700, 500);
+  dl.clear({{0.1f, 0.2f, 0.3f, 0.5f}, 0.6f, true, true});
+  for (int i = 0; i < 1500; ++i) {
+    if (i % 100 == 0) {
+      PipelineState st;
+      st.line_smooth = true;
+      st.blend_enable = true;
+      st.blend_src = BlendFactor::SrcAlpha;
+      st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+      st.depth_test = rng.coin(0.5);
+      st.depth_func = CompareFunc::Less;
+      st.line_width = rng.coin(0.5) ? 1.0f : rng.range(0.3f, 5.0f);
+      dl.set_state(st);
+    }
+    const float x0 = rng.range(-50, 750), y0 = rng.range(-50, 550);
+    const int dir = rng.index(4);
+    const float ang = dir == 0 ? 0.0f : dir == 1 ? 1.5707963f : rng.range(0, 6.2831853f);
+    const float len = rng.range(64.5f, 500.0f);
+    const LineVertex a{x0, y0, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)};
+    const LineVertex b{x0 + len * std::cos(ang), y0 + len * std::sin(ang), rng.range(0, 1), rng.range(0, 1),
+                       rng.range(0, 1), rng.range(0, 1), rng.range(0, 1)};
+    dl.line(a, b);
+  }
+  for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+    RasterOptions ref;
+    ref.path = RasterPath::Reference;
+    Framebuffer a(dl.width(), dl.height(), f);
+    const RasterStats sa = rasterize(dl, a, ref);
+    for (RasterPath path : {RasterPath::Scalar, RasterPath::Simd, RasterPath::Wide}) {
+      RasterOptions fast;
+      fast.path = path;
+      Framebuffer b(dl.width(), dl.height(), f);
+      const RasterStats sb = rasterize(dl, b, fast);
+      EXPECT_EQ(sa.fragments, sb.fragments) << to_string(path);
+      if (!test::same_pixels(a, b))
+        ADD_FAILURE() << to_string(f) << " " << to_string(path) << ": "
+                      << test::compare_renders(dl, f, ref, fast, "long-smooth-lines");
+    }
+  }
+}
+
 // The wide tier clips sixteen end pixels at a time, assuming each clip cuts
 // the pixel's polygon once (one exit, one entry); a polygon the rounding
 // makes cross a plane more often takes the scalar clip. Slivers are where
