@@ -56,8 +56,8 @@ StateKernels select_kernels(const PipelineState& st, const Texture* tex, ColorFo
   if (key.tex != TexKind::None) k.taps = tap_table_for(*tex, st.wrap_s, st.wrap_t, st.border_color);
   const size_t ti = triangle_index(key.tex, key.blend, key.depth, key.unorm8);
   const bool have_taps = key.tex == TexKind::None || k.taps != nullptr;
-  if (wide && have_taps) k.triangle = kWideTriangleKernels[ti];
-  if (k.triangle == nullptr && simd && have_taps) k.triangle = kSimdTriangleKernels[ti];
+  if (wide && have_taps) k.triangle = kWideTriangleKernels[ti], k.quad = kWideQuadKernels[ti];
+  if (k.triangle == nullptr && simd && have_taps) k.triangle = kSimdTriangleKernels[ti], k.quad = kSimdQuadKernels[ti];
   if (k.triangle == nullptr) k.triangle = kScalarTriangleKernels[ti];
   return k;
 }

@@ -4,10 +4,10 @@
 // per state (never per pixel) and indexes one table per primitive kind and
 // tier, built at compile time by the file that holds the kernels:
 //
-//   tier     triangles                                   lines
+//   tier     triangles (and quads)                       lines
 //   scalar   kScalarTriangleKernels (fast_triangle)      kScalarLineKernels (line_raster)
-//   simd     kSimdTriangleKernels (fast_triangle_avx2)   kSimdLineKernels (line_raster, smooth_line_avx2)
-//   wide     kWideTriangleKernels (fast_triangle_avx512) kWideLineKernels (smooth_line_avx512; aliased: the simd tier's)
+//   simd     kSimd{Triangle,Quad}Kernels (fast_triangle_avx2)   kSimdLineKernels (line_raster, smooth_line_avx2)
+//   wide     kWide{Triangle,Quad}Kernels (fast_triangle_avx512) kWideLineKernels (smooth_line_avx512; aliased: the simd tier's)
 //
 // select_kernels() looks a state up in the tables of the requested tier
 // (RasterOptions::path) and falls back tier by tier: wide -> simd -> scalar
@@ -75,12 +75,17 @@ static_assert(triangle_key_tex(kTriangleKeys - 1) == TexKind(kTexKinds - 1) && t
 static_assert(line_key_blend(kLineKeys - 1) == BlendKind(kBlendKinds - 1) && line_key_smooth(1) && line_key_u8(2));
 
 using TriangleKernels = std::array<TriangleRasterFn, kTriangleKeys>;
+using QuadKernels = std::array<QuadRasterFn, kTriangleKeys>;
 using LineKernels = std::array<LineRasterFn, kLineKeys>;
 // A null entry: the tier has no kernel for the class. The SIMD triangle
 // kernels of textured classes read the texture's tap table and need one.
 extern const TriangleKernels kScalarTriangleKernels;
 extern const TriangleKernels kSimdTriangleKernels;
 extern const TriangleKernels kWideTriangleKernels;
+// The simd and wide tiers also draw both triangles of a quad in one pass
+// (a splat's rows then fill one group instead of two half-empty ones).
+extern const QuadKernels kSimdQuadKernels;
+extern const QuadKernels kWideQuadKernels;
 extern const LineKernels kScalarLineKernels;
 extern const LineKernels kSimdLineKernels;
 extern const LineKernels kWideLineKernels;
@@ -92,6 +97,7 @@ bool cpu_has_wide();
 
 struct StateKernels {
   TriangleRasterFn triangle = nullptr;  // null: the reference path
+  QuadRasterFn quad = nullptr;          // the triangle kernel's tier's; null: a quad is two triangles
   LineRasterFn line = nullptr;          // null: the reference path
   const TapTable* taps = nullptr;       // the bound texture's tap table, when built
 };

@@ -89,8 +89,12 @@ struct Avx2 {
   }
   // One 32-byte load per pixel (lanes past the span load pixel 0's entry),
   // transposed 8x8.
-  OP void load_taps(const float* data, const int* off, int valid, V e[8]) {
-    for (int k = 0; k < 8; ++k) e[k] = _mm256_loadu_ps(data + off[k < valid ? k : 0]);
+  OP void load_taps(const float* data_l, const int* off_l, const float* data_r, const int* off_r, int left, int valid,
+                    V e[8]) {
+    for (int k = 0; k < 8; ++k) {
+      const int j = k < valid ? k : 0;
+      e[k] = _mm256_loadu_ps(j < left ? data_l + off_l[j] : data_r + off_r[j]);
+    }
     transpose8(e);
   }
 
@@ -129,6 +133,8 @@ struct Avx2 {
 
 constinit const refsplat::detail::TriangleKernels refsplat::detail::kSimdTriangleKernels =
     make_simd_table<Avx2>(std::make_index_sequence<kTriangleKeys>{});
+constinit const refsplat::detail::QuadKernels refsplat::detail::kSimdQuadKernels =
+    make_simd_quad_table<Avx2>(std::make_index_sequence<kTriangleKeys>{});
 
 REFSPLAT_TARGET_POP()
 
@@ -137,6 +143,7 @@ REFSPLAT_TARGET_POP()
 namespace refsplat::detail {
 
 constinit const TriangleKernels kSimdTriangleKernels{};
+constinit const QuadKernels kSimdQuadKernels{};
 
 }  // namespace refsplat::detail
 

@@ -70,11 +70,16 @@ struct Avx512 {
   // pixels k and k + 8 share a register, the 128-bit lanes are transposed
   // 4x4 as in the eight-lane kernel, and one two-source permute per output
   // puts the sixteen pixels in order.
-  OP void load_taps(const float* data, const int* off, int valid, V e[8]) {
+  OP void load_taps(const float* data_l, const int* off_l, const float* data_r, const int* off_r, int left, int valid,
+                    V e[8]) {
+    const auto entry = [&](int k) {
+      const int j = k < valid ? k : 0;
+      return j < left ? data_l + off_l[j] : data_r + off_r[j];
+    };
     V r[8];
     for (int k = 0; k < 8; ++k) {
-      const __m256 lo = _mm256_loadu_ps(data + off[k < valid ? k : 0]);
-      const __m256 hi = _mm256_loadu_ps(data + off[k + 8 < valid ? k + 8 : 0]);
+      const __m256 lo = _mm256_loadu_ps(entry(k));
+      const __m256 hi = _mm256_loadu_ps(entry(k + 8));
       r[k] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
     }
     const V t0 = _mm512_unpacklo_ps(r[0], r[1]), t1 = _mm512_unpackhi_ps(r[0], r[1]);
@@ -120,6 +125,8 @@ struct Avx512 {
 
 constinit const refsplat::detail::TriangleKernels refsplat::detail::kWideTriangleKernels =
     make_simd_table<Avx512>(std::make_index_sequence<kTriangleKeys>{});
+constinit const refsplat::detail::QuadKernels refsplat::detail::kWideQuadKernels =
+    make_simd_quad_table<Avx512>(std::make_index_sequence<kTriangleKeys>{});
 
 REFSPLAT_TARGET_POP()
 
@@ -128,6 +135,7 @@ REFSPLAT_TARGET_POP()
 namespace refsplat::detail {
 
 constinit const TriangleKernels kWideTriangleKernels{};
+constinit const QuadKernels kWideQuadKernels{};
 
 }  // namespace refsplat::detail
 

@@ -19,7 +19,8 @@
 //   set1 seti iota add sub mul div floor abs cvtt cvt iadd imul store_i
 //   lt gt le select(m, a, b) = m ? a : b, both none all first(valid)
 //   load(p, m, full) store(p, m, v, full)  (full: every lane, unmasked)
-//   load_taps(data, off, valid, e)  e[0..7] = t00L t00A t10L t10A t01L t01A t11L t11A
+//   load_taps(data_l, off_l, data_r, off_r, left, valid, e)  lanes k < left read
+//     data_l + off_l[k], the others data_r + off_r[k]; e[0..7] = t00L t00A t10L t10A t01L t01A t11L t11A
 //   load_u8(p, valid) store_u8(p, old, result, pass, valid)
 // Texels come from the bilinear tap table: one 32-byte load per pixel (the 8
 // values of its 2x2 LA taps), transposed into one register per tap and
@@ -45,11 +46,6 @@ template <class O>
   // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
   const auto one = O::set1(1.0f), zero = O::set1(0.0f);
   return O::select(O::gt(v, zero), O::select(O::lt(v, one), v, one), zero);
-}
-
-template <class O>
-[[gnu::always_inline]] inline typename O::V plane_v(const Plane& p, typename O::V X, typename O::V Y) {
-  return O::add(O::add(O::set1(p.c), O::mul(O::set1(p.dx), X)), O::mul(O::set1(p.dy), Y));
 }
 
 // wrap_coordinate() for a group of lanes.
@@ -95,48 +91,78 @@ template <class O, BlendKind BL>
   return c;
 }
 
-template <class O, SimdTex TX, BlendKind BL, DepthKind DP, bool U8>
-uint64_t raster_simd(const TriangleSetup& t, const PipelineState& st, const Texture* tex, const TapTable* taps,
-                     Framebuffer& fb, const PixelRect& clip) {
+// The per-lane choice between a quad's two triangles (raster_spans()):
+// lanes in `left` take the left triangle's value. A lone triangle has one
+// side only, and every pick is a broadcast.
+template <class O, bool kQuad>
+struct Sides {
+  using V = typename O::V;
+  using M = typename O::M;
+  M left;
+  [[gnu::always_inline]] V pick(float l, float r) const {
+    if constexpr (kQuad)
+      return O::select(left, O::set1(l), O::set1(r));
+    else
+      return O::set1(l);
+  }
+  [[gnu::always_inline]] V pick(V l, V r) const {
+    if constexpr (kQuad)
+      return O::select(left, l, r);
+    else
+      return l;
+  }
+  // A plane at the lanes' offsets, ((c + dx * X) + dy * Y), with each
+  // lane's own triangle's coefficients.
+  [[gnu::always_inline]] V plane(const Plane& l, const Plane& r, V X, V Y) const {
+    return O::add(O::add(pick(l.c, r.c), O::mul(pick(l.dx, r.dx), X)), O::mul(pick(l.dy, r.dy), Y));
+  }
+};
+
+// The span loops of one triangle (kQuad false: ta, whose spans may be a
+// paired quad's, one set of planes) or of a quad's two triangles (ta, tb)
+// drawn together, each lane with its own triangle's planes. The callers
+// have checked what both triangles must share: the filter, perspective,
+// alignment of the texture and constancy of the colour.
+template <class O, SimdTex TX, BlendKind BL, DepthKind DP, bool U8, bool kQuad>
+uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const PipelineState& st, const Texture* tex,
+                      const TapTable* taps, Framebuffer& fb, const PixelRect& r) {
   using V = typename O::V;
   using I = typename O::I;
   using M = typename O::M;
   constexpr int W = O::W;
+  constexpr int kSides = kQuad ? 2 : 1;
   constexpr bool kTextured = TX != SimdTex::None;
-  // The kernels cover LINEAR filtering only; NEAREST triangles, and those
-  // whose fragments choose their filter, take the reference.
-  if (kTextured && (t.filter != TexFilter::Linear || t.filter_per_fragment))
-    return raster_triangle_reference(t, st, tex, fb, clip);
-  const PixelRect r = intersect(t.box, clip);
-  if (r.empty()) return 0;
+  const TriangleSetup* tri[2] = {&ta, &tb};
 
-  const bool perspective = t.color_perspective || t.tex_perspective;
-  bool constant_color = !t.color_perspective;
-  for (int k = 0; k < 4; ++k) constant_color = constant_color && t.color[k].dx == 0 && t.color[k].dy == 0;
-  const bool aligned = kTextured && !t.tex_perspective && t.s.dy == 0 && t.t.dx == 0;
+  const bool perspective = ta.color_perspective || ta.tex_perspective;
+  bool constant_color = !ta.color_perspective;
+  for (int k = 0; k < 4; ++k) constant_color = constant_color && ta.color[k].dx == 0 && ta.color[k].dy == 0;
+  const bool aligned = kTextured && !ta.tex_perspective && ta.s.dy == 0 && ta.t.dx == 0;
   const int tw = kTextured ? tex->width() : 1, th = kTextured ? tex->height() : 1;
   const int stride = kTextured ? taps->stride : 0;  // 8 floats for LA
   const int row_entries = tw + 1;
 
-  // Aligned textures: the column taps once per column (padded to whole
-  // groups; a clip rectangle is at most one tile wide).
-  alignas(64) int col_off[kMaxTileSize + W];
-  alignas(64) float col_w0[kMaxTileSize + W], col_w1[kMaxTileSize + W];
+  // Aligned textures: the column taps once per column and triangle (padded
+  // to whole groups; a clip rectangle is at most one tile wide).
+  alignas(64) int col_off[kSides][kMaxTileSize + W];
+  alignas(64) float col_w0[kSides][kMaxTileSize + W], col_w1[kSides][kMaxTileSize + W];
   if (aligned) {
-    for (int px = r.x0; px <= r.x1 + W - 1; ++px) {
-      const float X = (float(px) + 0.5f) - t.x0;
-      int raw;
-      float alpha;
-      linear_axis_raw(t.s.at(X, 0.0f), st.wrap_s, tw, raw, alpha);
-      col_off[px - r.x0] = (raw + 1) * stride;
-      col_w1[px - r.x0] = alpha;
-      col_w0[px - r.x0] = 1.0f - alpha;
-    }
+    for (int side = 0; side < kSides; ++side)
+      for (int px = r.x0; px <= r.x1 + W - 1; ++px) {
+        const float X = (float(px) + 0.5f) - tri[side]->x0;
+        int raw;
+        float alpha;
+        linear_axis_raw(tri[side]->s.at(X, 0.0f), st.wrap_s, tw, raw, alpha);
+        col_off[side][px - r.x0] = (raw + 1) * stride;
+        col_w1[side][px - r.x0] = alpha;
+        col_w0[side][px - r.x0] = 1.0f - alpha;
+      }
   }
 
   const V iota = O::iota(), one = O::set1(1.0f);
-  V cconst[4];
-  for (int k = 0; k < 4; ++k) cconst[k] = O::set1(clamp01(t.color[k].c));
+  float cconst[2][4];
+  for (int side = 0; side < kSides; ++side)
+    for (int k = 0; k < 4; ++k) cconst[side][k] = clamp01(tri[side]->color[k].c);
   V env[3];
   for (int k = 0; k < 3; ++k) env[k] = O::set1(st.env_color[k]);
   const size_t w = size_t(fb.width());
@@ -153,33 +179,48 @@ uint64_t raster_simd(const TriangleSetup& t, const PipelineState& st, const Text
 
   uint64_t n = 0;
   for (int py = r.y0; py <= r.y1; ++py) {
-    int los[2], his[2];
-    const int spans = triangle_row_spans(t, py, r.x0, r.x1, los, his);
-    if (spans == 0) continue;
-    const float Ys = (float(py) + 0.5f) - t.y0;
-    const V Y = O::set1(Ys);
-    int row_base = 0;
-    V rw0 = one, rw1 = one;
-    if (aligned) {
-      int raw;
-      float beta;
-      linear_axis_raw(t.t.at(0.0f, Ys), st.wrap_t, th, raw, beta);
-      row_base = (raw + 1) * row_entries * stride;
-      rw1 = O::set1(beta);
-      rw0 = O::set1(1.0f - beta);
+    QuadRowSpan spans[2];
+    int nspans;
+    if constexpr (kQuad) {
+      nspans = quad_row_spans(ta, tb, py, r.x0, r.x1, spans);
+    } else {
+      int los[2], his[2];
+      nspans = triangle_row_spans(ta, py, r.x0, r.x1, los, his);
+      for (int sp = 0; sp < nspans; ++sp) spans[sp] = {los[sp], his[sp], his[sp] + 1, true};
     }
-    for (int sp = 0; sp < spans; ++sp) {
-      const int lo = los[sp], hi = his[sp];
+    if (nspans == 0) continue;
+    float Ys[2];
+    int row_base[2] = {0, 0};
+    float beta[2] = {1.0f, 1.0f}, nbeta[2] = {1.0f, 1.0f};  // rw1, rw0 of each side
+    for (int side = 0; side < kSides; ++side) {
+      Ys[side] = (float(py) + 0.5f) - tri[side]->y0;
+      if (aligned) {
+        int raw;
+        linear_axis_raw(tri[side]->t.at(0.0f, Ys[side]), st.wrap_t, th, raw, beta[side]);
+        row_base[side] = (raw + 1) * row_entries * stride;
+        nbeta[side] = 1.0f - beta[side];
+      }
+    }
+    for (int sp = 0; sp < nspans; ++sp) {
+      const int lo = spans[sp].lo, hi = spans[sp].hi, cut = spans[sp].cut;
+      // Side indices of the span's left and right parts.
+      const int li = kQuad && !spans[sp].left_a ? 1 : 0, ri = kQuad ? 1 - li : 0;
+      const TriangleSetup& tl = *tri[li];
+      const TriangleSetup& tr = *tri[ri];
       for (int px = lo; px <= hi; px += W) {
         const int valid = hi - px + 1 < W ? hi - px + 1 : W;
         const bool whole = valid == W;
         const M lanes = O::first(valid);
+        // Lanes before `cut` are the left triangle's.
+        const int left = kQuad ? (cut - px < 0 ? 0 : cut - px < W ? cut - px : W) : W;
+        const Sides<O, kQuad> side{kQuad ? O::first(left) : lanes};
         const size_t pixel = size_t(py) * w + size_t(px);
-        const V X = O::sub(O::add(O::add(O::set1(float(px)), iota), O::set1(0.5f)), O::set1(t.x0));
+        const V X = O::sub(O::add(O::add(O::set1(float(px)), iota), O::set1(0.5f)), side.pick(tl.x0, tr.x0));
+        const V Y = side.pick(Ys[li], Ys[ri]);
         n += uint64_t(valid);
         M pass = lanes;
         if constexpr (DP != DepthKind::Off) {
-          const V z = clamp01_v<O>(plane_v<O>(t.z, X, Y));
+          const V z = clamp01_v<O>(side.plane(tl.z, tr.z, X, Y));
           const V d = O::load(depth + pixel, lanes, whole);
           pass = O::both(pass, O::lt(z, d));
           if (O::none(pass)) continue;
@@ -187,30 +228,39 @@ uint64_t raster_simd(const TriangleSetup& t, const PipelineState& st, const Text
         }
         V c[4];
         if (constant_color) {
-          for (int k = 0; k < 4; ++k) c[k] = cconst[k];
+          for (int k = 0; k < 4; ++k) c[k] = side.pick(cconst[li][k], cconst[ri][k]);
         } else {
-          const V wq = perspective ? O::div(one, plane_v<O>(t.q, X, Y)) : one;
-          for (int k = 0; k < 4; ++k)
-            c[k] = clamp01_v<O>(t.color_perspective ? O::mul(plane_v<O>(t.color[k], X, Y), wq)
-                                                    : plane_v<O>(t.color[k], X, Y));
+          const V wq = perspective ? O::div(one, side.plane(tl.q, tr.q, X, Y)) : one;
+          for (int k = 0; k < 4; ++k) {
+            const V ck = side.plane(tl.color[k], tr.color[k], X, Y);
+            c[k] = clamp01_v<O>(ta.color_perspective ? O::mul(ck, wq) : ck);
+          }
         }
         if constexpr (kTextured) {
-          // Each lane's tap entry: base + off[lane]. Aligned textures read
-          // the column table as it is (a vector store of offsets reloaded
-          // lane by lane would wait on store forwarding at every group).
+          // Each lane's tap entry: base + off[lane] of its side. Aligned
+          // textures read the column tables as they are (a vector store of
+          // offsets reloaded lane by lane would wait on store forwarding at
+          // every group).
           alignas(64) int off_table[W];
-          const float* base = tap_data;
-          const int* off = off_table;
-          V cw0, cw1;
+          const float* base_l = tap_data;
+          const float* base_r = tap_data;
+          const int* off_l = off_table;
+          const int* off_r = off_table;
+          int tap_left = W;
+          V cw0, cw1, rw0, rw1;
           if (aligned) {
-            base = tap_data + row_base;
-            off = col_off + (px - r.x0);
-            cw0 = O::load(col_w0 + (px - r.x0), lanes, true);
-            cw1 = O::load(col_w1 + (px - r.x0), lanes, true);
+            const int col = px - r.x0;
+            base_l = tap_data + row_base[li], base_r = tap_data + row_base[ri];
+            off_l = col_off[li] + col, off_r = col_off[ri] + col;
+            tap_left = left;
+            cw0 = side.pick(O::load(col_w0[li] + col, lanes, true), O::load(col_w0[ri] + col, lanes, true));
+            cw1 = side.pick(O::load(col_w1[li] + col, lanes, true), O::load(col_w1[ri] + col, lanes, true));
+            rw0 = side.pick(nbeta[li], nbeta[ri]);
+            rw1 = side.pick(beta[li], beta[ri]);
           } else {
-            V s = plane_v<O>(t.s, X, Y), tt = plane_v<O>(t.t, X, Y);
-            if (t.tex_perspective) {
-              const V wq = O::div(one, plane_v<O>(t.q, X, Y));
+            V s = side.plane(tl.s, tr.s, X, Y), tt = side.plane(tl.t, tr.t, X, Y);
+            if (ta.tex_perspective) {
+              const V wq = O::div(one, side.plane(tl.q, tr.q, X, Y));
               s = O::mul(s, wq);
               tt = O::mul(tt, wq);
             }
@@ -227,7 +277,7 @@ uint64_t raster_simd(const TriangleSetup& t, const PipelineState& st, const Text
             O::store_i(off_table, O::imul(entry, O::seti(stride)));
           }
           V e[8];
-          O::load_taps(base, off, valid, e);
+          O::load_taps(base_l, off_l, base_r, off_r, tap_left, valid, e);
           const V w00 = O::mul(cw0, rw0), w10 = O::mul(cw1, rw0);
           const V w01 = O::mul(cw0, rw1), w11 = O::mul(cw1, rw1);
           const V L = O::add(O::add(O::add(O::mul(w00, e[0]), O::mul(w10, e[2])), O::mul(w01, e[4])), O::mul(w11, e[6]));
@@ -269,6 +319,51 @@ uint64_t raster_simd(const TriangleSetup& t, const PipelineState& st, const Text
   return n;
 }
 
+// True when the kernels draw triangle t (else the reference does): they
+// cover LINEAR filtering only, and NEAREST triangles and those whose
+// fragments choose their filter take the reference.
+template <SimdTex TX>
+bool simd_draws(const TriangleSetup& t) {
+  return TX == SimdTex::None || (t.filter == TexFilter::Linear && !t.filter_per_fragment);
+}
+
+template <class O, SimdTex TX, BlendKind BL, DepthKind DP, bool U8>
+uint64_t raster_simd(const TriangleSetup& t, const PipelineState& st, const Texture* tex, const TapTable* taps,
+                     Framebuffer& fb, const PixelRect& clip) {
+  if (!simd_draws<TX>(t)) return raster_triangle_reference(t, st, tex, fb, clip);
+  const PixelRect r = intersect(t.box, clip);
+  if (r.empty()) return 0;
+  return raster_spans<O, TX, BL, DP, U8, false>(t, t, st, tex, taps, fb, r);
+}
+
+// What raster_spans() takes from the first triangle for both: the two
+// must agree on it to be drawn together.
+template <SimdTex TX>
+bool same_kernel_shape(const TriangleSetup& a, const TriangleSetup& b) {
+  auto constant = [](const TriangleSetup& t) {
+    bool c = !t.color_perspective;
+    for (int k = 0; k < 4; ++k) c = c && t.color[k].dx == 0 && t.color[k].dy == 0;
+    return c;
+  };
+  auto aligned = [](const TriangleSetup& t) { return !t.tex_perspective && t.s.dy == 0 && t.t.dx == 0; };
+  return a.color_perspective == b.color_perspective && a.tex_perspective == b.tex_perspective &&
+         constant(a) == constant(b) && (TX == SimdTex::None || aligned(a) == aligned(b)) && simd_draws<TX>(a) &&
+         simd_draws<TX>(b);
+}
+
+// A quad's two triangles: together where they share the kernel's shape,
+// else one after the other (the same bytes either way).
+template <class O, SimdTex TX, BlendKind BL, DepthKind DP, bool U8>
+uint64_t raster_simd_quad(const TriangleSetup& a, const TriangleSetup& b, const PipelineState& st, const Texture* tex,
+                          const TapTable* taps, Framebuffer& fb, const PixelRect& clip) {
+  if (!same_kernel_shape<TX>(a, b))
+    return raster_simd<O, TX, BL, DP, U8>(a, st, tex, taps, fb, clip) +
+           raster_simd<O, TX, BL, DP, U8>(b, st, tex, taps, fb, clip);
+  const PixelRect r = intersect(bounding(a.box, b.box), clip);
+  if (r.empty()) return 0;
+  return raster_spans<O, TX, BL, DP, U8, true>(a, b, st, tex, taps, fb, r);
+}
+
 // The kernels cover untextured and LUMINANCE_ALPHA classes; the others
 // have no SIMD entry (select_kernels() then takes the next tier).
 constexpr SimdTex simd_tex(TexKind k) {
@@ -287,9 +382,23 @@ constexpr TriangleRasterFn simd_entry() {
     return nullptr;
 }
 
+template <class O, size_t I>
+constexpr QuadRasterFn simd_quad_entry() {
+  if constexpr (simd_covers(triangle_key_tex(I)))
+    return &raster_simd_quad<O, simd_tex(triangle_key_tex(I)), triangle_key_blend(I), triangle_key_depth(I),
+                             triangle_key_u8(I)>;
+  else
+    return nullptr;
+}
+
 template <class O, size_t... I>
 constexpr TriangleKernels make_simd_table(std::index_sequence<I...>) {
   return {simd_entry<O, I>()...};
+}
+
+template <class O, size_t... I>
+constexpr QuadKernels make_simd_quad_table(std::index_sequence<I...>) {
+  return {simd_quad_entry<O, I>()...};
 }
 
 }  // namespace

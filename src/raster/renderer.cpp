@@ -85,10 +85,17 @@ struct PendingPrim {
 
 // Primitives set up and binned per task (one chunk of a batch).
 constexpr size_t kBinChunk = 2048;
-// A bin entry is (kind << kKindShift) | index into the batch's set-ups.
+// A bin entry is (kind << kKindShift) | index into the batch's set-ups. A
+// primitive's entry has its PrimKind; Quad entries are the two triangles of
+// a quad that a quad kernel draws together (the index is the first's set-up,
+// the second's is the next).
+enum class BinKind : uint32_t { Triangle, Line, Point, Quad };
 constexpr uint32_t kKindShift = 30;
 static_assert(kMaxBatchPrimitives <= (size_t(1) << kKindShift), "bin entries must hold any batch index");
-static_assert(int(PrimKind::Point) < (1 << (32 - kKindShift)), "bin entries must hold every primitive kind");
+static_assert(uint32_t(BinKind::Quad) < (1u << (32 - kKindShift)), "bin entries must hold every kind");
+static_assert(uint32_t(BinKind::Triangle) == uint32_t(PrimKind::Triangle) &&
+              uint32_t(BinKind::Line) == uint32_t(PrimKind::Line) &&
+              uint32_t(BinKind::Point) == uint32_t(PrimKind::Point));
 
 // The batch tables: bulk blocks, so that the large ones are huge pages (on
 // the project's virtual machines a 4 KB page's first touch costs about
@@ -278,12 +285,16 @@ class Rasterizer {
       ChunkBins& b = bins_[k];
       b.scratch.clear();
       const size_t end = std::min(n, (k + 1) * kBinChunk);
-      auto bin = [&](size_t i) {
-        const PendingPrim& p = pending_[i];
-        const PixelRect& r = box_of(p.kind, slot_[i]);
-        const uint32_t id = (uint32_t(p.kind) << kKindShift) | slot_[i];
+      auto bin_entry = [&](BinKind kind, uint32_t index, const PixelRect& r) {
+        const uint32_t id = (uint32_t(kind) << kKindShift) | index;
         for (int ty = r.y0 / ts_; ty <= r.y1 / ts_; ++ty)
           for (int tx = r.x0 / ts_; tx <= r.x1 / ts_; ++tx) b.scratch.push_back({uint32_t(ty * tiles_x_ + tx), id});
+      };
+      auto bin = [&](size_t i) { bin_entry(BinKind(pending_[i].kind), slot_[i], box_of(pending_[i].kind, slot_[i])); };
+      // Drops the entries of primitive i, the last binned.
+      auto unbin = [&](size_t i) {
+        const uint32_t id = (uint32_t(pending_[i].kind) << kKindShift) | slot_[i];
+        while (!b.scratch.empty() && b.scratch.back().second == id) b.scratch.pop_back();
       };
       for (size_t i = k * kBinChunk; i < end; ++i) {
         const PendingPrim& p = pending_[i];
@@ -292,7 +303,9 @@ class Rasterizer {
           continue;
         }
         // The two halves of a quad drawn by a fast path: set up the second
-        // here too, and let the first draw both when their planes match.
+        // here too, and draw both in one pass: with the first's planes when
+        // the two have the same bits (every tier), else with each pixel's
+        // own triangle's (the SIMD tiers' quad kernels).
         const bool pairable = p.sub == 1 && i + 1 < end && pending_[i + 1].sub == 2 &&
                               pending_[i + 1].vertex == p.vertex && kernels_[p.state].triangle != nullptr;
         bin(i);
@@ -304,22 +317,22 @@ class Rasterizer {
         }
         TriangleSetup& a = triangles_[slot_[i - 1]];
         const TriangleSetup& second = triangles_[slot_[i]];
-        if (!detail::same_attributes(a, second)) {
+        if (detail::same_attributes(a, second)) {
+          a.paired = true;
+          std::copy(second.ea, second.ea + 3, a.ea2);
+          std::copy(second.eb, second.eb + 3, a.eb2);
+          std::copy(second.ec, second.ec + 3, a.ec2);
+          a.box = detail::bounding(a.box, second.box);
+          unbin(i - 1);  // and again with the joined box
+          bin(i - 1);
+        } else if (kernels_[p.state].quad != nullptr) {
+          unbin(i - 1);
+          bin_entry(BinKind::Quad, slot_[i - 1], detail::bounding(a.box, second.box));  // the second is the next slot
+        } else {
           bin(i);
           continue;
         }
-        a.paired = true;
         ++paired[k];
-        std::copy(second.ea, second.ea + 3, a.ea2);
-        std::copy(second.eb, second.eb + 3, a.eb2);
-        std::copy(second.ec, second.ec + 3, a.ec2);
-        const PixelRect old = a.box;
-        a.box = {std::min(old.x0, second.box.x0), std::min(old.y0, second.box.y0), std::max(old.x1, second.box.x1),
-                 std::max(old.y1, second.box.y1)};
-        // Re-bin the first half with the joined box (its entries are last).
-        while (!b.scratch.empty() && b.scratch.back().second == ((uint32_t(PrimKind::Triangle) << kKindShift) | slot_[i - 1]))
-          b.scratch.pop_back();
-        bin(i - 1);
       }
       // Counting sort by tile; stable, so each bin keeps submission order.
       b.offsets.assign(tiles + 1, 0);
@@ -363,8 +376,8 @@ class Rasterizer {
       for (uint32_t e = b.offsets[tile]; e < b.offsets[tile + 1]; ++e) {
         const uint32_t id = b.ids[e];
         const uint32_t index = id & ((1u << kKindShift) - 1);
-        switch (PrimKind(id >> kKindShift)) {
-          case PrimKind::Triangle: {
+        switch (BinKind(id >> kKindShift)) {
+          case BinKind::Triangle: {
             const TriangleSetup& t = triangles_[index];
             const PipelineState& st = dl_.states()[t.state];
             const detail::StateKernels& sk = kernels_[t.state];
@@ -376,7 +389,7 @@ class Rasterizer {
             }
             break;
           }
-          case PrimKind::Line: {
+          case BinKind::Line: {
             const LineSetup& l = lines_[index];
             const PipelineState& st = dl_.states()[l.state];
             if (detail::LineRasterFn f = kernels_[l.state].line) {
@@ -387,7 +400,15 @@ class Rasterizer {
             }
             break;
           }
-          case PrimKind::Point: {
+          case BinKind::Quad: {
+            const TriangleSetup& t = triangles_[index];
+            const PipelineState& st = dl_.states()[t.state];
+            const detail::StateKernels& sk = kernels_[t.state];
+            nf += sk.quad(t, triangles_[index + 1], st, texture_of(st), sk.taps, fb_, clip);
+            nfast += 2;
+            break;
+          }
+          case BinKind::Point: {
             const PointSetup& p = points_[index];
             nf += detail::raster_point(p, dl_.states()[p.state], fb_, clip);
             break;

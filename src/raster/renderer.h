@@ -52,7 +52,7 @@ struct RasterStats {
   uint64_t fragments = 0;   // fragments that reached the per-fragment operations
   uint64_t batches = 0;
   uint64_t fast_path_primitives = 0;  // tile jobs (a primitive in one tile) drawn by a scalar or SIMD kernel
-  uint64_t paired_quads = 0;          // quads drawn as one primitive (see TriangleSetup::paired)
+  uint64_t paired_quads = 0;          // quads drawn in one pass (TriangleSetup::paired, or a SIMD tier's quad kernel)
 };
 
 // Renders dl into fb, whose size must equal the DrawList's. The result is the

@@ -107,6 +107,37 @@ inline int triangle_row_spans(const TriangleSetup& t, int py, int xmin, int xmax
   return 2;
 }
 
+// A row span of the two triangles of a quad drawn together (raster_simd's
+// quads, whose planes differ): pixels lo..cut-1 belong to the left
+// triangle, cut..hi to the other; left_a says whether the left one is a.
+struct QuadRowSpan {
+  int lo, hi, cut;
+  bool left_a;
+};
+
+// The spans of row py of quad (a, b): one when the two triangles' spans
+// touch, else each triangle's own, a's first (so a pixel that both cover,
+// in a quad that folds over itself, sees a's fragment before b's, as when
+// the triangles are drawn one after the other). Returns how many are filled.
+inline int quad_row_spans(const TriangleSetup& a, const TriangleSetup& b, int py, int xmin, int xmax,
+                          QuadRowSpan s[2]) {
+  int la = 0, ha = -1, lb = 0, hb = -1;
+  const bool in_a = edge_row_span(a.ea, a.eb, a.ec, py, xmin, xmax, la, ha);
+  const bool in_b = edge_row_span(b.ea, b.eb, b.ec, py, xmin, xmax, lb, hb);
+  if (in_a && in_b && lb == ha + 1) {
+    s[0] = {la, hb, lb, true};
+    return 1;
+  }
+  if (in_a && in_b && hb + 1 == la) {
+    s[0] = {lb, ha, la, false};
+    return 1;
+  }
+  int n = 0;
+  if (in_a) s[n++] = {la, ha, ha + 1, true};
+  if (in_b) s[n++] = {lb, hb, hb + 1, false};
+  return n;
+}
+
 // True when two triangles' attributes are the same bits, so that one set of
 // planes serves both (see TriangleSetup::paired).
 inline bool same_attributes(const TriangleSetup& a, const TriangleSetup& b) {

@@ -25,8 +25,16 @@ using LineRasterFn = uint64_t (*)(const LineSetup&, const PipelineState&, Frameb
 using TriangleRasterFn = uint64_t (*)(const TriangleSetup&, const PipelineState&, const Texture*, const TapTable*,
                                       Framebuffer&, const PixelRect&);
 
+// The two triangles of a quad, drawn together with each pixel's own
+// triangle's planes: the same pixels and bits as drawing a, then b.
+using QuadRasterFn = uint64_t (*)(const TriangleSetup& a, const TriangleSetup& b, const PipelineState&, const Texture*,
+                                  const TapTable*, Framebuffer&, const PixelRect&);
+
 inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1};
+}
+inline PixelRect bounding(const PixelRect& a, const PixelRect& b) {
+  return {a.x0 < b.x0 ? a.x0 : b.x0, a.y0 < b.y0 ? a.y0 : b.y0, a.x1 > b.x1 ? a.x1 : b.x1, a.y1 > b.y1 ? a.y1 : b.y1};
 }
 
 }  // namespace refsplat::detail
