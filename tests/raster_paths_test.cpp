@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "raster/fast_paths_p.h"
+#include "raster/setup_functions_p.h"
+#include "raster/tile_raster_p.h"
 #include "test_util.h"
 
 using namespace refsplat;
@@ -112,6 +114,164 @@ TEST(RasterPaths, FastEqualsReferenceOnRandomSplatStreams) {
       }
     }
   }
+}
+
+// Quads whose two triangles have different planes: the SIMD tiers draw
+// both in one pass (quad kernels), each pixel with its own triangle's
+// planes, and must give the bytes of drawing them one after the other.
+// Jittered squares (no two planes the same bits), rotated and perspective
+// ones, trapezoids whose halves differ in texture alignment, bowties and
+// darts whose halves overlap (there the first half's fragment comes first).
+TEST(RasterPaths, QuadKernelsDrawEachHalfWithItsOwnPlanes) {
+  for (uint64_t seed : {11, 12}) {
+    test::Rng rng{seed};
+    DrawList dl(120, 90);
+    dl.clear({{0.1f, 0.2f, 0.3f, 0.4f}, 0.9f, true, true});
+    std::vector<uint8_t> texels(size_t(17) * 13 * 2);
+    for (auto& v : texels) v = uint8_t(rng.index(256));
+    const uint32_t tex = dl.upload_texture(Texture::from_u8(TexFormat::LuminanceAlpha, 17, 13, std::move(texels)));
+    for (int i = 0; i < 3000; ++i) {
+      if (i % 50 == 0) {
+        PipelineState st;
+        st.blend_enable = rng.coin(0.8);
+        st.blend_src = rng.coin() ? BlendFactor::SrcAlpha : BlendFactor::One;
+        st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+        st.depth_test = rng.coin(0.7);
+        st.depth_func = CompareFunc::Less;
+        st.depth_write = rng.coin(0.4);
+        st.texture_enable = rng.coin(0.8);
+        st.texture = tex;
+        st.env_mode = rng.coin() ? TexEnvMode::Blend : TexEnvMode::Modulate;
+        st.env_color = {rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), 1};
+        st.min_filter = st.mag_filter = TexFilter::Linear;
+        st.wrap_s = TexWrap(rng.index(3));
+        st.wrap_t = TexWrap(rng.index(3));
+        dl.set_state(st);
+      }
+      const float cx = rng.range(-5, 125), cy = rng.range(-5, 95), h = rng.range(0.5f, 12);
+      const int kind = rng.index(6);
+      float xs[4] = {cx - h, cx + h, cx + h, cx - h}, ys[4] = {cy - h, cy - h, cy + h, cy + h};
+      if (kind == 1)  // a trapezoid: the top edge shorter
+        xs[2] = cx + 0.4f * h, xs[3] = cx - 0.7f * h;
+      if (kind == 2) std::swap(xs[2], xs[3]);  // a bowtie: the halves overlap
+      if (kind == 3) xs[2] = cx - 0.5f * h, ys[2] = cy - 0.5f * h;  // a dart
+      Vertex v[4];
+      const float z = rng.range(0, 1), s0 = rng.range(-1, 1), t0 = rng.range(-1, 1);
+      const float ss[4] = {s0, s0 + 1, s0 + 1, s0}, ts[4] = {t0, t0, t0 + 1, t0 + 1};
+      for (int k = 0; k < 4; ++k) {
+        // Sub-pixel jitter: the halves' planes are then different bits.
+        v[k] = {xs[k] + rng.range(-0.3f, 0.3f), ys[k] + rng.range(-0.3f, 0.3f), z, 1, 0.8f, 0.4f, 0.6f, 0.7f, ss[k], ts[k]};
+        if (kind == 0 && rng.coin()) v[k].x = xs[k], v[k].y = ys[k];  // exact squares too: aligned texture
+        if (kind == 4) {  // rotated
+          const float dx = xs[k] - cx, dy = ys[k] - cy;
+          v[k].x = cx + 0.6f * dx - 0.8f * dy;
+          v[k].y = cy + 0.8f * dx + 0.6f * dy;
+        }
+        if (kind == 5) {  // perspective, per-vertex colour and depth
+          v[k].q = rng.range(0.4f, 2.5f);
+          v[k].g = rng.range(0, 1);
+          v[k].a = rng.range(0, 1);
+          v[k].z = rng.range(0, 1);
+        }
+      }
+      dl.quads(v);
+    }
+    for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+      RasterOptions ref;
+      ref.path = RasterPath::Reference;
+      Framebuffer a(dl.width(), dl.height(), f);
+      const RasterStats sa = rasterize(dl, a, ref);
+      RasterOptions scalar;
+      scalar.path = RasterPath::Scalar;
+      Framebuffer c(dl.width(), dl.height(), f);
+      const uint64_t scalar_paired = rasterize(dl, c, scalar).paired_quads;
+      EXPECT_TRUE(test::same_pixels(a, c)) << "scalar: " << test::first_difference(a, c);
+      for (RasterPath path : {RasterPath::Simd, RasterPath::Wide}) {
+        RasterOptions fast;
+        fast.path = path;
+        fast.threads = 2;
+        fast.tile_size = 16;
+        Framebuffer b(dl.width(), dl.height(), f);
+        const RasterStats sb = rasterize(dl, b, fast);
+        EXPECT_EQ(sa.fragments, sb.fragments);
+        if (detail::cpu_has_simd()) {
+          EXPECT_GT(sb.paired_quads, scalar_paired + 1000) << to_string(path) << ": the quad kernels were not exercised";
+        }
+        if (!test::same_pixels(a, b))
+          ADD_FAILURE() << "seed " << seed << " " << to_string(f) << " " << to_string(path) << ": "
+                        << test::compare_renders(dl, f, ref, fast, "quads-" + std::to_string(seed));
+      }
+    }
+  }
+}
+
+// A quad kernel against its contract on halves whose planes differ far
+// more than a real quad's (there they differ in the last bits only): the
+// second half's texture, depth and colour planes are moved, so each lane's
+// choice of triangle shows in every channel. Aligned (axis-aligned squares)
+// and general (rotated) texture paths, both formats.
+TEST(RasterPaths, QuadKernelTakesEachLanesOwnTriangle) {
+  using namespace detail;
+  if (!cpu_has_simd()) GTEST_SKIP() << "this CPU has no SIMD tier";
+  test::Rng rng{21};
+  std::vector<uint8_t> texels(size_t(16) * 16 * 2);
+  for (auto& v : texels) v = uint8_t(rng.index(256));
+  const Texture tex = Texture::from_u8(TexFormat::LuminanceAlpha, 16, 16, std::move(texels));
+  PipelineState st;
+  st.blend_enable = true;
+  st.blend_src = BlendFactor::SrcAlpha;
+  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  st.depth_test = true;
+  st.depth_func = CompareFunc::Less;
+  st.texture_enable = true;
+  st.env_mode = TexEnvMode::Blend;
+  st.env_color = {0.3f, 0.9f, 0.5f, 1};
+  st.min_filter = st.mag_filter = TexFilter::Linear;
+  const PixelRect clip{0, 0, 63, 47};
+  int drawn = 0;
+  for (RasterPath path : {RasterPath::Simd, RasterPath::Wide}) {
+    for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+      const StateKernels sk = select_kernels(st, &tex, f, path);
+      ASSERT_NE(sk.quad, nullptr);
+      for (int i = 0; i < 400; ++i) {
+        const float cx = rng.range(4, 60), cy = rng.range(4, 44), h = rng.range(1, 14);
+        const bool rotated = i % 2 == 1;
+        Vertex v[4];
+        const float xs[4] = {cx - h, cx + h, cx + h, cx - h}, ys[4] = {cy - h, cy - h, cy + h, cy + h};
+        const float ss[4] = {0, 1, 1, 0}, ts[4] = {0, 0, 1, 1};
+        for (int k = 0; k < 4; ++k) {
+          v[k] = {xs[k], ys[k], 0.5f, 1, 0.9f, 0.6f, 0.3f, 0.8f, ss[k], ts[k]};
+          if (rotated) {
+            const float dx = xs[k] - cx, dy = ys[k] - cy;
+            v[k].x = cx + 0.8f * dx - 0.6f * dy;
+            v[k].y = cy + 0.6f * dx + 0.8f * dy;
+          }
+        }
+        const Vertex* va[3] = {&v[0], &v[1], &v[2]};
+        const Vertex* vb[3] = {&v[0], &v[2], &v[3]};
+        TriangleSetup a, b;
+        if (!setup_triangle(va, v[3], st, &tex, 64, 48, 0, a) || !setup_triangle(vb, v[3], st, &tex, 64, 48, 0, b))
+          continue;
+        b.s.c += rng.range(0.1f, 0.9f);
+        b.t.c += rng.range(0.1f, 0.9f);
+        b.z.c -= 0.25f;
+        for (int k = 0; k < 4; ++k) b.color[k].c = rng.range(0, 1);
+        Framebuffer want(64, 48, f), got(64, 48, f);
+        for (Framebuffer* fb : {&want, &got}) {
+          fb->clear_color({0.2f, 0.1f, 0.4f, 0.5f});
+          fb->clear_depth(0.6f);
+        }
+        raster_triangle_reference(a, st, &tex, want, clip);
+        raster_triangle_reference(b, st, &tex, want, clip);
+        sk.quad(a, b, st, &tex, sk.taps, got, clip);
+        ++drawn;
+        ASSERT_TRUE(test::same_pixels(want, got))
+            << to_string(path) << " " << to_string(f) << (rotated ? " rotated" : " aligned") << " quad " << i << ": "
+            << test::first_difference(want, got);
+      }
+    }
+  }
+  EXPECT_GT(drawn, 1500);
 }
 
 // Each tier draws with its own table, so that the tier comparisons above
