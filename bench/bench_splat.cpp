@@ -31,6 +31,7 @@ void run_scene(benchmark::State& state, Scene s, bool count_primitives) {
   state.counters["splats/s"] = benchmark::Counter(double(info.splats), benchmark::Counter::kIsIterationInvariantRate);
   state.counters[count_primitives ? "lines/s" : "fragments/s"] = benchmark::Counter(
       double(count_primitives ? info.primitives : info.fragments), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["paired_quads"] = double(info.paired_quads);
   state.counters["build_s"] = info.build_seconds;
   state.counters["raster_s"] = info.raster_seconds;
 }

@@ -315,11 +315,13 @@ Framebuffer SceneRenderer::render(int frame, const RasterOptions& options, Frame
         raster_seconds += seconds_since(t0);
         sum.culled += s.culled;
         sum.fragments += s.fragments;
+        sum.paired_quads += s.paired_quads;
         if (options.progress && c.count > 0) options.progress(c.first + c.count, c.total);
       },
       &fi);
   fi.culled = sum.culled;
   fi.fragments = sum.fragments;
+  fi.paired_quads = sum.paired_quads;
   fi.raster_seconds = raster_seconds;
   fi.build_seconds = seconds_since(start) - raster_seconds;
   if (info) *info = fi;

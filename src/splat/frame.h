@@ -36,6 +36,7 @@ struct FrameInfo {
   // render() only:
   uint64_t culled = 0;         // primitives the raster dropped (RasterStats::culled)
   uint64_t fragments = 0;      // RasterStats::fragments
+  uint64_t paired_quads = 0;   // RasterStats::paired_quads
   double build_seconds = 0;    // traversal and DrawList generation
   double raster_seconds = 0;
 };
