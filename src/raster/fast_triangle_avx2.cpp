@@ -47,7 +47,6 @@ struct Avx2 {
   OP V cvt(I a) { return _mm256_cvtepi32_ps(a); }
   OP I iadd(I a, I b) { return _mm256_add_epi32(a, b); }
   OP I imul(I a, I b) { return _mm256_mullo_epi32(a, b); }
-  OP void store_i(int* p, I v) { _mm256_store_si256(reinterpret_cast<__m256i*>(p), v); }
 
   OP M lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
   OP M gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
@@ -95,6 +94,21 @@ struct Avx2 {
       const int j = k < valid ? k : 0;
       e[k] = _mm256_loadu_ps(j < left ? data_l + off_l[j] : data_r + off_r[j]);
     }
+    transpose8(e);
+  }
+  // The same for offsets in a register, every lane's own (each lane's
+  // entry is in the table, wrapped: lanes past the span are never stored).
+  // Taking them out of the register spares the loads' wait on a store.
+  OP void load_taps(const float* data, I off, V e[8]) {
+    const __m128i lo = _mm256_castsi256_si128(off), hi = _mm256_extracti128_si256(off, 1);
+    e[0] = _mm256_loadu_ps(data + _mm_cvtsi128_si32(lo));
+    e[1] = _mm256_loadu_ps(data + _mm_extract_epi32(lo, 1));
+    e[2] = _mm256_loadu_ps(data + _mm_extract_epi32(lo, 2));
+    e[3] = _mm256_loadu_ps(data + _mm_extract_epi32(lo, 3));
+    e[4] = _mm256_loadu_ps(data + _mm_cvtsi128_si32(hi));
+    e[5] = _mm256_loadu_ps(data + _mm_extract_epi32(hi, 1));
+    e[6] = _mm256_loadu_ps(data + _mm_extract_epi32(hi, 2));
+    e[7] = _mm256_loadu_ps(data + _mm_extract_epi32(hi, 3));
     transpose8(e);
   }
 

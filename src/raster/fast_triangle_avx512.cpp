@@ -48,7 +48,6 @@ struct Avx512 {
   OP V cvt(I a) { return _mm512_cvtepi32_ps(a); }
   OP I iadd(I a, I b) { return _mm512_add_epi32(a, b); }
   OP I imul(I a, I b) { return _mm512_mullo_epi32(a, b); }
-  OP void store_i(int* p, I v) { _mm512_store_si512(p, v); }
 
   OP M lt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
   OP M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
@@ -82,6 +81,26 @@ struct Avx512 {
       const __m256 hi = _mm256_loadu_ps(entry(k + 8));
       r[k] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
     }
+    transpose_taps(r, e);
+  }
+  // The same for offsets in a register, every lane's own (each lane's
+  // entry is in the table, wrapped: lanes past the span are never stored).
+  // Taking them out of the register spares the loads' wait on a store.
+  OP void load_taps(const float* data, I off, V e[8]) {
+    const __m128i q[4] = {_mm512_castsi512_si128(off), _mm512_extracti32x4_epi32(off, 1),
+                          _mm512_extracti32x4_epi32(off, 2), _mm512_extracti32x4_epi32(off, 3)};
+    const V r[8] = {tap_pair<0>(data, q), tap_pair<1>(data, q), tap_pair<2>(data, q), tap_pair<3>(data, q),
+                    tap_pair<4>(data, q), tap_pair<5>(data, q), tap_pair<6>(data, q), tap_pair<7>(data, q)};
+    transpose_taps(r, e);
+  }
+  // Pixels K and K + 8 (_mm_extract_epi32 takes a constant lane).
+  template <int K>
+  OP V tap_pair(const float* data, const __m128i q[4]) {
+    const __m256 lo = _mm256_loadu_ps(data + _mm_extract_epi32(q[K / 4], K % 4));
+    const __m256 hi = _mm256_loadu_ps(data + _mm_extract_epi32(q[2 + K / 4], K % 4));
+    return _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
+  }
+  OP void transpose_taps(const V r[8], V e[8]) {
     const V t0 = _mm512_unpacklo_ps(r[0], r[1]), t1 = _mm512_unpackhi_ps(r[0], r[1]);
     const V t2 = _mm512_unpacklo_ps(r[2], r[3]), t3 = _mm512_unpackhi_ps(r[2], r[3]);
     const V t4 = _mm512_unpacklo_ps(r[4], r[5]), t5 = _mm512_unpackhi_ps(r[4], r[5]);

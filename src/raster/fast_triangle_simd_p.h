@@ -16,11 +16,12 @@
 // has internal linkage, so no code of one width can be merged into callers
 // on CPUs that lack it. O provides, for float vectors V, int vectors I and
 // lane masks M:
-//   set1 seti iota add sub mul div floor abs cvtt cvt iadd imul store_i
+//   set1 seti iota add sub mul div floor abs cvtt cvt iadd imul
 //   lt gt le select(m, a, b) = m ? a : b, both none all first(valid)
 //   load(p, m, full) store(p, m, v, full)  (full: every lane, unmasked)
 //   load_taps(data_l, off_l, data_r, off_r, left, valid, e)  lanes k < left read
 //     data_l + off_l[k], the others data_r + off_r[k]; e[0..7] = t00L t00A t10L t10A t01L t01A t11L t11A
+//   load_taps(data, off, e)  the same with every lane's offset in a register
 //   load_u8(p, valid) store_u8(p, old, result, pass, valid)
 // Texels come from the bilinear tap table: one 32-byte load per pixel (the 8
 // values of its 2x2 LA taps), transposed into one register per tap and
@@ -238,21 +239,16 @@ uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const Pi
         }
         if constexpr (kTextured) {
           // Each lane's tap entry: base + off[lane] of its side. Aligned
-          // textures read the column tables as they are (a vector store of
-          // offsets reloaded lane by lane would wait on store forwarding at
-          // every group).
-          alignas(64) int off_table[W];
-          const float* base_l = tap_data;
-          const float* base_r = tap_data;
-          const int* off_l = off_table;
-          const int* off_r = off_table;
-          int tap_left = W;
+          // textures read the column tables as they are; the others' offsets
+          // are taken out of their register (a vector store of offsets
+          // reloaded lane by lane would wait on store forwarding at every
+          // group).
+          V e[8];
           V cw0, cw1, rw0, rw1;
           if (aligned) {
             const int col = px - r.x0;
-            base_l = tap_data + row_base[li], base_r = tap_data + row_base[ri];
-            off_l = col_off[li] + col, off_r = col_off[ri] + col;
-            tap_left = left;
+            O::load_taps(tap_data + row_base[li], col_off[li] + col, tap_data + row_base[ri], col_off[ri] + col, left,
+                         valid, e);
             cw0 = side.pick(O::load(col_w0[li] + col, lanes, true), O::load(col_w0[ri] + col, lanes, true));
             cw1 = side.pick(O::load(col_w1[li] + col, lanes, true), O::load(col_w1[ri] + col, lanes, true));
             rw0 = side.pick(nbeta[li], nbeta[ri]);
@@ -274,10 +270,8 @@ uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const Pi
             rw0 = O::sub(one, b);
             const I one_i = O::seti(1);
             const I entry = O::iadd(O::imul(O::iadd(ti, one_i), O::seti(row_entries)), O::iadd(si, one_i));
-            O::store_i(off_table, O::imul(entry, O::seti(stride)));
+            O::load_taps(tap_data, O::imul(entry, O::seti(stride)), e);
           }
-          V e[8];
-          O::load_taps(base_l, off_l, base_r, off_r, tap_left, valid, e);
           const V w00 = O::mul(cw0, rw0), w10 = O::mul(cw1, rw0);
           const V w01 = O::mul(cw0, rw1), w11 = O::mul(cw1, rw1);
           const V L = O::add(O::add(O::add(O::mul(w00, e[0]), O::mul(w10, e[2])), O::mul(w01, e[4])), O::mul(w11, e[6]));
