@@ -143,13 +143,14 @@ uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const Pi
   const int stride = kTextured ? taps->stride : 0;  // 8 floats for LA
   const int row_entries = tw + 1;
 
-  // Aligned textures: the column taps once per column and triangle (padded
-  // to whole groups; a clip rectangle is at most one tile wide).
+  // Aligned textures: the column taps once per column and triangle (a clip
+  // rectangle is at most one tile wide), padded with zeros to whole groups
+  // for the lanes past a span, which are never stored.
   alignas(64) int col_off[kSides][kMaxTileSize + W];
   alignas(64) float col_w0[kSides][kMaxTileSize + W], col_w1[kSides][kMaxTileSize + W];
   if (aligned) {
-    for (int side = 0; side < kSides; ++side)
-      for (int px = r.x0; px <= r.x1 + W - 1; ++px) {
+    for (int side = 0; side < kSides; ++side) {
+      for (int px = r.x0; px <= r.x1; ++px) {
         const float X = (float(px) + 0.5f) - tri[side]->x0;
         int raw;
         float alpha;
@@ -158,6 +159,8 @@ uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const Pi
         col_w1[side][px - r.x0] = alpha;
         col_w0[side][px - r.x0] = 1.0f - alpha;
       }
+      for (int i = r.x1 - r.x0 + 1; i < r.x1 - r.x0 + W; ++i) col_off[side][i] = 0, col_w0[side][i] = col_w1[side][i] = 0.0f;
+    }
   }
 
   const V iota = O::iota(), one = O::set1(1.0f);
