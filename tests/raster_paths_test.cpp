@@ -87,6 +87,22 @@ DrawList fast_path_stream(uint64_t seed, int n) {
   return dl;
 }
 
+// A splatting state: textured (env BLEND, LINEAR), "over" blending, depth
+// test LESS.
+PipelineState splat_state(bool depth_write) {
+  PipelineState st;
+  st.blend_enable = true;
+  st.blend_src = BlendFactor::SrcAlpha;
+  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  st.texture_enable = true;
+  st.env_mode = TexEnvMode::Blend;
+  st.depth_test = true;
+  st.depth_func = CompareFunc::Less;
+  st.depth_write = depth_write;
+  st.min_filter = st.mag_filter = TexFilter::Linear;
+  return st;
+}
+
 TEST(RasterPaths, FastEqualsReferenceOnRandomSplatStreams) {
   for (uint64_t seed : {1, 2, 3, 4}) {
     const DrawList dl = fast_path_stream(seed, 4000);
@@ -217,16 +233,8 @@ TEST(RasterPaths, QuadKernelTakesEachLanesOwnTriangle) {
   std::vector<uint8_t> texels(size_t(16) * 16 * 2);
   for (auto& v : texels) v = uint8_t(rng.index(256));
   const Texture tex = Texture::from_u8(TexFormat::LuminanceAlpha, 16, 16, std::move(texels));
-  PipelineState st;
-  st.blend_enable = true;
-  st.blend_src = BlendFactor::SrcAlpha;
-  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
-  st.depth_test = true;
-  st.depth_func = CompareFunc::Less;
-  st.texture_enable = true;
-  st.env_mode = TexEnvMode::Blend;
+  PipelineState st = splat_state(false);
   st.env_color = {0.3f, 0.9f, 0.5f, 1};
-  st.min_filter = st.mag_filter = TexFilter::Linear;
   const PixelRect clip{0, 0, 63, 47};
   int drawn = 0;
   for (RasterPath path : {RasterPath::Simd, RasterPath::Wide}) {
@@ -279,16 +287,7 @@ TEST(RasterPaths, QuadKernelTakesEachLanesOwnTriangle) {
 TEST(RasterPaths, EachTierSelectsItsOwnKernels) {
   using namespace detail;
   const Texture tex = Texture::from_u8(TexFormat::LuminanceAlpha, 4, 4, std::vector<uint8_t>(32, 128));
-  PipelineState st;
-  st.blend_enable = true;
-  st.blend_src = BlendFactor::SrcAlpha;
-  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
-  st.texture_enable = true;
-  st.env_mode = TexEnvMode::Blend;
-  st.depth_test = true;
-  st.depth_func = CompareFunc::Less;
-  st.depth_write = true;
-  st.min_filter = st.mag_filter = TexFilter::Linear;
+  PipelineState st = splat_state(true);
   const size_t i = triangle_index(TexKind::LA_Blend, BlendKind::Over, DepthKind::LessWrite, false);
   EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Reference).triangle, nullptr);
   EXPECT_EQ(select_kernels(st, &tex, ColorFormat::Float32, RasterPath::Scalar).triangle, kScalarTriangleKernels[i]);

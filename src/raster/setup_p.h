@@ -107,7 +107,7 @@ inline int triangle_row_spans(const TriangleSetup& t, int py, int xmin, int xmax
   return 2;
 }
 
-// A row span of the two triangles of a quad drawn together (raster_simd's
+// A row span of the two triangles of a quad drawn together (raster_simd_quad()'s
 // quads, whose planes differ): pixels lo..cut-1 belong to the left
 // triangle, cut..hi to the other; left_a says whether the left one is a.
 struct QuadRowSpan {
