@@ -25,7 +25,7 @@ namespace refsplat::detail {
 
 namespace {
 
-#define OP [[gnu::always_inline]] static inline
+#define OP REFSPLAT_ALWAYS_INLINE static inline
 
 // Eight lanes; a mask is a float vector whose lanes are all ones or zeros.
 struct Avx2 {

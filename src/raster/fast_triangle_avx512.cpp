@@ -26,7 +26,7 @@ namespace refsplat::detail {
 
 namespace {
 
-#define OP [[gnu::always_inline]] static inline
+#define OP REFSPLAT_ALWAYS_INLINE static inline
 
 // Sixteen lanes; a mask is a mask register, one bit per lane.
 struct Avx512 {

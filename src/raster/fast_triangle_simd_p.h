@@ -43,7 +43,7 @@ namespace {  // NOLINT: one copy per including tier, compiled for its ISA
 enum class SimdTex { None, LA_Blend, LA_Modulate };
 
 template <class O>
-[[gnu::always_inline]] inline typename O::V clamp01_v(typename O::V v) {
+REFSPLAT_ALWAYS_INLINE inline typename O::V clamp01_v(typename O::V v) {
   // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
   const auto one = O::set1(1.0f), zero = O::set1(0.0f);
   return O::select(O::gt(v, zero), O::select(O::lt(v, one), v, one), zero);
@@ -51,7 +51,7 @@ template <class O>
 
 // wrap_coordinate() for a group of lanes.
 template <class O>
-[[gnu::always_inline]] inline typename O::V wrap_coordinate_v(typename O::V s, TexWrap wrap, int n) {
+REFSPLAT_ALWAYS_INLINE inline typename O::V wrap_coordinate_v(typename O::V s, TexWrap wrap, int n) {
   s = O::select(O::le(O::abs(s), O::set1(3.0e38f)), s, O::set1(0.0f));
   switch (wrap) {
     case TexWrap::Repeat:
@@ -72,7 +72,7 @@ template <class O>
 
 // linear_axis_raw() for a group of lanes.
 template <class O>
-[[gnu::always_inline]] inline void linear_axis_v(typename O::V s, TexWrap wrap, int n, typename O::I& raw,
+REFSPLAT_ALWAYS_INLINE inline void linear_axis_v(typename O::V s, TexWrap wrap, int n, typename O::I& raw,
                                                  typename O::V& alpha) {
   const auto u = O::mul(wrap_coordinate_v<O>(s, wrap, n), O::set1(float(n)));
   const auto a = O::sub(u, O::set1(0.5f));
@@ -82,7 +82,7 @@ template <class O>
 }
 
 template <class O, BlendKind BL>
-[[gnu::always_inline]] inline typename O::V blend_v(typename O::V c, typename O::V d, typename O::V a,
+REFSPLAT_ALWAYS_INLINE inline typename O::V blend_v(typename O::V c, typename O::V d, typename O::V a,
                                                     typename O::V na) {
   const auto one = O::set1(1.0f);
   if constexpr (BL == BlendKind::Over) return O::add(O::mul(c, a), O::mul(d, na));
@@ -100,13 +100,13 @@ struct Sides {
   using V = typename O::V;
   using M = typename O::M;
   M left;
-  [[gnu::always_inline]] V pick(float l, float r) const {
+  REFSPLAT_ALWAYS_INLINE V pick(float l, float r) const {
     if constexpr (kQuad)
       return O::select(left, O::set1(l), O::set1(r));
     else
       return O::set1(l);
   }
-  [[gnu::always_inline]] V pick(V l, V r) const {
+  REFSPLAT_ALWAYS_INLINE V pick(V l, V r) const {
     if constexpr (kQuad)
       return O::select(left, l, r);
     else
@@ -114,7 +114,7 @@ struct Sides {
   }
   // A plane at the lanes' offsets, ((c + dx * X) + dy * Y), with each
   // lane's own triangle's coefficients.
-  [[gnu::always_inline]] V plane(const Plane& l, const Plane& r, V X, V Y) const {
+  REFSPLAT_ALWAYS_INLINE V plane(const Plane& l, const Plane& r, V X, V Y) const {
     return O::add(O::add(pick(l.c, r.c), O::mul(pick(l.dx, r.dx), X)), O::mul(pick(l.dy, r.dy), Y));
   }
 };

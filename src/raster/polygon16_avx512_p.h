@@ -5,13 +5,14 @@
 // Include it only inside a REFSPLAT_TARGET_PUSH() region for AVX-512 F, BW,
 // DQ and VL (simd_target_p.h), after every other header and <immintrin.h>:
 // everything here has internal linkage and that region's target. WIDE marks
-// the lane functions (always inlined); the includer may use it too.
+// the lane functions (always inlined, but in sanitizer builds: REFSPLAT_ALWAYS_INLINE
+// in simd_target_p.h); the includer may use it too.
 #pragma once
 
 namespace refsplat::detail {
 namespace {  // NOLINT: internal linkage, compiled for the including region's ISA
 
-#define WIDE [[gnu::always_inline]] inline
+#define WIDE REFSPLAT_ALWAYS_INLINE inline
 
 using V = __m512;
 using M = __mmask16;

@@ -16,3 +16,23 @@
 #define REFSPLAT_TARGET_PUSH(isa) REFSPLAT_PRAGMA(GCC push_options) REFSPLAT_PRAGMA(GCC target(isa))
 #define REFSPLAT_TARGET_POP() REFSPLAT_PRAGMA(GCC pop_options)
 #endif
+
+// REFSPLAT_ALWAYS_INLINE: the kernels' lane operations and steps are forced
+// inline, as the release kernels were measured. Sanitizer builds leave the
+// choice to the compiler: forced into each of its 30 instantiations, the
+// instrumented wide smooth-line kernel took clang over 40 minutes to compile
+// (8 s without). Inlining changes no result: the kernels are built without
+// contraction or fast-math, so the bytes are the same either way.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define REFSPLAT_SANITIZER_BUILD 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define REFSPLAT_SANITIZER_BUILD 1
+#endif
+#if defined(REFSPLAT_SANITIZER_BUILD)
+#define REFSPLAT_ALWAYS_INLINE
+#else
+#define REFSPLAT_ALWAYS_INLINE [[gnu::always_inline]]
+#endif
