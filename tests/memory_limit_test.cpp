@@ -1,6 +1,8 @@
 // The memory limit (util/memory_limit.h): sizes as people write them, and a
 // request over the limit refused with its size and the limit named.
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -133,6 +135,33 @@ TEST(BulkBlocks, AreReusedAndNeverHeldBesideAFreshBlock) {
   EXPECT_EQ(bulk_cached_bytes(), 448 * kb + 10 * mb);
   bulk_release_cached();
   EXPECT_EQ(bulk_cached_bytes(), 0u);
+}
+
+// Blocks from 64 KB up to a huge page arrive with their pages present
+// (mapped populated), so that filling them takes no page fault per 4 KB;
+// huge-page blocks are left to the kernel's huge pages. Each size is asked
+// for 32 times over (62 MB at the largest), more than any heap memory the
+// process has touched and freed before could serve.
+TEST(BulkBlocks, MediumBlocksArriveWithTheirPagesPresent) {
+  if (bulk_cache_limit() == 0) GTEST_SKIP() << "AddressSanitizer: medium blocks are heap blocks";
+  bulk_release_cached();
+  const size_t kb = size_t(1) << 10, page = size_t(sysconf(_SC_PAGESIZE));
+  for (const size_t bytes : {64 * kb, 320 * kb, 1984 * kb}) {
+    std::vector<void*> blocks;
+    size_t pages = 0, present = 0;
+    for (int i = 0; i < 32; ++i) {
+      void* p = bulk_allocate(bytes);
+      blocks.push_back(p);
+      ASSERT_EQ(reinterpret_cast<uintptr_t>(p) % page, 0u);
+      std::vector<unsigned char> resident((bytes + page - 1) / page);
+      ASSERT_EQ(mincore(p, bytes, resident.data()), 0);
+      for (const unsigned char r : resident) present += r & 1;
+      pages += resident.size();
+    }
+    EXPECT_EQ(present, pages) << bytes << " bytes";
+    for (void* p : blocks) bulk_free(p, bytes);
+    bulk_release_cached();
+  }
 }
 
 }  // namespace refsplat

@@ -25,16 +25,47 @@ constexpr size_t kCachedBlock = size_t(64) << 10;
 // Under AddressSanitizer nothing is kept: a block reused is a block whose
 // use after free it could no longer see.
 #if defined(__SANITIZE_ADDRESS__)
-constexpr size_t kCacheBytes = 0;
+constexpr bool kAddressSanitizer = true;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr size_t kCacheBytes = 0;
+constexpr bool kAddressSanitizer = true;
 #else
-constexpr size_t kCacheBytes = size_t(1) << 30;
+constexpr bool kAddressSanitizer = false;
 #endif
 #else
-constexpr size_t kCacheBytes = size_t(1) << 30;
+constexpr bool kAddressSanitizer = false;
 #endif
+constexpr size_t kCacheBytes = kAddressSanitizer ? 0 : size_t(1) << 30;
+
+// Blocks from kCachedBlock up to a huge page are mapped with their pages
+// populated at once (one system call instead of a fault per 4 KB page:
+// `render --example tornado` took 4,200 page faults, half of them filling
+// the generators' fresh parts, at several microseconds each on the
+// project's virtual machines). Under AddressSanitizer they stay heap
+// blocks, which it watches.
+constexpr bool kPopulateMedium = !kAddressSanitizer;
+
+bool populated(size_t rounded) { return kPopulateMedium && rounded < kHugePage; }
+
+void* allocate_block(size_t rounded, size_t align) {
+  if (populated(rounded)) {
+    void* p = mmap(nullptr, rounded, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    return p;
+  }
+  void* p = std::aligned_alloc(align, rounded);
+  if (p == nullptr) throw std::bad_alloc();
+  // A hint: without transparent huge pages it changes nothing.
+  if (align == kHugePage) madvise(p, rounded, MADV_HUGEPAGE);
+  return p;
+}
+
+void free_block(void* p, size_t rounded) noexcept {
+  if (populated(rounded))
+    munmap(p, rounded);
+  else
+    std::free(p);
+}
 
 struct BlockCache {
   std::mutex mutex;
@@ -48,7 +79,7 @@ struct BlockCache {
     size_t freed = 0;
     while (freed < bytes && !free_blocks.empty()) {
       const auto it = free_blocks.begin();
-      std::free(it->second);
+      free_block(it->second, it->first);
       freed += it->first;
       cached -= it->first;
       free_blocks.erase(it);
@@ -94,10 +125,7 @@ void* bulk_allocate(size_t bytes) {
     return p;
   }
   c.release(rounded);
-  void* p = std::aligned_alloc(align, rounded);
-  if (p == nullptr) throw std::bad_alloc();
-  // A hint: without transparent huge pages it changes nothing.
-  if (align == kHugePage) madvise(p, rounded, MADV_HUGEPAGE);
+  void* p = allocate_block(rounded, align);
   c.sizes[p] = rounded;
   return p;
 }
@@ -113,7 +141,7 @@ void bulk_free(void* p, size_t bytes) noexcept {
   const size_t size = it->second;
   c.sizes.erase(it);
   if (c.cached + size > kCacheBytes) {
-    std::free(p);
+    free_block(p, size);
     return;
   }
   c.free_blocks.emplace(size, p);

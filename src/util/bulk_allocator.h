@@ -4,10 +4,12 @@
 //  - resize() leaves new elements uninitialised, so that a bulk append can
 //    be filled in parallel, each page first touched by the thread filling it.
 //  - Blocks of 2 MB and more are 2 MB aligned and advised as transparent huge
-//    pages (madvise; a hint the kernel may ignore). First touches of fresh
-//    4 KB pages measured a quarter to a third of a tornado frame on the
-//    project's virtual machines; huge pages cut the tornado scenes' frames
-//    by 1.2-1.6x (docs/performance.md).
+//    pages (madvise; a hint the kernel may ignore); blocks from 64 KB up to
+//    that are mapped with their pages populated in one system call. First
+//    touches of fresh 4 KB pages measured a quarter to a third of a tornado
+//    frame on the project's virtual machines; huge pages cut the tornado
+//    scenes' frames by 1.2-1.6x, populated medium blocks `render --example
+//    tornado` by 7 % (docs/performance.md).
 #pragma once
 
 #include <cstddef>
@@ -17,7 +19,8 @@
 namespace refsplat {
 
 // The blocks behind BulkAllocator (bulk_allocator.cpp): operator new below
-// 2 MB, 2 MB aligned and advised as huge pages from there on.
+// 64 KB, populated mappings below 2 MB, 2 MB aligned and advised as huge
+// pages from there on.
 void* bulk_allocate(size_t bytes);
 void bulk_free(void* p, size_t bytes) noexcept;
 // Freed blocks of 64 KB and more are kept for reuse, up to 1 GiB, so that a
