@@ -53,6 +53,8 @@ struct Avx2 {
   OP M le(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
   OP V select(M m, V a, V b) { return _mm256_blendv_ps(b, a, m); }
   OP M both(M a, M b) { return _mm256_and_ps(a, b); }
+  OP M either(M a, M b) { return _mm256_or_ps(a, b); }
+  OP M but(M a, M b) { return _mm256_andnot_ps(b, a); }
   OP bool none(M m) { return _mm256_movemask_ps(m) == 0; }
   OP bool all(M m) { return _mm256_movemask_ps(m) == 0xff; }
   OP M first(int valid) {
@@ -67,6 +69,8 @@ struct Avx2 {
     else
       _mm256_maskstore_ps(p, _mm256_castps_si256(m), v);
   }
+  // v with the lanes of m loaded from p (the others are not read).
+  OP V load_into(V v, const float* p, M m) { return _mm256_blendv_ps(v, _mm256_maskload_ps(p, _mm256_castps_si256(m)), m); }
 
   static void transpose8(V r[8]) {
     const V t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);

@@ -54,9 +54,11 @@ struct Avx512 {
   OP M le(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
   OP V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
   OP M both(M a, M b) { return M(a & b); }
+  OP M either(M a, M b) { return M(a | b); }
+  OP M but(M a, M b) { return M(a & ~b); }
   OP bool none(M m) { return m == 0; }
   OP bool all(M m) { return m == 0xffff; }
-  OP M first(int valid) { return M((1u << valid) - 1u); }  // valid in 1..16
+  OP M first(int valid) { return M((1u << valid) - 1u); }  // valid in 0..16
   OP V load(const float* p, M m, bool full) { return full ? _mm512_loadu_ps(p) : _mm512_maskz_loadu_ps(m, p); }
   OP void store(float* p, M m, V v, bool full) {
     if (full)
@@ -64,6 +66,8 @@ struct Avx512 {
     else
       _mm512_mask_storeu_ps(p, m, v);
   }
+  // v with the lanes of m loaded from p (the others are not read).
+  OP V load_into(V v, const float* p, M m) { return _mm512_mask_loadu_ps(v, m, p); }
 
   // One 32-byte load per pixel (lanes past the span load pixel 0's entry):
   // pixels k and k + 8 share a register, the 128-bit lanes are transposed

@@ -17,8 +17,10 @@
 // on CPUs that lack it. O provides, for float vectors V, int vectors I and
 // lane masks M:
 //   set1 seti iota add sub mul div floor abs cvtt cvt iadd imul
-//   lt gt le select(m, a, b) = m ? a : b, both none all first(valid)
+//   lt gt le select(m, a, b) = m ? a : b, both either but(a, b) = a & ~b,
+//   none all first(n) (lanes 0..n-1, n in 0..W)
 //   load(p, m, full) store(p, m, v, full)  (full: every lane, unmasked)
+//   load_into(v, p, m)  v with the lanes of m loaded from p
 //   load_taps(data_l, off_l, data_r, off_r, left, valid, e)  lanes k < left read
 //     data_l + off_l[k], the others data_r + off_r[k]; e[0..7] = t00L t00A t10L t10A t01L t01A t11L t11A
 //   load_taps(data, off, e)  the same with every lane's offset in a register
@@ -93,29 +95,62 @@ REFSPLAT_ALWAYS_INLINE inline typename O::V blend_v(typename O::V c, typename O:
 }
 
 // The per-lane choice between a quad's two triangles (raster_spans()):
-// lanes in `left` take the left triangle's value. A lone triangle has one
-// side only, and every pick is a broadcast.
+// lanes in `is_a` take triangle a's value, the others b's. A lone triangle
+// has one side only, and every pick is a broadcast of a's.
 template <class O, bool kQuad>
 struct Sides {
   using V = typename O::V;
   using M = typename O::M;
-  M left;
-  REFSPLAT_ALWAYS_INLINE V pick(float l, float r) const {
+  M is_a;
+  REFSPLAT_ALWAYS_INLINE V pick(float a, float b) const {
     if constexpr (kQuad)
-      return O::select(left, O::set1(l), O::set1(r));
+      return O::select(is_a, O::set1(a), O::set1(b));
     else
-      return O::set1(l);
+      return O::set1(a);
   }
-  REFSPLAT_ALWAYS_INLINE V pick(V l, V r) const {
+  REFSPLAT_ALWAYS_INLINE V pick(V a, V b) const {
     if constexpr (kQuad)
-      return O::select(left, l, r);
+      return O::select(is_a, a, b);
     else
-      return l;
+      return a;
   }
   // A plane at the lanes' offsets, ((c + dx * X) + dy * Y), with each
   // lane's own triangle's coefficients.
-  REFSPLAT_ALWAYS_INLINE V plane(const Plane& l, const Plane& r, V X, V Y) const {
-    return O::add(O::add(pick(l.c, r.c), O::mul(pick(l.dx, r.dx), X)), O::mul(pick(l.dy, r.dy), Y));
+  REFSPLAT_ALWAYS_INLINE V plane(const Plane& a, const Plane& b, V X, V Y) const {
+    return O::add(O::add(pick(a.c, b.c), O::mul(pick(a.dx, b.dx), X)), O::mul(pick(a.dy, b.dy), Y));
+  }
+};
+
+// The pixels of one group: up to kMaxParts pieces of row spans, each
+// `count` pixels of a row from `px` on in lanes `lane` on. Its float
+// framebuffer values are read and written piece by piece, each with a
+// masked load or store whose lane k is pixel px + (k - lane) of the row
+// (the masked-out lanes are not accessed).
+template <class O>
+struct GroupPixels {
+  using V = typename O::V;
+  using M = typename O::M;
+  static constexpr int kMaxParts = 4;
+  ptrdiff_t at[kMaxParts];  // the framebuffer index lane 0 stands for
+  M mask[kMaxParts];
+  int parts = 0;
+  int valid = 0;  // lanes 0..valid-1 are pixels
+
+  // Plane p moved to lane 0 of piece k (an address, not a pointer into
+  // the plane: lane 0 may stand for a pixel before the plane's first).
+  template <class T>
+  static T* shifted(T* p, ptrdiff_t at) {
+    return reinterpret_cast<T*>(reinterpret_cast<uintptr_t>(p) + uintptr_t(at) * sizeof(T));
+  }
+  REFSPLAT_ALWAYS_INLINE V load(const float* p, M lanes, bool whole) const {
+    if (parts == 1) return O::load(shifted(p, at[0]), lanes, whole);
+    V v = O::load(shifted(p, at[0]), mask[0], false);
+    for (int k = 1; k < parts; ++k) v = O::load_into(v, shifted(p, at[k]), mask[k]);
+    return v;
+  }
+  REFSPLAT_ALWAYS_INLINE void store(float* p, M pass, V v, bool full) const {
+    if (parts == 1) return O::store(shifted(p, at[0]), pass, v, full);
+    for (int k = 0; k < parts; ++k) O::store(shifted(p, at[k]), O::both(pass, mask[k]), v, false);
   }
 };
 
@@ -181,136 +216,176 @@ uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const Pi
   }
   const float* tap_data = kTextured ? taps->data.data() : nullptr;
 
+  // The row spans in order, and the next pixel to draw: next_span() moves
+  // on to the next span (and row) when the current one is used up.
+  QuadRowSpan spans[2];
+  int nspans = 0, si = 0, py = r.y0 - 1, next_px = 0;
+  int row_base[2] = {0, 0};
+  float beta[2] = {1.0f, 1.0f}, nbeta[2] = {1.0f, 1.0f};  // rw1, rw0 of each side's row (aligned)
+  const auto next_span = [&]() {
+    while (si >= nspans) {
+      if (++py > r.y1) return false;
+      si = 0;
+      if constexpr (kQuad) {
+        nspans = quad_row_spans(ta, tb, py, r.x0, r.x1, spans);
+      } else {
+        int los[2], his[2];
+        nspans = triangle_row_spans(ta, py, r.x0, r.x1, los, his);
+        for (int sp = 0; sp < nspans; ++sp) spans[sp] = {los[sp], his[sp], his[sp] + 1, true};
+      }
+      if (nspans > 0) next_px = spans[0].lo;
+      if (aligned && nspans > 0) {
+        for (int side = 0; side < kSides; ++side) {
+          int raw;
+          linear_axis_raw(tri[side]->t.at(0.0f, (float(py) + 0.5f) - tri[side]->y0), st.wrap_t, th, raw, beta[side]);
+          row_base[side] = (raw + 1) * row_entries * stride;
+          nbeta[side] = 1.0f - beta[side];
+        }
+      }
+    }
+    return true;
+  };
+  // Groups take their pixels from the spans in order. Where each lane finds
+  // its texels on its own (not screen-aligned) in a float framebuffer, a
+  // group that a span leaves short goes on with the next rows' spans, up to
+  // GroupPixels::kMaxParts pieces, so that a small splat's rows fill whole
+  // groups instead of one and a remainder each. Every lane's values come
+  // from its own X and Y, so the bits are those of drawing row by row. Two
+  // spans of one row never share a group: a quad folded over itself has
+  // two that overlap, and the pixel must see a's fragment blended before
+  // b's is.
+  const bool pack = !U8 && !aligned;
+  const V half = O::set1(0.5f);
+  constexpr int kB = kQuad ? 1 : 0;  // b's index in the per-side tables
+
   uint64_t n = 0;
-  for (int py = r.y0; py <= r.y1; ++py) {
-    QuadRowSpan spans[2];
-    int nspans;
-    if constexpr (kQuad) {
-      nspans = quad_row_spans(ta, tb, py, r.x0, r.x1, spans);
+  while (next_span()) {
+    GroupPixels<O> g;
+    M is_a = O::first(0);
+    V x_base = O::set1(0.0f), y_base = O::set1(0.0f);  // each lane's px - lane and py, as floats
+    const QuadRowSpan first_span = spans[si];
+    const int first_px = next_px;
+    for (;;) {
+      const QuadRowSpan& span = spans[si];
+      const int take = span.hi - next_px + 1 < W - g.valid ? span.hi - next_px + 1 : W - g.valid;
+      const M part = O::but(O::first(g.valid + take), O::first(g.valid));
+      if constexpr (kQuad) {
+        // Pixels before the cut are the left triangle's.
+        const int left = span.cut - next_px < 0 ? 0 : span.cut - next_px < take ? span.cut - next_px : take;
+        const M left_lanes = O::but(O::first(g.valid + left), O::first(g.valid));
+        is_a = O::either(is_a, span.left_a ? left_lanes : O::but(part, left_lanes));
+      }
+      x_base = O::select(part, O::set1(float(next_px - g.valid)), x_base);
+      y_base = O::select(part, O::set1(float(py)), y_base);
+      g.at[g.parts] = ptrdiff_t(py) * ptrdiff_t(w) + ptrdiff_t(next_px - g.valid);
+      g.mask[g.parts] = part;
+      ++g.parts;
+      g.valid += take;
+      next_px += take;
+      if (next_px > span.hi && ++si < nspans) next_px = spans[si].lo;
+      if (!pack || g.valid > W / 2 || g.parts == GroupPixels<O>::kMaxParts) break;
+      const int row = py;
+      if (!next_span() || py == row) break;
+    }
+    const int valid = g.valid;
+    const bool whole = valid == W;
+    const M lanes = O::first(valid);
+    const Sides<O, kQuad> side{kQuad ? is_a : lanes};
+    const V X = O::sub(O::add(O::add(x_base, iota), half), side.pick(ta.x0, tb.x0));
+    const V Y = O::sub(O::add(y_base, half), side.pick(ta.y0, tb.y0));
+    n += uint64_t(valid);
+    M pass = lanes;
+    if constexpr (DP != DepthKind::Off) {
+      const V z = clamp01_v<O>(side.plane(ta.z, tb.z, X, Y));
+      const V d = g.load(depth, lanes, whole);
+      pass = O::both(pass, O::lt(z, d));
+      if (O::none(pass)) continue;
+      if constexpr (DP == DepthKind::LessWrite) g.store(depth, pass, z, O::all(pass));
+    }
+    V c[4];
+    if (constant_color) {
+      for (int k = 0; k < 4; ++k) c[k] = side.pick(cconst[0][k], cconst[kB][k]);
     } else {
-      int los[2], his[2];
-      nspans = triangle_row_spans(ta, py, r.x0, r.x1, los, his);
-      for (int sp = 0; sp < nspans; ++sp) spans[sp] = {los[sp], his[sp], his[sp] + 1, true};
+      const V wq = perspective ? O::div(one, side.plane(ta.q, tb.q, X, Y)) : one;
+      for (int k = 0; k < 4; ++k) {
+        const V ck = side.plane(ta.color[k], tb.color[k], X, Y);
+        c[k] = clamp01_v<O>(ta.color_perspective ? O::mul(ck, wq) : ck);
+      }
     }
-    if (nspans == 0) continue;
-    float Ys[2];
-    int row_base[2] = {0, 0};
-    float beta[2] = {1.0f, 1.0f}, nbeta[2] = {1.0f, 1.0f};  // rw1, rw0 of each side
-    for (int side = 0; side < kSides; ++side) {
-      Ys[side] = (float(py) + 0.5f) - tri[side]->y0;
+    if constexpr (kTextured) {
+      // Each lane's tap entry: base + off[lane] of its side. Aligned
+      // textures read the column tables as they are (their groups are one
+      // span's: one row, left lanes the left triangle's); the others'
+      // offsets are taken out of their register (a vector store of offsets
+      // reloaded lane by lane would wait on store forwarding at every
+      // group).
+      V e[8];
+      V cw0, cw1, rw0, rw1;
       if (aligned) {
-        int raw;
-        linear_axis_raw(tri[side]->t.at(0.0f, Ys[side]), st.wrap_t, th, raw, beta[side]);
-        row_base[side] = (raw + 1) * row_entries * stride;
-        nbeta[side] = 1.0f - beta[side];
+        const int col = first_px - r.x0;
+        const int li = kQuad && !first_span.left_a ? 1 : 0, ri = kQuad ? 1 - li : 0;
+        const int cut = first_span.cut - first_px;
+        const int left = kQuad ? (cut < 0 ? 0 : cut < W ? cut : W) : W;
+        O::load_taps(tap_data + row_base[li], col_off[li] + col, tap_data + row_base[ri], col_off[ri] + col, left,
+                     valid, e);
+        cw0 = side.pick(O::load(col_w0[0] + col, lanes, true), O::load(col_w0[kB] + col, lanes, true));
+        cw1 = side.pick(O::load(col_w1[0] + col, lanes, true), O::load(col_w1[kB] + col, lanes, true));
+        rw0 = side.pick(nbeta[0], nbeta[kB]);
+        rw1 = side.pick(beta[0], beta[kB]);
+      } else {
+        V s = side.plane(ta.s, tb.s, X, Y), tt = side.plane(ta.t, tb.t, X, Y);
+        if (ta.tex_perspective) {
+          const V wq = O::div(one, side.plane(ta.q, tb.q, X, Y));
+          s = O::mul(s, wq);
+          tt = O::mul(tt, wq);
+        }
+        I si_, ti;
+        V a, b;
+        linear_axis_v<O>(s, st.wrap_s, tw, si_, a);
+        linear_axis_v<O>(tt, st.wrap_t, th, ti, b);
+        cw1 = a;
+        cw0 = O::sub(one, a);
+        rw1 = b;
+        rw0 = O::sub(one, b);
+        const I one_i = O::seti(1);
+        const I entry = O::iadd(O::imul(O::iadd(ti, one_i), O::seti(row_entries)), O::iadd(si_, one_i));
+        O::load_taps(tap_data, O::imul(entry, O::seti(stride)), e);
       }
+      const V w00 = O::mul(cw0, rw0), w10 = O::mul(cw1, rw0);
+      const V w01 = O::mul(cw0, rw1), w11 = O::mul(cw1, rw1);
+      const V L = O::add(O::add(O::add(O::mul(w00, e[0]), O::mul(w10, e[2])), O::mul(w01, e[4])), O::mul(w11, e[6]));
+      const V A = O::add(O::add(O::add(O::mul(w00, e[1]), O::mul(w10, e[3])), O::mul(w01, e[5])), O::mul(w11, e[7]));
+      if constexpr (TX == SimdTex::LA_Blend) {
+        const V nl = O::sub(one, L);
+        for (int k = 0; k < 3; ++k) c[k] = O::add(O::mul(c[k], nl), O::mul(env[k], L));
+      } else {
+        for (int k = 0; k < 3; ++k) c[k] = O::mul(c[k], L);
+      }
+      c[3] = O::mul(c[3], A);
     }
-    for (int sp = 0; sp < nspans; ++sp) {
-      const int lo = spans[sp].lo, hi = spans[sp].hi, cut = spans[sp].cut;
-      // Side indices of the span's left and right parts.
-      const int li = kQuad && !spans[sp].left_a ? 1 : 0, ri = kQuad ? 1 - li : 0;
-      const TriangleSetup& tl = *tri[li];
-      const TriangleSetup& tr = *tri[ri];
-      for (int px = lo; px <= hi; px += W) {
-        const int valid = hi - px + 1 < W ? hi - px + 1 : W;
-        const bool whole = valid == W;
-        const M lanes = O::first(valid);
-        // Lanes before `cut` are the left triangle's.
-        const int left = kQuad ? (cut - px < 0 ? 0 : cut - px < W ? cut - px : W) : W;
-        const Sides<O, kQuad> side{kQuad ? O::first(left) : lanes};
-        const size_t pixel = size_t(py) * w + size_t(px);
-        const V X = O::sub(O::add(O::add(O::set1(float(px)), iota), O::set1(0.5f)), side.pick(tl.x0, tr.x0));
-        const V Y = side.pick(Ys[li], Ys[ri]);
-        n += uint64_t(valid);
-        M pass = lanes;
-        if constexpr (DP != DepthKind::Off) {
-          const V z = clamp01_v<O>(side.plane(tl.z, tr.z, X, Y));
-          const V d = O::load(depth + pixel, lanes, whole);
-          pass = O::both(pass, O::lt(z, d));
-          if (O::none(pass)) continue;
-          if constexpr (DP == DepthKind::LessWrite) O::store(depth + pixel, pass, z, O::all(pass));
-        }
-        V c[4];
-        if (constant_color) {
-          for (int k = 0; k < 4; ++k) c[k] = side.pick(cconst[li][k], cconst[ri][k]);
-        } else {
-          const V wq = perspective ? O::div(one, side.plane(tl.q, tr.q, X, Y)) : one;
-          for (int k = 0; k < 4; ++k) {
-            const V ck = side.plane(tl.color[k], tr.color[k], X, Y);
-            c[k] = clamp01_v<O>(ta.color_perspective ? O::mul(ck, wq) : ck);
-          }
-        }
-        if constexpr (kTextured) {
-          // Each lane's tap entry: base + off[lane] of its side. Aligned
-          // textures read the column tables as they are; the others' offsets
-          // are taken out of their register (a vector store of offsets
-          // reloaded lane by lane would wait on store forwarding at every
-          // group).
-          V e[8];
-          V cw0, cw1, rw0, rw1;
-          if (aligned) {
-            const int col = px - r.x0;
-            O::load_taps(tap_data + row_base[li], col_off[li] + col, tap_data + row_base[ri], col_off[ri] + col, left,
-                         valid, e);
-            cw0 = side.pick(O::load(col_w0[li] + col, lanes, true), O::load(col_w0[ri] + col, lanes, true));
-            cw1 = side.pick(O::load(col_w1[li] + col, lanes, true), O::load(col_w1[ri] + col, lanes, true));
-            rw0 = side.pick(nbeta[li], nbeta[ri]);
-            rw1 = side.pick(beta[li], beta[ri]);
-          } else {
-            V s = side.plane(tl.s, tr.s, X, Y), tt = side.plane(tl.t, tr.t, X, Y);
-            if (ta.tex_perspective) {
-              const V wq = O::div(one, side.plane(tl.q, tr.q, X, Y));
-              s = O::mul(s, wq);
-              tt = O::mul(tt, wq);
-            }
-            I si, ti;
-            V a, b;
-            linear_axis_v<O>(s, st.wrap_s, tw, si, a);
-            linear_axis_v<O>(tt, st.wrap_t, th, ti, b);
-            cw1 = a;
-            cw0 = O::sub(one, a);
-            rw1 = b;
-            rw0 = O::sub(one, b);
-            const I one_i = O::seti(1);
-            const I entry = O::iadd(O::imul(O::iadd(ti, one_i), O::seti(row_entries)), O::iadd(si, one_i));
-            O::load_taps(tap_data, O::imul(entry, O::seti(stride)), e);
-          }
-          const V w00 = O::mul(cw0, rw0), w10 = O::mul(cw1, rw0);
-          const V w01 = O::mul(cw0, rw1), w11 = O::mul(cw1, rw1);
-          const V L = O::add(O::add(O::add(O::mul(w00, e[0]), O::mul(w10, e[2])), O::mul(w01, e[4])), O::mul(w11, e[6]));
-          const V A = O::add(O::add(O::add(O::mul(w00, e[1]), O::mul(w10, e[3])), O::mul(w01, e[5])), O::mul(w11, e[7]));
-          if constexpr (TX == SimdTex::LA_Blend) {
-            const V nl = O::sub(one, L);
-            for (int k = 0; k < 3; ++k) c[k] = O::add(O::mul(c[k], nl), O::mul(env[k], L));
-          } else {
-            for (int k = 0; k < 3; ++k) c[k] = O::mul(c[k], L);
-          }
-          c[3] = O::mul(c[3], A);
-        }
-        const V a = c[3], na = O::sub(one, c[3]);
-        if constexpr (U8) {
-          // The 8-bit framebuffer: dst = c / 255 and the store's
-          // floor(clamp01(v) * 255 + 1/2), lane by lane as float_to_unorm8()
-          // and kUnorm8ToFloat do it.
-          for (int k = 0; k < 4; ++k) {
-            uint8_t* p8 = plane8[k] + pixel;
-            const I old8 = O::load_u8(p8, valid);
-            V out = c[k];
-            if constexpr (BL != BlendKind::None)
-              out = blend_v<O, BL>(c[k], O::div(O::cvt(old8), O::set1(255.0f)), a, na);
-            const V q = O::add(O::mul(clamp01_v<O>(out), O::set1(255.0f)), O::set1(0.5f));
-            O::store_u8(p8, old8, O::cvtt(q), pass, valid);
-          }
-          continue;
-        }
-        // Whole groups where every lane passes use plain loads and stores.
-        const bool full = O::all(pass);
-        for (int k = 0; k < 4; ++k) {
-          V out = c[k];
-          if constexpr (BL != BlendKind::None) out = blend_v<O, BL>(c[k], O::load(plane[k] + pixel, lanes, full), a, na);
-          O::store(plane[k] + pixel, pass, out, full);
-        }
+    const V a = c[3], na = O::sub(one, c[3]);
+    if constexpr (U8) {
+      // The 8-bit framebuffer (groups of one span: lane 0 is pixel at[0]):
+      // dst = c / 255 and the store's floor(clamp01(v) * 255 + 1/2), lane by
+      // lane as float_to_unorm8() and kUnorm8ToFloat do it.
+      const size_t pixel = size_t(g.at[0]);
+      for (int k = 0; k < 4; ++k) {
+        uint8_t* p8 = plane8[k] + pixel;
+        const I old8 = O::load_u8(p8, valid);
+        V out = c[k];
+        if constexpr (BL != BlendKind::None)
+          out = blend_v<O, BL>(c[k], O::div(O::cvt(old8), O::set1(255.0f)), a, na);
+        const V q = O::add(O::mul(clamp01_v<O>(out), O::set1(255.0f)), O::set1(0.5f));
+        O::store_u8(p8, old8, O::cvtt(q), pass, valid);
       }
+      continue;
+    }
+    // Whole groups where every lane passes use plain loads and stores.
+    const bool full = O::all(pass);
+    for (int k = 0; k < 4; ++k) {
+      V out = c[k];
+      if constexpr (BL != BlendKind::None) out = blend_v<O, BL>(c[k], g.load(plane[k], lanes, full), a, na);
+      g.store(plane[k], pass, out, full);
     }
   }
   return n;
