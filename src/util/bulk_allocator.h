@@ -9,7 +9,7 @@
 //    touches of fresh 4 KB pages measured a quarter to a third of a tornado
 //    frame on the project's virtual machines; huge pages cut the tornado
 //    scenes' frames by 1.2-1.6x, populated medium blocks `render --example
-//    tornado` by 7 % (docs/performance.md).
+//    tornado` by 3-5 % (docs/performance.md).
 #pragma once
 
 #include <cstddef>
