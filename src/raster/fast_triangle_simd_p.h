@@ -121,11 +121,10 @@ struct Sides {
   }
 };
 
-// The pixels of one group: up to kMaxParts pieces of row spans, each
-// `count` pixels of a row from `px` on in lanes `lane` on. Its float
-// framebuffer values are read and written piece by piece, each with a
-// masked load or store whose lane k is pixel px + (k - lane) of the row
-// (the masked-out lanes are not accessed).
+// The pixels of one group: up to kMaxParts pieces of row spans, piece k
+// in the lanes of mask[k], its lane j being framebuffer pixel at[k] + j.
+// Its float framebuffer values are read and written piece by piece, each
+// with a masked load or store (the masked-out lanes are not accessed).
 template <class O>
 struct GroupPixels {
   using V = typename O::V;
