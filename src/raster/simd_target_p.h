@@ -8,6 +8,8 @@
 // merged into callers on CPUs that lack it.
 #pragma once
 
+#include "util/sanitizers.h"
+
 #define REFSPLAT_PRAGMA(x) _Pragma(#x)
 #if defined(__clang__)
 #define REFSPLAT_TARGET_PUSH(isa) REFSPLAT_PRAGMA(clang attribute push(__attribute__((target(isa))), apply_to = function))
@@ -23,15 +25,7 @@
 // instrumented wide smooth-line kernel took clang over 40 minutes to compile
 // (8 s without). Inlining changes no result: the kernels are built without
 // contraction or fast-math, so the bytes are the same either way.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define REFSPLAT_SANITIZER_BUILD 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define REFSPLAT_SANITIZER_BUILD 1
-#endif
-#if defined(REFSPLAT_SANITIZER_BUILD)
+#if defined(REFSPLAT_ADDRESS_SANITIZER) || defined(REFSPLAT_THREAD_SANITIZER)
 #define REFSPLAT_ALWAYS_INLINE
 #else
 #define REFSPLAT_ALWAYS_INLINE [[gnu::always_inline]]

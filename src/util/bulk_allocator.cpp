@@ -8,6 +8,8 @@
 #include <mutex>
 #include <unordered_map>
 
+#include "util/sanitizers.h"
+
 namespace refsplat {
 
 namespace {
@@ -24,17 +26,6 @@ constexpr size_t kCachedBlock = size_t(64) << 10;
 // (perf: clear_page_erms and the fault path).
 // Under AddressSanitizer nothing is kept: a block reused is a block whose
 // use after free it could no longer see.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 constexpr size_t kCacheBytes = kAddressSanitizer ? 0 : size_t(1) << 30;
 
 // Blocks from kCachedBlock up to a huge page are mapped with their pages
