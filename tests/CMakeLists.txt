@@ -104,5 +104,19 @@ endif()
 
 # The same bytes on aarch64 (tests/arch_test.sh): cross-built and run under
 # qemu-user; skipped where the cross tools are absent.
-add_test(NAME arch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arch_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/arch)
+# A GCC build for the baseline x86-64 is this tree itself: its driver links
+# the modules already built, and the check then builds only the other
+# variants (a whole tree less to compile in CI). Any other main build
+# (clang, -march=native) leaves the check to build its own baseline.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT REFSPLAT_NATIVE AND NOT REFSPLAT_SANITIZE
+   AND CMAKE_SYSTEM_PROCESSOR STREQUAL "x86_64" AND NOT CMAKE_CROSSCOMPILING)
+  add_executable(arch_hashes arch/arch_hashes.cpp random_drawlist.cpp)
+  target_link_libraries(arch_hashes PRIVATE refsplat refsplat_demo refsplat_conformance)
+  target_include_directories(arch_hashes PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  set(arch_baseline $<TARGET_FILE:arch_hashes>)
+else()
+  set(arch_baseline "")
+endif()
+add_test(NAME arch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arch_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/arch
+                           ${arch_baseline})
 set_tests_properties(arch PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800 COST 5000)

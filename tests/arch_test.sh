@@ -6,9 +6,11 @@
 # toolchain (run under qemu-user), and compares every golden case's hash
 # (all techniques, every raster tier, float and 8-bit). Exit 77 (skipped)
 # when the cross tools are absent; scripts/setup.sh installs them.
-# Usage: arch_test.sh SOURCE_DIR WORK_DIR
+# Usage: arch_test.sh SOURCE_DIR WORK_DIR [BASELINE]
+# BASELINE: a driver already built with GCC for -march=x86-64 (the main
+# tree's, tests/CMakeLists.txt); without it the baseline is built here too.
 set -euo pipefail
-src=$1 work=$2
+src=$1 work=$2 baseline=${3:-}
 missing=""
 command -v aarch64-linux-gnu-g++ >/dev/null || missing+=" g++-aarch64-linux-gnu"
 command -v qemu-aarch64 >/dev/null || missing+=" qemu-user"
@@ -24,12 +26,17 @@ build() {  # build DIR [cmake args]: configure and build the driver
     { tail -30 "$dir.log"; echo "arch: FAIL: building $dir"; exit 1; }
 }
 mkdir -p "$work"
-build "$work/x86_64" -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS=-march=x86-64
+if [ -n "$baseline" ]; then
+  [ -x "$baseline" ] || { echo "arch: FAIL: the baseline driver $baseline is not built"; exit 1; }
+else
+  build "$work/x86_64" -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS=-march=x86-64
+  baseline="$work/x86_64/arch_hashes"
+fi
 build "$work/x86_64-native" -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS=-march=native
 command -v clang++ >/dev/null && build "$work/x86_64-clang" -DCMAKE_CXX_COMPILER=clang++
 build "$work/aarch64" -DCMAKE_TOOLCHAIN_FILE="$src/cmake/aarch64-linux-gnu.cmake"
 file "$work/aarch64/arch_hashes" | grep -q "ARM aarch64" || { echo "arch: FAIL: the cross build is not aarch64"; exit 1; }
-"$work/x86_64/arch_hashes" >"$work/x86_64.txt"
+"$baseline" >"$work/x86_64.txt"
 qemu-aarch64 -L /usr/aarch64-linux-gnu "$work/aarch64/arch_hashes" >"$work/aarch64.txt"
 cases=$(wc -l <"$work/x86_64.txt")
 [ "$cases" -gt 50 ] || { echo "arch: FAIL: only $cases cases"; exit 1; }
