@@ -87,6 +87,14 @@ add_library(refsplat_raster STATIC
 )
 target_link_libraries(refsplat_raster PUBLIC refsplat_util PRIVATE TBB::tbb)
 
+# Under ASan the two triangle-kernel files compile at -O1: instrumented, each
+# took clang 145 s at -O2 and 100 s at -O1, and the kernel-heavy tests ran
+# no slower (the rest stays at -O2: the whole tree at -O1 slowed the suite).
+if(REFSPLAT_SANITIZE STREQUAL "address")
+  set_source_files_properties(src/raster/fast_triangle_avx2.cpp src/raster/fast_triangle_avx512.cpp
+                              PROPERTIES COMPILE_OPTIONS -O1)
+endif()
+
 add_library(refsplat_volume STATIC
   src/volume/grid.cpp
   src/volume/vertical.cpp

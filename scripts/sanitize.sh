@@ -53,11 +53,7 @@ if [ "$kind" = thread ]; then
   # building it and them would only lengthen the job.
   extra+=(-DTBB_DIR="$tbb/install/lib/cmake/TBB" -DREFSPLAT_GL=OFF)
 else
-  # -O1, as AddressSanitizer's documentation advises: clang took 145 s for
-  # each instrumented SIMD kernel file at -O2 and 100 s at -O1, and the
-  # kernel-heavy tests (RasterPaths, Determinism, the golden hashes) ran no
-  # slower (58 s against 61-67 s).
-  extra+=(-DREFSPLAT_FUZZ=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG")
+  extra+=(-DREFSPLAT_FUZZ=ON)
 fi
 
 say "building in $dir"
