@@ -44,6 +44,18 @@ void BM_TornadoTextureSplats(benchmark::State& state) {
   run_scene(state, s, false);
 }
 
+// The texture-splat frame by the DrawList chunk budget (the second argument,
+// MB; 0: the whole DrawList at once): a chunk small enough to stay in the
+// caches between its generation and its raster against the default.
+void BM_TornadoTextureSplatsByChunk(benchmark::State& state) {
+  Scene s = example_scene("tornado");
+  s.size = 64;
+  s.select_range.reset();
+  s.drawlist_chunk_bytes = size_t(state.range(1)) << 20;
+  run_scene(state, s, false);
+  state.counters["chunk_mb"] = double(state.range(1));
+}
+
 // Line bundles, 25 lines per bundle.
 void BM_TornadoLineBundles(benchmark::State& state) {
   Scene s = example_scene("tornado-line-bundles");
@@ -118,6 +130,10 @@ BENCHMARK(BM_TornadoNoiseSplats)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)-
 BENCHMARK(BM_NoiseTable)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoHairySurface)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoTextureSplats)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TornadoTextureSplatsByChunk)
+    ->ArgsProduct({{1, 2}, {0, 1, 2, 4, 8, 16, 256}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_TornadoLineBundles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TornadoVandS)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
