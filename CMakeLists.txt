@@ -89,7 +89,8 @@ target_link_libraries(refsplat_raster PUBLIC refsplat_util PRIVATE TBB::tbb)
 
 # Under ASan the two triangle-kernel files compile at -O1: instrumented, each
 # took clang 145 s at -O2 and 100 s at -O1, and the kernel-heavy tests ran
-# no slower (the rest stays at -O2: the whole tree at -O1 slowed the suite).
+# no slower. The rest stays at -O2: the whole tree at -O1 made the ASan job
+# no shorter in CI (docs/reliability.md).
 if(REFSPLAT_SANITIZE STREQUAL "address")
   set_source_files_properties(src/raster/fast_triangle_avx2.cpp src/raster/fast_triangle_avx512.cpp
                               PROPERTIES COMPILE_OPTIONS -O1)
