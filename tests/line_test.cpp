@@ -102,12 +102,14 @@ TEST(AliasedLine, ZeroLengthProducesNothing) {
   EXPECT_TRUE(hits(test::render(dl)).empty());
 }
 
-// The fast tiers test only the minor candidates a column's piece of the
-// segment can reach, the reference a whole row more on each side
-// (line_raster.cpp, minor_candidates()). Lines on the hardest geometry for
-// that bound: ends on pixel centres, edges and sub-pixel steps, axis-aligned,
-// exact diagonal, k/4 and random directions, several widths. Counting blend,
-// so that a missed or an extra fragment shows.
+// The fast tiers step through the columns a segment crosses whole and test
+// only the minor candidates an end column's piece can reach; the reference
+// tests every column, a whole row more on each side (aliased_line_p.h).
+// Lines on the hardest geometry for both: ends on pixel centres, edges and
+// sub-pixel steps, axis-aligned, exact diagonal, k/4, nearly diagonal
+// (where the snapped major extent can be the smaller) and random
+// directions, lengths down to a sub-pixel step, several widths. Counting
+// blend, so that a missed or an extra fragment shows.
 TEST(AliasedLine, NarrowCandidatesDrawTheReferencesFragments) {
   test::Rng rng{77};
   DrawList dl(300, 200);
@@ -116,13 +118,14 @@ TEST(AliasedLine, NarrowCandidatesDrawTheReferencesFragments) {
     dl.set_state(counting(float(width)));
     for (int k = 0; k < 600; ++k) {
       const float ax = float(rng.index(290)) + grid[rng.index(7)], ay = float(rng.index(190)) + grid[rng.index(7)];
-      const int dir = rng.index(5);
-      const float len = float(rng.index(12)) + grid[rng.index(7)];
+      const int dir = rng.index(6);
+      const float len = rng.index(8) == 0 ? grid[rng.index(7)] / 2 : float(rng.index(12)) + grid[rng.index(7)];
       float dx = rng.range(-1, 1), dy = rng.range(-1, 1);
       if (dir == 0) dy = 0;                             // horizontal
       if (dir == 1) dx = 0;                             // vertical
       if (dir == 2) dy = rng.coin() ? dx : -dx;         // exact diagonal
       if (dir == 3) dy = dx * float(rng.index(5)) / 4;  // slopes k/4
+      if (dir == 4) dy = dx * (1.0f + rng.range(-1, 1) / 512);  // nearly diagonal
       const float n = std::max(std::fabs(dx), std::fabs(dy));
       if (n == 0) continue;
       dl.line(L(ax, ay), L(ax + len * dx / n, ay + len * dy / n));
@@ -130,6 +133,38 @@ TEST(AliasedLine, NarrowCandidatesDrawTheReferencesFragments) {
   }
   for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
     const std::string r = test::compare_tiers(dl, f, "aliased-candidates");
+    EXPECT_TRUE(r.empty()) << r;
+  }
+}
+
+// A line that is x-major as given (|dx| >= |dy|) can snap to a minor extent
+// one 1/256-pixel step longer than its major extent. Its smallest |u| + |v|
+// on a column's diamond is then not at the column's centre, so the fast
+// tiers' step through whole columns must not take it. Lines built to snap
+// that way (ends 0.45 of a step from the rounding boundaries), both
+// orientations and all four directions, against the reference.
+TEST(AliasedLine, LinesSnappedSteeperThanGivenDrawTheReferencesFragments) {
+  test::Rng rng{78};
+  DrawList dl(256, 256);
+  dl.set_state(counting());
+  constexpr float kStep = 1.0f / 256;
+  for (int k = 0; k < 4000; ++k) {
+    const int d = 256 * 3 + int(rng.index(256 * 10));  // the major extent, in steps
+    const float p = float(16 * 256 + int(rng.index(200 * 256))), q = float(16 * 256 + int(rng.index(200 * 256)));
+    // Major: from p - 0.45 to p + d + 0.45 (snaps to p and p + d). Minor:
+    // from q + 0.45 to q + d + 1 - 0.45 (snaps to q and q + d + 1).
+    float am = (p - 0.45f) * kStep, bm = (p + float(d) + 0.45f) * kStep;
+    float an = (q + 0.45f) * kStep, bn = (q + float(d) + 0.55f) * kStep;
+    if (rng.coin()) std::swap(am, bm);
+    if (rng.coin()) std::swap(an, bn);
+    if (!(std::fabs(bm - am) >= std::fabs(bn - an))) continue;
+    if (rng.coin())
+      dl.line(L(am, an), L(bm, bn));
+    else
+      dl.line(L(an, am), L(bn, bm));
+  }
+  for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+    const std::string r = test::compare_tiers(dl, f, "aliased-snapped-steeper");
     EXPECT_TRUE(r.empty()) << r;
   }
 }

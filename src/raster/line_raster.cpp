@@ -1,5 +1,5 @@
 // Lines: smooth lines by exact area coverage (GL 1.5 3.4.2), aliased lines
-// by the diamond-exit rule (3.4.1), wide aliased lines by replicating
+// by the diamond-exit rule (3.4.1, aliased_line_p.h), wide aliased lines by replicating
 // fragments in the minor direction; and points.
 //
 // The raster loops are templates over the fragment writer: the reference
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <utility>
 
+#include "raster/aliased_line_p.h"
 #include "raster/fast_paths_p.h"
 #include "raster/fragment_classes_p.h"
 #include "raster/line_coverage_p.h"
@@ -46,100 +47,38 @@ REFSPLAT_INLINE uint64_t raster_smooth_line(const LineSetup& l, const PixelRect&
   return n;
 }
 
-int64_t floor_div(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
-
-constexpr int64_t kUnit = 2048;  // 1/2048-pixel units of LineSetup::ax..by
-constexpr int64_t kHalf = 1024;  // the diamond's half-diagonal
-
-// Does the segment A->B meet the open diamond |x - cx| + |y - cy| < h?
-// |u| + |v| is convex along the segment, so its minimum is at an end or where
-// u or v changes sign; each candidate t = n / d is tested exactly in int64.
-bool segment_meets_diamond(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t cx, int64_t cy) {
-  const int64_t u0 = ax - cx, v0 = ay - cy, du = bx - ax, dv = by - ay;
-  auto below = [&](int64_t n, int64_t d) { return std::llabs(u0 * d + n * du) + std::llabs(v0 * d + n * dv) < kHalf * d; };
-  if (below(0, 1) || below(1, 1)) return true;
-  auto crossing = [&](int64_t n, int64_t d) {
-    if (d == 0) return false;
-    if (d < 0) {
-      n = -n;
-      d = -d;
-    }
-    return n > 0 && n < d && below(n, d);
-  };
-  return crossing(-u0, du) || crossing(-v0, dv);
-}
-
-// The minor candidates of a column whose segment piece spans minor
-// coordinates [ymin, ymax] (1/2048 units, in double). A diamond's points lie
-// strictly inside its pixel, so only rows j with jU < ymax and (j+1)U > ymin
-// can be met: j in [floor(ymin/U), ceil(ymax/U) - 1]. The fast paths take
-// that range widened by one unit for the doubles' rounding (window
-// coordinates below 32768 pixels are below 2^26 units and the slope is at
-// most about 1 in size, so their error stays below 2^-20 units); the reference keeps
-// the original range padded by a whole row on each side. The exact test then
-// decides, so both give the same fragments, and the tiers' comparisons
-// (RasterPaths.*, Determinism.*) check the narrow range against the wide.
-template <bool kNarrow>
-REFSPLAT_INLINE void minor_candidates(double ymin, double ymax, int64_t& j0, int64_t& j1) {
-  if constexpr (kNarrow) {
-    j0 = floor_div(int64_t(std::floor(ymin)) - 1, kUnit);
-    j1 = floor_div(int64_t(std::ceil(ymax)) + 1 + kUnit - 1, kUnit) - 1;
-  } else {
-    j0 = floor_div(int64_t(std::floor(ymin)), kUnit) - 1;
-    j1 = floor_div(int64_t(std::ceil(ymax)), kUnit) + 1;
-  }
-}
-
-template <bool kNarrow, class Write>
+// The diamond-exit fragments (aliased_line_p.h), each replicated over the
+// line's width in the minor direction.
+template <bool kFast, class Write>
 uint64_t raster_aliased_line(const LineSetup& l, const PixelRect& r, Write&& write) {
-  if (l.ax == l.bx && l.ay == l.by) return 0;  // a zero-length line produces nothing
-  // Work in (major, minor) coordinates so one loop serves both orientations.
   const bool xm = l.x_major;
-  const int64_t am = xm ? l.ax : l.ay, an = xm ? l.ay : l.ax;
-  const int64_t bm = xm ? l.bx : l.by, bn = xm ? l.by : l.bx;
-  const int major_lo = xm ? r.x0 : r.y0, major_hi = xm ? r.x1 : r.y1;
   const int minor_lo = xm ? r.y0 : r.x0, minor_hi = xm ? r.y1 : r.x1;
-  const int64_t mmin = std::min(am, bm), mmax = std::max(am, bm);
-  int64_t i0 = floor_div(mmin, kUnit), i1 = floor_div(mmax + kUnit - 1, kUnit) - 1;
-  if (i0 < major_lo) i0 = major_lo;
-  if (i1 > major_hi) i1 = major_hi;
-  const double slope = bm != am ? double(bn - an) / double(bm - am) : 0.0;
   uint64_t n = 0;
-  for (int64_t i = i0; i <= i1; ++i) {
-    // Minor-coordinate range of the segment across this column.
-    const double m0 = double(std::max(mmin, i * kUnit)), m1 = double(std::min(mmax, (i + 1) * kUnit));
-    const double y0 = double(an) + (m0 - double(am)) * slope, y1 = double(an) + (m1 - double(am)) * slope;
-    int64_t j0, j1;
-    minor_candidates<kNarrow>(std::min(y0, y1), std::max(y0, y1), j0, j1);
-    for (int64_t j = j0; j <= j1; ++j) {
-      const int64_t cm = i * kUnit + kHalf, cn = j * kUnit + kHalf;
-      if (!segment_meets_diamond(am, an, bm, bn, cm, cn)) continue;
-      if (std::llabs(bm - cm) + std::llabs(bn - cn) < kHalf) continue;  // the end point's own fragment
-      // Colour and depth from the width-1 fragment's centre.
-      const int fx = int(xm ? i : j), fy = int(xm ? j : i);
-      const float ccx = (float(fx) + 0.5f) - l.x0, ccy = (float(fy) + 0.5f) - l.y0;
-      float t = l.len2 > 0.0f ? (ccx * l.dx + ccy * l.dy) / l.len2 : 0.0f;
-      t = clamp01(t);
-      float base[4];
-      line_color(l, t, base);
-      const float z = line_depth(l, t);
-      for (int k = 0; k < l.width; ++k) {
-        const int64_t mn = j + k;
-        if (mn < minor_lo || mn > minor_hi) continue;
-        const float c[4] = {base[0], base[1], base[2], base[3]};
-        write(xm ? int(i) : int(mn), xm ? int(mn) : int(i), c, z);
-        ++n;
-      }
+  aliased::fragments<kFast>(l, xm ? r.x0 : r.y0, xm ? r.x1 : r.y1, [&](int64_t i, int64_t j) {
+    // Colour and depth from the width-1 fragment's centre.
+    const int fx = int(xm ? i : j), fy = int(xm ? j : i);
+    const float ccx = (float(fx) + 0.5f) - l.x0, ccy = (float(fy) + 0.5f) - l.y0;
+    float t = l.len2 > 0.0f ? (ccx * l.dx + ccy * l.dy) / l.len2 : 0.0f;
+    t = clamp01(t);
+    float base[4];
+    line_color(l, t, base);
+    const float z = line_depth(l, t);
+    for (int k = 0; k < l.width; ++k) {
+      const int64_t mn = j + k;
+      if (mn < minor_lo || mn > minor_hi) continue;
+      const float c[4] = {base[0], base[1], base[2], base[3]};
+      write(xm ? int(i) : int(mn), xm ? int(mn) : int(i), c, z);
+      ++n;
     }
-  }
+  });
   return n;
 }
 
-template <bool kNarrow, class Write>
+template <bool kFast, class Write>
 uint64_t raster_line_with(const LineSetup& l, const PixelRect& clip, Write&& write) {
   const PixelRect r = intersect(l.box, clip);
   if (r.empty()) return 0;
-  return l.smooth ? raster_smooth_line(l, r, write) : raster_aliased_line<kNarrow>(l, r, write);
+  return l.smooth ? raster_smooth_line(l, r, write) : raster_aliased_line<kFast>(l, r, write);
 }
 
 template <BlendKind BK, DepthKind DK>
