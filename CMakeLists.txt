@@ -82,6 +82,7 @@ add_library(refsplat_raster STATIC
   src/raster/fast_triangle_avx512.cpp
   src/raster/smooth_line_avx2.cpp
   src/raster/smooth_line_avx512.cpp
+  src/raster/aliased_line_avx512.cpp
   src/raster/line_raster.cpp
   src/raster/renderer.cpp
 )

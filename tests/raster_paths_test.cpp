@@ -307,21 +307,24 @@ TEST(RasterPaths, EachTierSelectsItsOwnKernels) {
   const Texture rgba = Texture::from_u8(TexFormat::Rgba, 2, 2, std::vector<uint8_t>(16, 200));
   const size_t j = triangle_index(TexKind::RGBA_Modulate, BlendKind::Over, DepthKind::LessWrite, false);
   EXPECT_EQ(select_kernels(st, &rgba, ColorFormat::Float32, RasterPath::Wide).triangle, kScalarTriangleKernels[j]);
-  // Lines: smooth ones have a kernel in every tier; aliased ones take the
-  // simd tier's table from wide (it has none there either: the scalar one).
+  // Lines: smooth ones have a kernel in every tier; aliased ones in the
+  // scalar and wide tiers (the simd tier takes the scalar one).
   for (bool smooth : {true, false}) {
     st.line_smooth = smooth;
     const size_t li = line_index(BlendKind::Over, DepthKind::LessWrite, false, smooth);
     const LineRasterFn line_scalar = kScalarLineKernels[li];
     const LineRasterFn line_simd = cpu_has_simd() && kSimdLineKernels[li] ? kSimdLineKernels[li] : line_scalar;
-    const LineRasterFn line_wide = cpu_has_wide() && kWideLineKernels[li] ? kWideLineKernels[li] : line_simd;
+    const LineKernels& wide_table = smooth ? kWideLineKernels : kWideAliasedLineKernels;
+    const LineRasterFn line_wide = cpu_has_wide() && wide_table[li] ? wide_table[li] : line_simd;
     EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Scalar).line, line_scalar);
     EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Simd).line, line_simd);
     EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Wide).line, line_wide);
 #if defined(__x86_64__)
     EXPECT_EQ(kWideLineKernels[li] != nullptr, smooth);
+    EXPECT_EQ(kWideAliasedLineKernels[li] != nullptr, !smooth);
+    EXPECT_EQ(kSimdLineKernels[li] != nullptr, smooth);
 #endif
-    if (smooth && cpu_has_wide()) {
+    if (cpu_has_wide()) {
       EXPECT_NE(line_wide, line_simd);
     }
   }

@@ -7,7 +7,8 @@
 //   tier     triangles (and quads)                       lines
 //   scalar   kScalarTriangleKernels (fast_triangle)      kScalarLineKernels (line_raster)
 //   simd     kSimd{Triangle,Quad}Kernels (fast_triangle_avx2)   kSimdLineKernels (line_raster, smooth_line_avx2)
-//   wide     kWide{Triangle,Quad}Kernels (fast_triangle_avx512) kWideLineKernels (smooth_line_avx512; aliased: the simd tier's)
+//   wide     kWide{Triangle,Quad}Kernels (fast_triangle_avx512) kWideLineKernels (smooth_line_avx512),
+//                                                               kWideAliasedLineKernels (aliased_line_avx512)
 //
 // select_kernels() looks a state up in the tables of the requested tier
 // (RasterOptions::path) and falls back tier by tier: wide -> simd -> scalar
@@ -88,7 +89,8 @@ extern const QuadKernels kSimdQuadKernels;
 extern const QuadKernels kWideQuadKernels;
 extern const LineKernels kScalarLineKernels;
 extern const LineKernels kSimdLineKernels;
-extern const LineKernels kWideLineKernels;
+extern const LineKernels kWideLineKernels;         // smooth lines
+extern const LineKernels kWideAliasedLineKernels;  // aliased lines
 
 // True when this CPU runs the simd tier's kernels (AVX2).
 bool cpu_has_simd();

@@ -33,16 +33,11 @@
 REFSPLAT_TARGET_PUSH(REFSPLAT_AVX512_TARGET)
 
 #include "raster/polygon16_avx512_p.h"  // the lane operations and the clip
+#include "raster/line_fragments_avx512_p.h"
 
 namespace refsplat::detail {
 
 namespace {
-
-WIDE V clamp01_w(V v) {
-  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
-  const V one = set1(1.0f), zero = _mm512_setzero_ps();
-  return select(gt(v, zero), select(lt(v, one), v, one), zero);
-}
 
 // square_cdf() for sixteen values of c, its per-line constants (those of the
 // normal) set once: every branch computed, then chosen in the scalar's
@@ -71,16 +66,13 @@ struct Cdf {
   }
 };
 
-// Candidate pixels per pass, and the lists a pass fills (each with room for
-// one group past its end: groups store sixteen lanes).
-constexpr int kPass = 512;
-
+// The lists a pass fills: its candidate pixels (at most kPass), those
+// queued for the clip, and the fragments.
 struct Lists {
   alignas(64) int cx[kPass + 16], cy[kPass + 16];    // candidates
   alignas(64) int qx[kPass + 16], qy[kPass + 16];    // queued for the clip
-  alignas(64) int fx[kPass + 16], fy[kPass + 16];    // fragments
-  alignas(64) float fr[kPass + 16], fg[kPass + 16], fb[kPass + 16], fa[kPass + 16], fz[kPass + 16];
-  int candidates = 0, queued = 0, fragments = 0;
+  Fragments out;
+  int candidates = 0, queued = 0;
 };
 
 // Two halves of eight floats as one vector of sixteen.
@@ -113,17 +105,7 @@ struct LineLanes {
     const V cy = sub(add(_mm512_cvtepi32_ps(yi), half), y0);
     V t = div(add(mul(cx, ux), mul(cy, uy)), len);
     t = select(gt(t, zero), select(lt(t, one), t, one), zero);
-    const V omt = sub(one, t);
-    auto lerp = [&](float a, float b) { return clamp01_w(add(mul(set1(a), omt), mul(set1(b), t))); };
-    const int n = f.fragments;
-    _mm512_mask_compressstoreu_epi32(f.fx + n, emit, xi);
-    _mm512_mask_compressstoreu_epi32(f.fy + n, emit, yi);
-    _mm512_mask_compressstoreu_ps(f.fr + n, emit, lerp(l.c0[0], l.c1[0]));
-    _mm512_mask_compressstoreu_ps(f.fg + n, emit, lerp(l.c0[1], l.c1[1]));
-    _mm512_mask_compressstoreu_ps(f.fb + n, emit, lerp(l.c0[2], l.c1[2]));
-    _mm512_mask_compressstoreu_ps(f.fa + n, emit, mul(lerp(l.c0[3], l.c1[3]), cov));
-    _mm512_mask_compressstoreu_ps(f.fz + n, emit, lerp(l.z0, l.z1));
-    f.fragments = n + __builtin_popcount(unsigned(emit));
+    append_fragments(f.out, l, xi, yi, t, cov, emit);
   }
 
   // coverage()'s classification of sixteen pixels: the start's and the
@@ -229,62 +211,12 @@ struct LineLanes {
   // Computes the candidates gathered so far and writes their fragments.
   template <class Writes>
   WIDE uint64_t drain(Lists& f, const Writes& writes) const {
-    f.queued = f.fragments = 0;
+    f.queued = f.out.count = 0;
     for (int i = 0; i < f.candidates; i += 16) candidates16(f, i);
     for (int i = 0; i < f.queued; i += 16) queued16(f, i);
-    writes(f);
+    writes(f.out);
     f.candidates = 0;
-    return uint64_t(f.fragments);
-  }
-};
-
-// The fragment list through write_fragment<BL, DP>(), one at a time (8-bit
-// framebuffers).
-template <BlendKind BL, DepthKind DP>
-struct ScalarWrites {
-  Framebuffer& fb;
-  WIDE void operator()(const Lists& f) const {
-    for (int k = 0; k < f.fragments; ++k) {
-      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
-      write_fragment<BL, DP>(fb, f.fx[k], f.fy[k], c, f.fz[k]);
-    }
-  }
-};
-
-// write_fragment<BL, DP>() into a float framebuffer without a branch on
-// the depth test: a fragment that fails it stores the values it loaded.
-// Random depths fail half the time, and a mispredicted branch per fragment
-// cost more than the stores.
-template <BlendKind BL, DepthKind DP>
-struct FloatWrites {
-  float* depth;
-  float* plane[4];
-  size_t width;
-
-  WIDE explicit FloatWrites(Framebuffer& fb)
-      : depth(fb.depth_data()), plane{fb.plane_f32(0), fb.plane_f32(1), fb.plane_f32(2), fb.plane_f32(3)}, width(size_t(fb.width())) {}
-
-  WIDE void operator()(const Lists& f) const {
-    for (int k = 0; k < f.fragments; ++k) {
-      const size_t pixel = size_t(f.fy[k]) * width + size_t(f.fx[k]);
-      const float z = f.fz[k];
-      bool pass = true;
-      if constexpr (DP != DepthKind::Off) {
-        const float d = depth[pixel];
-        pass = z < d;
-        if constexpr (DP == DepthKind::LessWrite) depth[pixel] = pass ? z : d;
-      }
-      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
-      for (int ch = 0; ch < 4; ++ch) {
-        const float dst = plane[ch][pixel];
-        float out = c[ch];
-        if constexpr (BL == BlendKind::Over) out = blend_channel(c[ch], c[3], dst, 1.0f - c[3]);
-        if constexpr (BL == BlendKind::PremultipliedOver) out = blend_channel(c[ch], 1.0f, dst, 1.0f - c[3]);
-        if constexpr (BL == BlendKind::Add) out = blend_channel(c[ch], 1.0f, dst, 1.0f);
-        if constexpr (BL == BlendKind::Absorb) out = blend_channel(c[ch], 0.0f, dst, 1.0f - c[3]);
-        plane[ch][pixel] = pass ? out : dst;
-      }
-    }
+    return uint64_t(f.out.count);
   }
 };
 
@@ -355,8 +287,7 @@ uint64_t raster_smooth_wide(const LineSetup& l, const PipelineState&, Framebuffe
     return raster_smooth_wide(l, r, FloatWrites<BL, DP>(fb));
 }
 
-// Aliased lines have no wide kernel (select_kernels() takes the simd
-// tier's table, then the scalar one).
+// Aliased lines have their own table (aliased_line_avx512.cpp).
 template <size_t I>
 constexpr LineRasterFn entry() {
   if constexpr (!line_key_smooth(I))

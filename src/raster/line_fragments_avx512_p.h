@@ -1,0 +1,96 @@
+// A line's fragment list and its writers, for the wide tier's line kernels
+// (private header of smooth_line_avx512.cpp and aliased_line_avx512.cpp).
+//
+// Include it only inside a REFSPLAT_TARGET_PUSH() region for AVX-512 F, BW,
+// DQ and VL, after polygon16_avx512_p.h (its lane operations): everything
+// here has internal linkage and that region's target.
+#pragma once
+
+namespace refsplat::detail {
+namespace {  // NOLINT: internal linkage, compiled for the including region's ISA
+
+WIDE V clamp01_w(V v) {
+  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
+  const V one = set1(1.0f), zero = _mm512_setzero_ps();
+  return select(gt(v, zero), select(lt(v, one), v, one), zero);
+}
+
+// Fragments per pass, each list with room for one group past its end
+// (groups store sixteen lanes).
+constexpr int kPass = 512;
+
+struct Fragments {
+  alignas(64) int fx[kPass + 16], fy[kPass + 16];
+  alignas(64) float fr[kPass + 16], fg[kPass + 16], fb[kPass + 16], fa[kPass + 16], fz[kPass + 16];
+  int count = 0;
+};
+
+// line_color() and line_depth() at the clamped parameters t of the lanes in
+// `emit`, the alpha times `alpha_scale`, appended to the list in lane order.
+WIDE void append_fragments(Fragments& f, const LineSetup& l, __m512i xi, __m512i yi, V t, V alpha_scale, M emit) {
+  const V one = set1(1.0f);
+  const V omt = sub(one, t);
+  auto lerp = [&](float a, float b) { return clamp01_w(add(mul(set1(a), omt), mul(set1(b), t))); };
+  const int n = f.count;
+  _mm512_mask_compressstoreu_epi32(f.fx + n, emit, xi);
+  _mm512_mask_compressstoreu_epi32(f.fy + n, emit, yi);
+  _mm512_mask_compressstoreu_ps(f.fr + n, emit, lerp(l.c0[0], l.c1[0]));
+  _mm512_mask_compressstoreu_ps(f.fg + n, emit, lerp(l.c0[1], l.c1[1]));
+  _mm512_mask_compressstoreu_ps(f.fb + n, emit, lerp(l.c0[2], l.c1[2]));
+  _mm512_mask_compressstoreu_ps(f.fa + n, emit, mul(lerp(l.c0[3], l.c1[3]), alpha_scale));
+  _mm512_mask_compressstoreu_ps(f.fz + n, emit, lerp(l.z0, l.z1));
+  f.count = n + __builtin_popcount(unsigned(emit));
+}
+
+// The fragment list through write_fragment<BL, DP>(), one at a time (8-bit
+// framebuffers).
+template <BlendKind BL, DepthKind DP>
+struct ScalarWrites {
+  Framebuffer& fb;
+  WIDE void operator()(const Fragments& f) const {
+    for (int k = 0; k < f.count; ++k) {
+      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
+      write_fragment<BL, DP>(fb, f.fx[k], f.fy[k], c, f.fz[k]);
+    }
+  }
+};
+
+// write_fragment<BL, DP>() into a float framebuffer without a branch on
+// the depth test: a fragment that fails it stores the values it loaded.
+// Random depths fail half the time, and a mispredicted branch per fragment
+// cost more than the stores.
+template <BlendKind BL, DepthKind DP>
+struct FloatWrites {
+  float* depth;
+  float* plane[4];
+  size_t width;
+
+  WIDE explicit FloatWrites(Framebuffer& fb)
+      : depth(fb.depth_data()), plane{fb.plane_f32(0), fb.plane_f32(1), fb.plane_f32(2), fb.plane_f32(3)}, width(size_t(fb.width())) {}
+
+  WIDE void operator()(const Fragments& f) const {
+    for (int k = 0; k < f.count; ++k) {
+      const size_t pixel = size_t(f.fy[k]) * width + size_t(f.fx[k]);
+      const float z = f.fz[k];
+      bool pass = true;
+      if constexpr (DP != DepthKind::Off) {
+        const float d = depth[pixel];
+        pass = z < d;
+        if constexpr (DP == DepthKind::LessWrite) depth[pixel] = pass ? z : d;
+      }
+      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
+      for (int ch = 0; ch < 4; ++ch) {
+        const float dst = plane[ch][pixel];
+        float out = c[ch];
+        if constexpr (BL == BlendKind::Over) out = blend_channel(c[ch], c[3], dst, 1.0f - c[3]);
+        if constexpr (BL == BlendKind::PremultipliedOver) out = blend_channel(c[ch], 1.0f, dst, 1.0f - c[3]);
+        if constexpr (BL == BlendKind::Add) out = blend_channel(c[ch], 1.0f, dst, 1.0f);
+        if constexpr (BL == BlendKind::Absorb) out = blend_channel(c[ch], 0.0f, dst, 1.0f - c[3]);
+        plane[ch][pixel] = pass ? out : dst;
+      }
+    }
+  }
+};
+
+}  // namespace
+}  // namespace refsplat::detail
