@@ -90,27 +90,40 @@ inline void columns_by_test(int64_t am, int64_t an, int64_t bm, int64_t bn, int6
   }
 }
 
-// The fragments of the columns i0..i1 that the segment crosses whole
-// (mmin <= iU and (i+1)U <= mmax), for |bn - an| <= |bm - am|. Such a column
-// holds neither end, and there the segment meets a diamond exactly where
-// its line does: with a slope s, |s| <= 1, the smallest |u| + |v| along the
-// line is |v| at u = 0, the column's centre. So the column has one fragment,
-// in the row of the line's minor coordinate y* there, and none when y* is a
-// row boundary (|v| = 1/2 is not inside the open diamond). y* * D, with
-// D = |bm - am|, is an integer N; its row and remainder modulo U * D step
-// by U * (bn - an) * sign(bm - am) per column, exactly (Bresenham's
-// algorithm, with the diamond's tie).
+// The fragments of the columns i0..i1 for |bn - an| <= |bm - am| (a slope
+// s with |s| <= 1), at most one per column. Along the segment's line,
+// |u| + |v| from a diamond's centre is smallest at u = 0, the column's
+// centre, and grows (or stays) away from it in both directions. So:
+// - where the segment reaches the column's centre, it meets the diamond of
+//   the row of its line's minor coordinate y* there, unless y* is a row
+//   boundary (|v| = 1/2 is not inside the open diamond), and no other;
+// - where it ends before the centre, its nearest point to the diamond's is
+//   that end: the column's fragment is the end's own pixel's, if the end
+//   lies inside its diamond;
+// and either is dropped when B lies inside the diamond (the end point's own
+// fragment). y* * D, with D = |bm - am|, is an integer N; its row and its
+// remainder modulo U * D step by U * (bn - an) * sign(bm - am) per column,
+// exactly (Bresenham's algorithm, with the diamond's tie).
 template <class Emit>
-inline void columns_crossed(int64_t am, int64_t an, int64_t bm, int64_t bn, int64_t i0, int64_t i1, Emit& emit) {
+inline void columns_stepped(int64_t am, int64_t an, int64_t bm, int64_t bn, int64_t i0, int64_t i1, Emit& emit) {
+  const int64_t mmin = std::min(am, bm), mmax = std::max(am, bm);
   const int64_t dm = bm - am, d = std::llabs(dm), ud = kUnit * d;
   const int64_t s = dm > 0 ? bn - an : an - bn;
-  // |an| < 2^27 and d, |s| < 2^28 (window coordinates below 32768 pixels):
-  // N stays below 2^56.
+  // |an| < 2^27 and d, |s|, |i0 U - am| < 2^28 (window coordinates below
+  // 32768 pixels): N stays below 2^56.
   const int64_t n0 = an * d + (i0 * kUnit + kHalf - am) * s;
   int64_t q = floor_div(n0, ud), rem = n0 - q * ud;
   const int64_t step = kUnit * s;
   for (int64_t i = i0; i <= i1; ++i) {
-    if (rem != 0) emit(i, q);
+    const int64_t cm = i * kUnit + kHalf;
+    int64_t j = q;
+    bool hit = rem != 0;
+    if (cm < mmin || cm > mmax) {
+      const int64_t em = cm < mmin ? mmin : mmax, en = em == am ? an : bn;
+      j = floor_div(en, kUnit);
+      hit = std::llabs(em - cm) + std::llabs(en - (j * kUnit + kHalf)) < kHalf;
+    }
+    if (hit && std::llabs(bm - cm) + std::llabs(bn - (j * kUnit + kHalf)) >= kHalf) emit(i, j);
     rem += step;
     if (rem >= ud) {
       rem -= ud;
@@ -124,9 +137,10 @@ inline void columns_crossed(int64_t am, int64_t an, int64_t bm, int64_t bn, int6
 
 // Every width-1 fragment of the segment within the major range
 // [major_lo, major_hi], as emit(i, j) in (major, minor) pixel coordinates,
-// column by column. The reference (kFast false) tests every column; the
-// fast tiers step through the columns the segment crosses whole. Both give
-// the same fragments in the same order (raster_paths_test).
+// column by column. The reference (kFast false) tests every minor candidate
+// of every column; the fast tiers step through the columns, but for a line
+// snapped steeper than its major direction. Both give the same fragments in
+// the same order (raster_paths_test, line_test).
 template <bool kFast, class Emit>
 inline void fragments(const LineSetup& l, int major_lo, int major_hi, Emit&& emit) {
   const bool xm = l.x_major;
@@ -139,17 +153,7 @@ inline void fragments(const LineSetup& l, int major_lo, int major_hi, Emit&& emi
   if (i1 > major_hi) i1 = major_hi;
   if (i0 > i1) return;
   if constexpr (kFast) {
-    if (std::llabs(bn - an) <= std::llabs(bm - am)) {
-      // Whole columns: from the first with iU >= mmin to the last with
-      // (i + 1)U <= mmax, within [i0, i1].
-      const int64_t c0 = std::max(i0, -floor_div(-mmin, kUnit)), c1 = std::min(i1, floor_div(mmax, kUnit) - 1);
-      if (c0 <= c1) {
-        columns_by_test<true>(am, an, bm, bn, i0, c0 - 1, emit);
-        columns_crossed(am, an, bm, bn, c0, c1, emit);
-        columns_by_test<true>(am, an, bm, bn, c1 + 1, i1, emit);
-        return;
-      }
-    }
+    if (std::llabs(bn - an) <= std::llabs(bm - am)) return columns_stepped(am, an, bm, bn, i0, i1, emit);
   }
   columns_by_test<kFast>(am, an, bm, bn, i0, i1, emit);
 }
