@@ -159,15 +159,16 @@ struct LineSetup {
   float c0[4], c1[4];
   float dx, dy, len2;    // for the colour parameter t
   bool smooth;
+  bool x_major;   // aliased
+  int width;      // aliased: rounded width
+  uint32_t state;
+  // Aliased lines, in 1/2048 pixel units with GL's endpoint perturbation
+  // built in (see aliased_line_p.h). Before the smooth lines' fields, so
+  // that an aliased line's raster reads the set-up's first 128 bytes only.
+  int64_t ax, ay, bx, by;
   SmoothLineGeometry geom;  // smooth lines
   float corner_x[4], corner_y[4];  // the rectangle's corners, in order around it
   float edge_slope[4];             // dx/dy of edge i (corner i to i + 1); 0 when horizontal
-  // Aliased lines, in 1/2048 pixel units with GL's endpoint perturbation
-  // built in (see line_raster.cpp).
-  int64_t ax, ay, bx, by;
-  int width;      // aliased: rounded width
-  bool x_major;
-  uint32_t state;
 };
 
 struct PointSetup {
