@@ -107,9 +107,11 @@ endif()
 # A GCC build for the baseline x86-64 is this tree itself: its driver links
 # the modules already built, and the check then builds only the other
 # variants (a whole tree less to compile in CI). Any other main build
-# (clang, -march=native) leaves the check to build its own baseline.
+# (clang, -march=native or any -march in CMAKE_CXX_FLAGS) leaves the check
+# to build its own baseline.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT REFSPLAT_NATIVE AND NOT REFSPLAT_SANITIZE
-   AND CMAKE_SYSTEM_PROCESSOR STREQUAL "x86_64" AND NOT CMAKE_CROSSCOMPILING)
+   AND CMAKE_SYSTEM_PROCESSOR STREQUAL "x86_64" AND NOT CMAKE_CROSSCOMPILING
+   AND NOT CMAKE_CXX_FLAGS MATCHES "-march=")
   add_executable(arch_hashes arch/arch_hashes.cpp random_drawlist.cpp)
   target_link_libraries(arch_hashes PRIVATE refsplat refsplat_demo refsplat_conformance)
   target_include_directories(arch_hashes PRIVATE ${CMAKE_SOURCE_DIR}/src)
