@@ -1,12 +1,12 @@
 // The wide tier's aliased-line kernel (AVX-512 F, BW, DQ, VL; no FMA).
 //
 // The diamond-exit fragments come from aliased_line_p.h, as on the scalar
-// tier (one exact step per column the segment crosses whole, the exact test
-// at its ends). Their colour and depth, a division and five interpolations
-// each, are then computed sixteen at a time, and the list is written as the
-// smooth kernel writes its fragments (line_fragments_avx512_p.h). A line's
-// width-1 fragments are distinct pixels, written in the scalar's order.
-// Wide lines (width > 1) take the scalar fast kernel.
+// tier (one exact integer step per column). Their colour and depth, a
+// division and five interpolations each, are then computed sixteen at a
+// time, and the list is written as the smooth kernel writes its fragments
+// (line_fragments_avx512_p.h). A line's width-1 fragments are distinct
+// pixels, written in the scalar's order. Wide lines (width > 1) take the
+// scalar fast kernel.
 //
 // Every lane performs the scalar operations of the colour parameter,
 // line_color() and line_depth() in the same order, so the fragments are the
@@ -33,25 +33,28 @@ namespace refsplat::detail {
 
 namespace {
 
-// The colour parameter t = clamp01((c - v0) . d / |d|^2) of the fragments
-// fx, fy [i, count) (pixel centres c), and their colour and depth, in place:
-// every lane is a fragment, so nothing is compacted.
-WIDE void colour_fragments(Fragments& f, const LineSetup& l, int count) {
+// The colour parameter t = clamp01((c - v0) . d / |d|^2) of the first
+// f.count fragments (pixel centres c), and their colour and depth. Every
+// entry is a fragment, so the groups are stored whole (the last group's
+// spare lanes are never read).
+WIDE void colour_fragments(Fragments& f, const LineSetup& l) {
   const V one = set1(1.0f), zero = _mm512_setzero_ps(), half = set1(0.5f);
   const V x0 = set1(l.x0), y0 = set1(l.y0), dx = set1(l.dx), dy = set1(l.dy), len2 = set1(l.len2);
   const bool has_length = l.len2 > 0.0f;
-  f.count = 0;
-  for (int i = 0; i < count; i += 16) {
-    const M lanes = M(count - i >= 16 ? 0xffff : (1u << (count - i)) - 1u);
-    const __m512i xi = _mm512_load_si512(f.fx + i), yi = _mm512_load_si512(f.fy + i);
+  for (int i = 0; i < f.count; i += 16) {
     V t = zero;
     if (has_length) {
-      const V cx = sub(add(_mm512_cvtepi32_ps(xi), half), x0);
-      const V cy = sub(add(_mm512_cvtepi32_ps(yi), half), y0);
+      const V cx = sub(add(_mm512_cvtepi32_ps(_mm512_load_si512(f.fx + i)), half), x0);
+      const V cy = sub(add(_mm512_cvtepi32_ps(_mm512_load_si512(f.fy + i)), half), y0);
       t = div(add(mul(cx, dx), mul(cy, dy)), len2);
       t = select(gt(t, zero), select(lt(t, one), t, one), zero);
     }
-    append_fragments(f, l, xi, yi, t, one, lanes);  // in place: f.count == i
+    const LaneColours c = line_colours(l, t, one);
+    _mm512_store_ps(f.fr + i, c.r);
+    _mm512_store_ps(f.fg + i, c.g);
+    _mm512_store_ps(f.fb + i, c.b);
+    _mm512_store_ps(f.fa + i, c.a);
+    _mm512_store_ps(f.fz + i, c.z);
   }
 }
 
@@ -60,23 +63,22 @@ uint64_t raster_aliased_wide(const LineSetup& l, const PixelRect& r, const Write
   const bool xm = l.x_major;
   const int minor_lo = xm ? r.y0 : r.x0, minor_hi = xm ? r.y1 : r.x1;
   Fragments f;
-  int n = 0;
   uint64_t total = 0;
   const auto flush = [&] {
-    _mm512_storeu_si512(f.fx + n, _mm512_setzero_si512());  // the last group's spare lanes
-    _mm512_storeu_si512(f.fy + n, _mm512_setzero_si512());
-    colour_fragments(f, l, n);
+    _mm512_storeu_si512(f.fx + f.count, _mm512_setzero_si512());  // the last group's spare lanes
+    _mm512_storeu_si512(f.fy + f.count, _mm512_setzero_si512());
+    colour_fragments(f, l);
     write(f);
-    total += uint64_t(n);
-    n = 0;
+    total += uint64_t(f.count);
+    f.count = 0;
   };
   aliased::fragments<true>(l, xm ? r.x0 : r.y0, xm ? r.x1 : r.y1, [&](int64_t i, int64_t j) {
     if (j < minor_lo || j > minor_hi) return;
-    f.fx[n] = int(xm ? i : j);
-    f.fy[n] = int(xm ? j : i);
-    if (++n == kPass) flush();
+    f.fx[f.count] = int(xm ? i : j);
+    f.fy[f.count] = int(xm ? j : i);
+    if (++f.count == kPass) flush();
   });
-  if (n) flush();
+  if (f.count) flush();
   return total;
 }
 

@@ -25,20 +25,30 @@ struct Fragments {
   int count = 0;
 };
 
-// line_color() and line_depth() at the clamped parameters t of the lanes in
-// `emit`, the alpha times `alpha_scale`, appended to the list in lane order.
-WIDE void append_fragments(Fragments& f, const LineSetup& l, __m512i xi, __m512i yi, V t, V alpha_scale, M emit) {
-  const V one = set1(1.0f);
-  const V omt = sub(one, t);
+// line_color() and line_depth() at sixteen clamped parameters t, the alpha
+// times `alpha_scale`.
+struct LaneColours {
+  V r, g, b, a, z;
+};
+
+WIDE LaneColours line_colours(const LineSetup& l, V t, V alpha_scale) {
+  const V omt = sub(set1(1.0f), t);
   auto lerp = [&](float a, float b) { return clamp01_w(add(mul(set1(a), omt), mul(set1(b), t))); };
+  return {lerp(l.c0[0], l.c1[0]), lerp(l.c0[1], l.c1[1]), lerp(l.c0[2], l.c1[2]),
+          mul(lerp(l.c0[3], l.c1[3]), alpha_scale), lerp(l.z0, l.z1)};
+}
+
+// The lanes in `emit` with their colours, appended to the list in lane order.
+WIDE void append_fragments(Fragments& f, const LineSetup& l, __m512i xi, __m512i yi, V t, V alpha_scale, M emit) {
+  const LaneColours c = line_colours(l, t, alpha_scale);
   const int n = f.count;
   _mm512_mask_compressstoreu_epi32(f.fx + n, emit, xi);
   _mm512_mask_compressstoreu_epi32(f.fy + n, emit, yi);
-  _mm512_mask_compressstoreu_ps(f.fr + n, emit, lerp(l.c0[0], l.c1[0]));
-  _mm512_mask_compressstoreu_ps(f.fg + n, emit, lerp(l.c0[1], l.c1[1]));
-  _mm512_mask_compressstoreu_ps(f.fb + n, emit, lerp(l.c0[2], l.c1[2]));
-  _mm512_mask_compressstoreu_ps(f.fa + n, emit, mul(lerp(l.c0[3], l.c1[3]), alpha_scale));
-  _mm512_mask_compressstoreu_ps(f.fz + n, emit, lerp(l.z0, l.z1));
+  _mm512_mask_compressstoreu_ps(f.fr + n, emit, c.r);
+  _mm512_mask_compressstoreu_ps(f.fg + n, emit, c.g);
+  _mm512_mask_compressstoreu_ps(f.fb + n, emit, c.b);
+  _mm512_mask_compressstoreu_ps(f.fa + n, emit, c.a);
+  _mm512_mask_compressstoreu_ps(f.fz + n, emit, c.z);
   f.count = n + __builtin_popcount(unsigned(emit));
 }
 

@@ -1,6 +1,6 @@
 // Lines: smooth lines by exact area coverage (GL 1.5 3.4.2), aliased lines
-// by the diamond-exit rule (3.4.1, aliased_line_p.h), wide aliased lines by replicating
-// fragments in the minor direction; and points.
+// by the diamond-exit rule (3.4.1, aliased_line_p.h), wide aliased lines by
+// replicating fragments in the minor direction; and points.
 //
 // The raster loops are templates over the fragment writer: the reference
 // instantiation calls fragment_ops() with the run-time state, the fast ones
