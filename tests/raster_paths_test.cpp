@@ -319,7 +319,12 @@ TEST(RasterPaths, EachTierSelectsItsOwnKernels) {
     EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Scalar).line, line_scalar);
     EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Simd).line, line_simd);
     EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Wide).line, line_wide);
+    // Runs of lines at once: the wide tier's smooth lines only.
+    EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Simd).lines, nullptr);
+    EXPECT_EQ(select_kernels(st, nullptr, ColorFormat::Float32, RasterPath::Wide).lines,
+              smooth && cpu_has_wide() ? kWideLineBatchKernels[li] : nullptr);
 #if defined(__x86_64__)
+    EXPECT_EQ(kWideLineBatchKernels[li] != nullptr, smooth);
     EXPECT_EQ(kWideLineKernels[li] != nullptr, smooth);
     EXPECT_EQ(kWideAliasedLineKernels[li] != nullptr, !smooth);
     EXPECT_EQ(kSimdLineKernels[li] != nullptr, smooth);
@@ -488,6 +493,62 @@ TEST(RasterPaths, SmoothLineSliversFastEqualsReference) {
     EXPECT_EQ(sa.fragments, sb.fragments) << to_string(path);
     if (!test::same_pixels(a, b))
       ADD_FAILURE() << to_string(path) << ": " << test::compare_renders(dl, ColorFormat::Float32, ref, fast, "smooth-slivers");
+  }
+}
+
+// The wide tier draws a run of lines at once, the pixels of several short
+// lines in one group of lanes, each lane with its own line's values, and
+// writes the fragments line by line. Short lines piled on a few pixels
+// (as a line bundle's are), with over blending and depth, make any line
+// written out of order, or any lane given a neighbour's values, change the
+// bytes; long lines (their offsets in double) and lines of more candidates
+// than one pass holds are mixed into the runs.
+TEST(RasterPaths, RunsOfSmoothLinesDrawEachLineInOrder) {
+  test::Rng rng{1995};
+  DrawList dl(40, 40);
+  dl.clear({{0.1f, 0.2f, 0.3f, 0.5f}, 0.6f, true, true});
+  for (int i = 0; i < 12000; ++i) {
+    if (i % 700 == 0) {
+      PipelineState st;
+      st.line_smooth = true;
+      st.blend_enable = true;
+      st.blend_src = BlendFactor::SrcAlpha;
+      st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+      st.depth_test = rng.coin(0.5);
+      st.depth_func = CompareFunc::Less;
+      st.depth_write = rng.coin(0.5);
+      // Wide lines of 12 pixels: a long one has more candidates than a pass
+      // holds, and goes on in the next.
+      const int w = rng.index(10);
+      st.line_width = w < 5 ? 1.0f : w < 8 ? rng.range(0.5f, 3.0f) : 12.0f;
+      dl.set_state(st);
+    }
+    const float x0 = rng.range(8, 20), y0 = rng.range(8, 20), ang = rng.range(0, 6.2831853f);
+    const int kind = rng.index(40);
+    // Mostly a line bundle's 1-4 pixels; now and then a long line (beyond
+    // kPreciseLineLength) or one across the image.
+    const float len = kind == 0 ? rng.range(70.0f, 120.0f) : kind == 1 ? rng.range(20.0f, 40.0f) : rng.range(0.2f, 4.0f);
+    const LineVertex a{x0, y0, rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), rng.range(0.2f, 1)};
+    const LineVertex b{x0 + len * std::cos(ang), y0 + len * std::sin(ang), rng.range(0, 1), rng.range(0, 1),
+                       rng.range(0, 1), rng.range(0, 1), rng.range(0.2f, 1)};
+    dl.line(a, b);
+  }
+  for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
+    RasterOptions ref;
+    ref.path = RasterPath::Reference;
+    Framebuffer a(dl.width(), dl.height(), f);
+    const RasterStats sa = rasterize(dl, a, ref);
+    for (int tile : {8, 64}) {
+      RasterOptions fast;
+      fast.path = RasterPath::Wide;
+      fast.tile_size = tile;
+      Framebuffer b(dl.width(), dl.height(), f);
+      const RasterStats sb = rasterize(dl, b, fast);
+      EXPECT_EQ(sa.fragments, sb.fragments);
+      if (!test::same_pixels(a, b))
+        ADD_FAILURE() << to_string(f) << ", tile " << tile << ": "
+                      << test::compare_renders(dl, f, ref, fast, "smooth-line-runs-" + std::to_string(tile));
+    }
   }
 }
 

@@ -50,6 +50,7 @@ StateKernels select_kernels(const PipelineState& st, const Texture* tex, ColorFo
   const bool simd = (path == RasterPath::Simd || path == RasterPath::Wide) && cpu_has_simd();
   const size_t li = line_index(key.blend, key.depth, key.unorm8, key.smooth);
   if (wide) k.line = key.smooth ? kWideLineKernels[li] : kWideAliasedLineKernels[li];
+  if (wide && key.smooth) k.lines = kWideLineBatchKernels[li];
   if (k.line == nullptr && simd) k.line = kSimdLineKernels[li];
   if (k.line == nullptr) k.line = kScalarLineKernels[li];
   if (!classify_texture(st, tex, key.tex)) return k;

@@ -78,6 +78,7 @@ static_assert(line_key_blend(kLineKeys - 1) == BlendKind(kBlendKinds - 1) && lin
 using TriangleKernels = std::array<TriangleRasterFn, kTriangleKeys>;
 using QuadKernels = std::array<QuadRasterFn, kTriangleKeys>;
 using LineKernels = std::array<LineRasterFn, kLineKeys>;
+using LineBatchKernels = std::array<LineBatchFn, kLineKeys>;
 // A null entry: the tier has no kernel for the class. The SIMD triangle
 // kernels of textured classes read the texture's tap table and need one.
 extern const TriangleKernels kScalarTriangleKernels;
@@ -90,6 +91,7 @@ extern const QuadKernels kWideQuadKernels;
 extern const LineKernels kScalarLineKernels;
 extern const LineKernels kSimdLineKernels;
 extern const LineKernels kWideLineKernels;         // smooth lines
+extern const LineBatchKernels kWideLineBatchKernels;  // smooth lines, several at once
 extern const LineKernels kWideAliasedLineKernels;  // aliased lines
 
 // True when this CPU runs the simd tier's kernels (AVX2).
@@ -101,6 +103,7 @@ struct StateKernels {
   TriangleRasterFn triangle = nullptr;  // null: the reference path
   QuadRasterFn quad = nullptr;          // the triangle kernel's tier's; null: a quad is two triangles
   LineRasterFn line = nullptr;          // null: the reference path
+  LineBatchFn lines = nullptr;          // the line kernel's tier's, for a run of lines; null: one by one
   const TapTable* taps = nullptr;       // the bound texture's tap table, when built
 };
 StateKernels select_kernels(const PipelineState& st, const Texture* tex, ColorFormat fb_format, RasterPath path);

@@ -31,16 +31,22 @@ struct LaneColours {
   V r, g, b, a, z;
 };
 
-WIDE LaneColours line_colours(const LineSetup& l, V t, V alpha_scale) {
+// The same with each lane's own line's end colours and depths (c0, c1 the
+// four channels, then the depth).
+WIDE LaneColours line_colours(const V c0[5], const V c1[5], V t, V alpha_scale) {
   const V omt = sub(set1(1.0f), t);
-  auto lerp = [&](float a, float b) { return clamp01_w(add(mul(set1(a), omt), mul(set1(b), t))); };
-  return {lerp(l.c0[0], l.c1[0]), lerp(l.c0[1], l.c1[1]), lerp(l.c0[2], l.c1[2]),
-          mul(lerp(l.c0[3], l.c1[3]), alpha_scale), lerp(l.z0, l.z1)};
+  auto lerp = [&](int k) { return clamp01_w(add(mul(c0[k], omt), mul(c1[k], t))); };
+  return {lerp(0), lerp(1), lerp(2), mul(lerp(3), alpha_scale), lerp(4)};
+}
+
+WIDE LaneColours line_colours(const LineSetup& l, V t, V alpha_scale) {
+  const V c0[5] = {set1(l.c0[0]), set1(l.c0[1]), set1(l.c0[2]), set1(l.c0[3]), set1(l.z0)};
+  const V c1[5] = {set1(l.c1[0]), set1(l.c1[1]), set1(l.c1[2]), set1(l.c1[3]), set1(l.z1)};
+  return line_colours(c0, c1, t, alpha_scale);
 }
 
 // The lanes in `emit` with their colours, appended to the list in lane order.
-WIDE void append_fragments(Fragments& f, const LineSetup& l, __m512i xi, __m512i yi, V t, V alpha_scale, M emit) {
-  const LaneColours c = line_colours(l, t, alpha_scale);
+WIDE void append_fragments(Fragments& f, __m512i xi, __m512i yi, const LaneColours& c, M emit) {
   const int n = f.count;
   _mm512_mask_compressstoreu_epi32(f.fx + n, emit, xi);
   _mm512_mask_compressstoreu_epi32(f.fy + n, emit, yi);
@@ -57,11 +63,12 @@ WIDE void append_fragments(Fragments& f, const LineSetup& l, __m512i xi, __m512i
 template <BlendKind BL, DepthKind DP>
 struct ScalarWrites {
   Framebuffer& fb;
+  WIDE void one(const Fragments& f, int k) const {
+    const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
+    write_fragment<BL, DP>(fb, f.fx[k], f.fy[k], c, f.fz[k]);
+  }
   WIDE void operator()(const Fragments& f) const {
-    for (int k = 0; k < f.count; ++k) {
-      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
-      write_fragment<BL, DP>(fb, f.fx[k], f.fy[k], c, f.fz[k]);
-    }
+    for (int k = 0; k < f.count; ++k) one(f, k);
   }
 };
 
@@ -78,27 +85,28 @@ struct FloatWrites {
   WIDE explicit FloatWrites(Framebuffer& fb)
       : depth(fb.depth_data()), plane{fb.plane_f32(0), fb.plane_f32(1), fb.plane_f32(2), fb.plane_f32(3)}, width(size_t(fb.width())) {}
 
-  WIDE void operator()(const Fragments& f) const {
-    for (int k = 0; k < f.count; ++k) {
-      const size_t pixel = size_t(f.fy[k]) * width + size_t(f.fx[k]);
-      const float z = f.fz[k];
-      bool pass = true;
-      if constexpr (DP != DepthKind::Off) {
-        const float d = depth[pixel];
-        pass = z < d;
-        if constexpr (DP == DepthKind::LessWrite) depth[pixel] = pass ? z : d;
-      }
-      const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
-      for (int ch = 0; ch < 4; ++ch) {
-        const float dst = plane[ch][pixel];
-        float out = c[ch];
-        if constexpr (BL == BlendKind::Over) out = blend_channel(c[ch], c[3], dst, 1.0f - c[3]);
-        if constexpr (BL == BlendKind::PremultipliedOver) out = blend_channel(c[ch], 1.0f, dst, 1.0f - c[3]);
-        if constexpr (BL == BlendKind::Add) out = blend_channel(c[ch], 1.0f, dst, 1.0f);
-        if constexpr (BL == BlendKind::Absorb) out = blend_channel(c[ch], 0.0f, dst, 1.0f - c[3]);
-        plane[ch][pixel] = pass ? out : dst;
-      }
+  WIDE void one(const Fragments& f, int k) const {
+    const size_t pixel = size_t(f.fy[k]) * width + size_t(f.fx[k]);
+    const float z = f.fz[k];
+    bool pass = true;
+    if constexpr (DP != DepthKind::Off) {
+      const float d = depth[pixel];
+      pass = z < d;
+      if constexpr (DP == DepthKind::LessWrite) depth[pixel] = pass ? z : d;
     }
+    const float c[4] = {f.fr[k], f.fg[k], f.fb[k], f.fa[k]};
+    for (int ch = 0; ch < 4; ++ch) {
+      const float dst = plane[ch][pixel];
+      float out = c[ch];
+      if constexpr (BL == BlendKind::Over) out = blend_channel(c[ch], c[3], dst, 1.0f - c[3]);
+      if constexpr (BL == BlendKind::PremultipliedOver) out = blend_channel(c[ch], 1.0f, dst, 1.0f - c[3]);
+      if constexpr (BL == BlendKind::Add) out = blend_channel(c[ch], 1.0f, dst, 1.0f);
+      if constexpr (BL == BlendKind::Absorb) out = blend_channel(c[ch], 0.0f, dst, 1.0f - c[3]);
+      plane[ch][pixel] = pass ? out : dst;
+    }
+  }
+  WIDE void operator()(const Fragments& f) const {
+    for (int k = 0; k < f.count; ++k) one(f, k);
   }
 };
 

@@ -85,6 +85,9 @@ struct PendingPrim {
 
 // Primitives set up and binned per task (one chunk of a batch).
 constexpr size_t kBinChunk = 2048;
+// Lines handed to a batch kernel at once (LineBatchFn): enough to fill its
+// passes with short lines' pixels.
+constexpr int kLineRun = 64;
 // A bin entry is (kind << kKindShift) | index into the batch's set-ups. A
 // primitive's entry has its PrimKind; Quad entries are the two triangles of
 // a quad that a quad kernel draws together (the index is the first's set-up,
@@ -392,7 +395,20 @@ class Rasterizer {
           case BinKind::Line: {
             const LineSetup& l = lines_[index];
             const PipelineState& st = dl_.states()[l.state];
-            if (detail::LineRasterFn f = kernels_[l.state].line) {
+            if (detail::LineBatchFn f = kernels_[l.state].lines) {
+              // The run of lines of this state that follows, at once.
+              const LineSetup* run[kLineRun] = {&l};
+              int count = 1;
+              for (; count < kLineRun && e + 1 < b.offsets[tile + 1]; ++count, ++e) {
+                const uint32_t next = b.ids[e + 1];
+                if (BinKind(next >> kKindShift) != BinKind::Line) break;
+                const LineSetup& nl = lines_[next & ((1u << kKindShift) - 1)];
+                if (nl.state != l.state) break;
+                run[count] = &nl;
+              }
+              nf += f(run, count, st, fb_, clip);
+              nfast += uint64_t(count);
+            } else if (detail::LineRasterFn f = kernels_[l.state].line) {
               nf += f(l, st, fb_, clip);
               ++nfast;
             } else {

@@ -18,6 +18,11 @@ struct TapTable;
 // A line raster routine specialised for one class of states
 // (fast_paths_p.h chooses them).
 using LineRasterFn = uint64_t (*)(const LineSetup&, const PipelineState&, Framebuffer&, const PixelRect&);
+// Lines lines[0..count) of one state, drawn in that order: the same bits as
+// drawing them one by one. A kernel given several short lines at once can
+// fill its lanes with the pixels of more than one.
+using LineBatchFn = uint64_t (*)(const LineSetup* const* lines, int count, const PipelineState&, Framebuffer&,
+                                 const PixelRect&);
 
 // A triangle raster routine specialised for one class of states. taps is the
 // bilinear tap table of the bound texture under the state's wrap modes and
