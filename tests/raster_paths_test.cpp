@@ -403,6 +403,18 @@ TEST(RasterPaths, SmoothLinesFastEqualsReference) {
   }
 }
 
+// Smooth lines blended over, with the depth test on or off at random.
+PipelineState smooth_over_state(test::Rng& rng) {
+  PipelineState st;
+  st.line_smooth = true;
+  st.blend_enable = true;
+  st.blend_src = BlendFactor::SrcAlpha;
+  st.blend_dst = BlendFactor::OneMinusSrcAlpha;
+  st.depth_test = rng.coin(0.5);
+  st.depth_func = CompareFunc::Less;
+  return st;
+}
+
 // Lines longer than kPreciseLineLength find their offsets in double
 // (coverage_precise()); the wide tier computes them eight lanes at a time.
 TEST(RasterPaths, LongSmoothLinesFastEqualsReference) {
@@ -411,13 +423,7 @@ TEST(RasterPaths, LongSmoothLinesFastEqualsReference) {
   dl.clear({{0.1f, 0.2f, 0.3f, 0.5f}, 0.6f, true, true});
   for (int i = 0; i < 1500; ++i) {
     if (i % 100 == 0) {
-      PipelineState st;
-      st.line_smooth = true;
-      st.blend_enable = true;
-      st.blend_src = BlendFactor::SrcAlpha;
-      st.blend_dst = BlendFactor::OneMinusSrcAlpha;
-      st.depth_test = rng.coin(0.5);
-      st.depth_func = CompareFunc::Less;
+      PipelineState st = smooth_over_state(rng);
       st.line_width = rng.coin(0.5) ? 1.0f : rng.range(0.3f, 5.0f);
       dl.set_state(st);
     }
@@ -509,13 +515,7 @@ TEST(RasterPaths, RunsOfSmoothLinesDrawEachLineInOrder) {
   dl.clear({{0.1f, 0.2f, 0.3f, 0.5f}, 0.6f, true, true});
   for (int i = 0; i < 12000; ++i) {
     if (i % 700 == 0) {
-      PipelineState st;
-      st.line_smooth = true;
-      st.blend_enable = true;
-      st.blend_src = BlendFactor::SrcAlpha;
-      st.blend_dst = BlendFactor::OneMinusSrcAlpha;
-      st.depth_test = rng.coin(0.5);
-      st.depth_func = CompareFunc::Less;
+      PipelineState st = smooth_over_state(rng);
       st.depth_write = rng.coin(0.5);
       // Wide lines of 12 pixels: a long one has more candidates than a pass
       // holds, and goes on in the next.
@@ -533,23 +533,13 @@ TEST(RasterPaths, RunsOfSmoothLinesDrawEachLineInOrder) {
                        rng.range(0, 1), rng.range(0, 1), rng.range(0.2f, 1)};
     dl.line(a, b);
   }
-  for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8}) {
-    RasterOptions ref;
-    ref.path = RasterPath::Reference;
-    Framebuffer a(dl.width(), dl.height(), f);
-    const RasterStats sa = rasterize(dl, a, ref);
+  // Every tier against the reference; tiles of 8 cut the runs short.
+  for (ColorFormat f : {ColorFormat::Float32, ColorFormat::Unorm8})
     for (int tile : {8, 64}) {
-      RasterOptions fast;
-      fast.path = RasterPath::Wide;
-      fast.tile_size = tile;
-      Framebuffer b(dl.width(), dl.height(), f);
-      const RasterStats sb = rasterize(dl, b, fast);
-      EXPECT_EQ(sa.fragments, sb.fragments);
-      if (!test::same_pixels(a, b))
-        ADD_FAILURE() << to_string(f) << ", tile " << tile << ": "
-                      << test::compare_renders(dl, f, ref, fast, "smooth-line-runs-" + std::to_string(tile));
+      RasterOptions base;
+      base.tile_size = tile;
+      EXPECT_EQ(test::compare_tiers(dl, f, "smooth-line-runs-" + std::to_string(tile), base), "") << to_string(f);
     }
-  }
 }
 
 }  // namespace
