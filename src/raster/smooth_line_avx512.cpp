@@ -58,7 +58,7 @@ struct LineTable {
   alignas(64) float a[kSlots], b[kSlots], total[kSlots], two_ab[kSlots], half_a[kSlots];
   alignas(64) float c0[5][kSlots], c1[5][kSlots];  // the ends' colours, then depths
   alignas(64) double x0_d[kSlots], y0_d[kSlots], ux_d[kSlots], uy_d[kSlots], len_d[kSlots];  // coverage_precise()'s
-  alignas(64) int precise[kSlots];  // -1 for a long line (coverage_precise()), else 0
+  alignas(64) int precise[kSlots] = {};  // -1 for a long line (coverage_precise()), else 0
   const LineSetup* line[kSlots];
   int n = 0;
 
@@ -159,13 +159,14 @@ WIDE void emit_fragments(const LineTable& t, const Lanes& p, Fragments& out, int
 // end's offsets along u (s, e) and the start's along n (on) from each
 // pixel's corner, and the masks of the tests on them. A long line's lanes
 // take coverage_precise()'s offsets, in double and then rounded, and its
-// tests.
+// tests. Only the valid lanes are asked: a lane past a list's end holds a
+// stale slot, whose flag would send the whole group down the double path.
 struct Ends {
   V s, e, on;
   M outside, between, start, end;
 };
 
-WIDE Ends ends16(const LineTable& t, const Lanes& p, __m512i xi, __m512i yi) {
+WIDE Ends ends16(const LineTable& t, const Lanes& p, __m512i xi, __m512i yi, M valid) {
   const V zero = _mm512_setzero_ps();
   const V neg_hw = negate(p.hw);
   Ends r;
@@ -178,8 +179,8 @@ WIDE Ends ends16(const LineTable& t, const Lanes& p, __m512i xi, __m512i yi) {
   r.between = M(ge(umin, zero) & le(umax, p.len));
   r.start = lt(umin, zero), r.end = gt(umax, p.len);
   r.s = ou, r.e = add(ou, p.len);
-  const M precise = _mm512_test_epi32_mask(_mm512_permutexvar_epi32(p.slot, _mm512_load_si512(t.precise)),
-                                           _mm512_set1_epi32(-1));
+  const M precise = _mm512_mask_test_epi32_mask(
+      valid, _mm512_permutexvar_epi32(p.slot, _mm512_load_si512(t.precise)), _mm512_set1_epi32(-1));
   if (!precise) return r;
   __m256 s8[2], e8[2], on8[2];
   for (int h = 0; h < 2; ++h) {
@@ -212,7 +213,7 @@ WIDE void candidates16(const LineTable& t, Lists& f, int i) {
   const M valid = M(f.candidates - i >= 16 ? 0xffff : (1u << (f.candidates - i)) - 1u);
   const __m512i xi = _mm512_load_si512(f.cx + i), yi = _mm512_load_si512(f.cy + i);
   const Lanes p(t, _mm512_load_si512(f.cs + i));
-  const Ends d = ends16(t, p, xi, yi);
+  const Ends d = ends16(t, p, xi, yi, valid);
   const M inside = M(valid & ~d.outside);
   const M clipped = M(inside & ~d.between);
   if (clipped) {
@@ -237,7 +238,7 @@ WIDE void queued16(const LineTable& t, Lists& f, int i) {
   const __m512i xi = _mm512_load_si512(f.qx + i), yi = _mm512_load_si512(f.qy + i);
   const Lanes p(t, _mm512_load_si512(f.qs + i));
   const V zero = _mm512_setzero_ps();
-  const Ends d = ends16(t, p, xi, yi);
+  const Ends d = ends16(t, p, xi, yi, valid);
   const V nmin = sub(p.kn_min, d.on), nmax = sub(p.kn_max, d.on);
   const V nx = negate(p.uy), ny = p.ux;
   Polygon16 poly;
