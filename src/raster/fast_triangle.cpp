@@ -110,7 +110,7 @@ uint64_t raster_fast(const TriangleSetup& t, const PipelineState& st, const Text
             if (taps != nullptr) {
               const float* e = taps->entry(a.raw, row.raw);
               for (int ch = 0; ch < nc; ++ch)
-                tv.v[ch] = w00 * e[ch] + w10 * e[nc + ch] + w01 * e[2 * nc + ch] + w11 * e[3 * nc + ch];
+                tv.v[ch] = w00 * e[ch] + w10 * e[2 * nc + ch] + w01 * e[nc + ch] + w11 * e[3 * nc + ch];
             } else {
               const LinearTaps k{a.i0, a.i1, row.i0, row.i1, w00, w10, w01, w11};
               for (int ch = 0; ch < nc; ++ch) tv.v[ch] = linear_channel(*tex, smp.border, k, ch);

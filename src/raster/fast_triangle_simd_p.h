@@ -174,8 +174,8 @@ uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const Pi
   for (int k = 0; k < 4; ++k) constant_color = constant_color && ta.color[k].dx == 0 && ta.color[k].dy == 0;
   const bool aligned = kTextured && !ta.tex_perspective && ta.s.dy == 0 && ta.t.dx == 0;
   const int tw = kTextured ? tex->width() : 1, th = kTextured ? tex->height() : 1;
-  const int stride = kTextured ? taps->stride : 0;  // 8 floats for LA
-  const int row_entries = tw + 1;
+  const int stride = kTextured ? taps->stride : 0;  // 4 floats for LA (see TapTable)
+  const int row_entries = kTextured ? taps->row_entries : 0;
 
   // Aligned textures: the column taps once per column and triangle (a clip
   // rectangle is at most one tile wide), padded with zeros to whole groups
@@ -352,8 +352,9 @@ uint64_t raster_spans(const TriangleSetup& ta, const TriangleSetup& tb, const Pi
       }
       const V w00 = O::mul(cw0, rw0), w10 = O::mul(cw1, rw0);
       const V w01 = O::mul(cw0, rw1), w11 = O::mul(cw1, rw1);
-      const V L = O::add(O::add(O::add(O::mul(w00, e[0]), O::mul(w10, e[2])), O::mul(w01, e[4])), O::mul(w11, e[6]));
-      const V A = O::add(O::add(O::add(O::mul(w00, e[1]), O::mul(w10, e[3])), O::mul(w01, e[5])), O::mul(w11, e[7]));
+      // e: L and A of taps (i,j) (i,j+1) (i+1,j) (i+1,j+1), TapTable's order.
+      const V L = O::add(O::add(O::add(O::mul(w00, e[0]), O::mul(w10, e[4])), O::mul(w01, e[2])), O::mul(w11, e[6]));
+      const V A = O::add(O::add(O::add(O::mul(w00, e[1]), O::mul(w10, e[5])), O::mul(w01, e[3])), O::mul(w11, e[7]));
       if constexpr (TX == SimdTex::LA_Blend) {
         const V nl = O::sub(one, L);
         for (int k = 0; k < 3; ++k) c[k] = O::add(O::mul(c[k], nl), O::mul(env[k], L));

@@ -4,8 +4,8 @@
 namespace refsplat::detail {
 
 bool tap_table_fits(const Texture& tex) {
-  const size_t entries = size_t(tex.width() + 1) * size_t(tex.height() + 1);
-  return entries * 4 * size_t(tex.channels()) * sizeof(float) <= kMaxTapTableBytes;
+  const size_t entries = size_t(tex.width() + 2) * size_t(tex.height() + 1);
+  return entries * 2 * size_t(tex.channels()) * sizeof(float) <= kMaxTapTableBytes;
 }
 
 TapTable build_tap_table(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, const Rgba& border) {
@@ -13,16 +13,18 @@ TapTable build_tap_table(const Texture& tex, TexWrap wrap_s, TexWrap wrap_t, con
   t.width = tex.width();
   t.height = tex.height();
   t.channels = tex.channels();
-  t.stride = 4 * t.channels;
-  t.data.resize(size_t(t.width + 1) * size_t(t.height + 1) * size_t(t.stride));
+  t.stride = 2 * t.channels;
+  t.row_entries = t.width + 2;
+  t.data.resize(size_t(t.row_entries) * size_t(t.height + 1) * size_t(t.stride));
   for (int j = -1; j < t.height; ++j)
-    for (int i = -1; i < t.width; ++i) {
-      float* e = t.data.data() + (size_t(j + 1) * size_t(t.width + 1) + size_t(i + 1)) * size_t(t.stride);
-      const int i0 = wrap_index(i, wrap_s, t.width), i1 = wrap_index(i + 1, wrap_s, t.width);
+    for (int i = -1; i <= t.width; ++i) {
+      float* e = t.data.data() + (size_t(j + 1) * size_t(t.row_entries) + size_t(i + 1)) * size_t(t.stride);
+      const int is = wrap_index(i, wrap_s, t.width);
       const int j0 = wrap_index(j, wrap_t, t.height), j1 = wrap_index(j + 1, wrap_t, t.height);
-      const int is[4] = {i0, i1, i0, i1}, js[4] = {j0, j0, j1, j1};
-      for (int tap = 0; tap < 4; ++tap)
-        for (int c = 0; c < t.channels; ++c) e[tap * t.channels + c] = fetch(tex, border, is[tap], js[tap], c);
+      for (int c = 0; c < t.channels; ++c) {
+        e[c] = fetch(tex, border, is, j0, c);
+        e[t.channels + c] = fetch(tex, border, is, j1, c);
+      }
     }
   return t;
 }

@@ -5,6 +5,13 @@
 // floats instead of four wrapped, bounds-checked reads (PERF-NOTES: this
 // beat hardware gathers by about 35 %). The values are exactly those the
 // reference path's fetch() reads, so filtering with them is bit-exact.
+//
+// Each entry holds one column's two taps, (i, j) then (i, j + 1), and the
+// next column's entry follows it: the 4 * channels floats from entry(i, j)
+// are (i, j) (i, j + 1) (i + 1, j) (i + 1, j + 1). A fetch's load is as
+// before, and the table is half the size of one holding all four taps per
+// entry, which matters where many textures are drawn in turn (VandS: 160
+// icons).
 #pragma once
 
 #include <cstddef>
@@ -20,10 +27,12 @@ namespace refsplat::detail {
 
 struct TapTable {
   int width = 0, height = 0, channels = 0;
-  int stride = 0;  // floats per entry: taps (i,j) (i+1,j) (i,j+1) (i+1,j+1), each `channels` values
+  int stride = 0;       // floats per entry (one column's two taps): 2 * channels
+  int row_entries = 0;  // entries per row: columns -1 .. width
   std::vector<float> data;
+  // Taps (i,j) (i,j+1) (i+1,j) (i+1,j+1), each `channels` values.
   const float* entry(int i, int j) const {
-    return data.data() + (size_t(j + 1) * size_t(width + 1) + size_t(i + 1)) * size_t(stride);
+    return data.data() + (size_t(j + 1) * size_t(row_entries) + size_t(i + 1)) * size_t(stride);
   }
 };
 
