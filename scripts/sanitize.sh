@@ -57,7 +57,12 @@ else
 fi
 
 say "building in $dir"
+# Line tables only: the reports' stacks keep their functions, files and
+# lines (inlined frames too), and the build takes about a fifth less time
+# (the ASan compile of the wide triangle kernels: 79 s with -g, 60 s).
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
   -DREFSPLAT_SANITIZE="$kind" -DREFSPLAT_SANITIZER_JOBS=OFF -DREFSPLAT_BUILD_BENCH=OFF -DREFSPLAT_PYTHON=OFF \
   -DREFSPLAT_MPI=OFF \
   "${extra[@]}" >>"$log" 2>&1 || fail "configuring"
