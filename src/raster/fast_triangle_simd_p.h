@@ -22,7 +22,8 @@
 //   load(p, m, full) store(p, m, v, full)  (full: every lane, unmasked)
 //   load_into(v, p, m)  v with the lanes of m loaded from p
 //   load_taps(data_l, off_l, data_r, off_r, left, valid, e)  lanes k < left read
-//     data_l + off_l[k], the others data_r + off_r[k]; e[0..7] = t00L t00A t10L t10A t01L t01A t11L t11A
+//     data_l + off_l[k], the others data_r + off_r[k]; e[0..7] = t00L t00A t01L t01A t10L t10A t11L t11A
+//     (t<di><dj>: the texel di columns and dj rows on from (i, j); TapTable's order)
 //   load_taps(data, off, e)  the same with every lane's offset in a register
 //   load_u8(p, valid) store_u8(p, old, result, pass, valid)
 // Texels come from the bilinear tap table: one 32-byte load per pixel (the 8
