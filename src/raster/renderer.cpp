@@ -396,14 +396,17 @@ class Rasterizer {
             const LineSetup& l = lines_[index];
             const PipelineState& st = dl_.states()[l.state];
             if (detail::LineBatchFn f = kernels_[l.state].lines) {
-              // The run of lines of this state that follows, at once.
+              // The run of lines that follows and that this kernel draws,
+              // at once. The run may cross states: the kernel reads only
+              // its class (blend, depth, format), and the table gives it
+              // to a state only if it draws that state's lines.
               const LineSetup* run[kLineRun] = {&l};
               int count = 1;
               for (; count < kLineRun && e + 1 < b.offsets[tile + 1]; ++count, ++e) {
                 const uint32_t next = b.ids[e + 1];
                 if (BinKind(next >> kKindShift) != BinKind::Line) break;
                 const LineSetup& nl = lines_[next & ((1u << kKindShift) - 1)];
-                if (nl.state != l.state) break;
+                if (nl.state != l.state && kernels_[nl.state].lines != f) break;
                 run[count] = &nl;
               }
               nf += f(run, count, st, fb_, clip);

@@ -18,9 +18,12 @@ struct TapTable;
 // A line raster routine specialised for one class of states
 // (fast_paths_p.h chooses them).
 using LineRasterFn = uint64_t (*)(const LineSetup&, const PipelineState&, Framebuffer&, const PixelRect&);
-// Lines lines[0..count) of one state, drawn in that order: the same bits as
-// drawing them one by one. A kernel given several short lines at once can
-// fill its lanes with the pixels of more than one.
+// Lines lines[0..count), drawn in that order: the same bits as drawing them
+// one by one. A kernel given several short lines at once can fill its lanes
+// with the pixels of more than one. The lines' states may differ, but the
+// kernel was chosen for each of them (StateKernels::lines), so they share
+// the class it is specialised for, which is all it reads of a state; the
+// state passed is the first line's.
 using LineBatchFn = uint64_t (*)(const LineSetup* const* lines, int count, const PipelineState&, Framebuffer&,
                                  const PixelRect&);
 
