@@ -317,6 +317,19 @@ WIDE M row_spans16(const LineSetup& l, int py, const PixelRect& r, int lo[16], i
   return M(~gt(xmin, xmax) & _mm512_cmple_epi32_mask(lo_i, hi_i) & ((1u << rows) - 1u));
 }
 
+// The cache lines of a set-up the kernel reads (all of it but the aliased
+// fields). A tile's lines are scattered over its batch's set-ups, which
+// outgrow the L2, so each line's first read missed: in a profile of L
+// smooth, a sixth of the kernel's samples were on it.
+WIDE void prefetch_setup(const LineSetup* l) {
+  const char* p = reinterpret_cast<const char*>(l);
+  _mm_prefetch(p, _MM_HINT_T0);
+  _mm_prefetch(p + 64, _MM_HINT_T0);
+  _mm_prefetch(p + 128, _MM_HINT_T0);
+  _mm_prefetch(p + sizeof(LineSetup) - 1, _MM_HINT_T0);
+}
+constexpr int kPrefetchAhead = 4;  // lines
+
 // Lines lines[0..count) in order, clipped to `clip`: each line's candidate
 // pixels (its rows' spans) are packed into the pass's list with its slot,
 // and a pass is computed when its list or its table is full.
@@ -326,7 +339,9 @@ uint64_t raster_smooth_wide(const LineSetup* const* lines, int count, const Pixe
   Lists f;
   uint64_t n = 0;
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (int li = 1; li < std::min(count, kPrefetchAhead); ++li) prefetch_setup(lines[li]);
   for (int li = 0; li < count; ++li) {
+    if (li + kPrefetchAhead < count) prefetch_setup(lines[li + kPrefetchAhead]);
     const LineSetup& l = *lines[li];
     const PixelRect r = intersect(l.box, clip);
     if (r.empty()) continue;
