@@ -88,6 +88,7 @@ constexpr size_t kBinChunk = 2048;
 // Lines handed to a batch kernel at once (LineBatchFn): enough to fill its
 // passes with short lines' pixels.
 constexpr int kLineRun = 64;
+constexpr uint32_t kLinePrefetchAhead = 4;  // bin entries
 // A bin entry is (kind << kKindShift) | index into the batch's set-ups. A
 // primitive's entry has its PrimKind; Quad entries are the two triangles of
 // a quad that a quad kernel draws together (the index is the first's set-up,
@@ -366,6 +367,17 @@ class Rasterizer {
     pending_.clear();
   }
 
+  // The first two cache lines of a line's set-up (all an aliased line
+  // reads; the smooth run kernel fetches the rest itself), a few bin
+  // entries ahead: a tile's lines are scattered over its batch's set-ups,
+  // which outgrow the L2, and the first read of each missed.
+  void prefetch_line(uint32_t id) const {
+    if (BinKind(id >> kKindShift) != BinKind::Line) return;
+    const char* p = reinterpret_cast<const char*>(&lines_[id & ((1u << kKindShift) - 1)]);
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + 64);
+  }
+
   // Draws one work unit: its tile's bins, in submission order, clipped to its rows.
   void draw_unit(size_t unit, size_t chunks, std::vector<uint64_t>& frags, std::vector<uint64_t>& fast) {
     enforce_fp_environment();
@@ -376,7 +388,9 @@ class Rasterizer {
     uint64_t nf = 0, nfast = 0;
     for (size_t k = 0; k < chunks; ++k) {
       const ChunkBins& b = bins_[k];
-      for (uint32_t e = b.offsets[tile]; e < b.offsets[tile + 1]; ++e) {
+      const uint32_t end = b.offsets[tile + 1];
+      for (uint32_t e = b.offsets[tile]; e < end; ++e) {
+        if (e + kLinePrefetchAhead < end) prefetch_line(b.ids[e + kLinePrefetchAhead]);
         const uint32_t id = b.ids[e];
         const uint32_t index = id & ((1u << kKindShift) - 1);
         switch (BinKind(id >> kKindShift)) {
