@@ -416,11 +416,11 @@ class Rasterizer {
               // to a state only if it draws that state's lines.
               const LineSetup* run[kLineRun] = {&l};
               int count = 1;
-              for (; count < kLineRun && e + 1 < b.offsets[tile + 1]; ++count, ++e) {
+              for (; count < kLineRun && e + 1 < end; ++count, ++e) {
                 const uint32_t next = b.ids[e + 1];
                 if (BinKind(next >> kKindShift) != BinKind::Line) break;
                 const LineSetup& nl = lines_[next & ((1u << kKindShift) - 1)];
-                if (nl.state != l.state && kernels_[nl.state].lines != f) break;
+                if (kernels_[nl.state].lines != f) break;
                 run[count] = &nl;
               }
               nf += f(run, count, st, fb_, clip);
