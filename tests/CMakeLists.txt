@@ -13,6 +13,7 @@ add_executable(refsplat_tests
   determinism_test.cpp
   raster_paths_test.cpp
   polygon16_test.cpp
+  row_spans16_test.cpp
   drawlist_file_test.cpp
   image_io_test.cpp
   golden_test.cpp
