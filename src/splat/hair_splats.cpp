@@ -52,8 +52,7 @@ namespace {
 // segments + 1 entries each; returns how many were drawn. The random
 // numbers of hair h are draws 6h..6h+5 of the point's stream whether or not
 // earlier hairs were drawn, so a hair never depends on another.
-// grid_unit is grid.min_spacing(), which scans the coordinates: found once
-// by the caller, not per point.
+// grid_unit is grid.min_spacing(), found once by the caller.
 template <class Sink>
 int for_each_hair(const Grid& grid, double grid_unit, const HairFields& f, const SplatPoint& pt, const HairParams& p,
                   std::vector<glm::dvec3>& verts, std::vector<glm::vec4>& colors, Sink&& hair) {

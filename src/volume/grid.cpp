@@ -34,6 +34,7 @@ Grid Grid::regular(std::array<int, 3> dims, glm::dvec3 origin, glm::dvec3 spacin
     g.increasing_[a] = spacing[a] > 0;
   }
   g.regular_ = true;
+  g.unit_ = g.min_spacing();
   return g;
 }
 
@@ -57,6 +58,7 @@ Grid Grid::rectilinear(std::vector<double> x, std::vector<double> y, std::vector
     g.increasing_[a] = inc;
   }
   g.regular_ = false;
+  g.unit_ = g.min_spacing();
   return g;
 }
 

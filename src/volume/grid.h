@@ -81,7 +81,10 @@ class Grid {
   bool regular_ = true;
   std::array<double, 3> period_{0, 0, 0};
   std::array<int, 3> offset_{0, 0, 0};
-  double unit_ = 0;  // a window's min_spacing(), its whole grid's; 0: scan
+  // min_spacing(), found when the grid is made (a generator asks once per
+  // splat: the scan was 0.6 % of a line-bundle frame); a window's is its
+  // whole grid's. 0 (a default grid): scan.
+  double unit_ = 0;
 };
 
 }  // namespace refsplat
