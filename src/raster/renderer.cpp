@@ -158,6 +158,13 @@ class Rasterizer {
     ts_ = opt.tile_size;
     tiles_x_ = (fb.width() + ts_ - 1) / ts_;
     tiles_y_ = (fb.height() + ts_ - 1) / ts_;
+    // Every binned box lies inside the framebuffer (clip_rect()), so its
+    // tiles are looked up: four integer divisions a primitive were a third
+    // of the binning in a line-bundle frame's profile.
+    tile_of_x_.resize(size_t(fb.width()));
+    tile_of_y_.resize(size_t(fb.height()));
+    for (int x = 0; x < fb.width(); ++x) tile_of_x_[size_t(x)] = x / ts_;
+    for (int y = 0; y < fb.height(); ++y) tile_of_y_[size_t(y)] = y / ts_;
     // Kernels are chosen once per state, not per pixel (fast_paths_p.h);
     // tap tables live with their textures and are built once per
     // (texture, wraps, border), however many states and frames share it.
@@ -291,8 +298,10 @@ class Rasterizer {
       const size_t end = std::min(n, (k + 1) * kBinChunk);
       auto bin_entry = [&](BinKind kind, uint32_t index, const PixelRect& r) {
         const uint32_t id = (uint32_t(kind) << kKindShift) | index;
-        for (int ty = r.y0 / ts_; ty <= r.y1 / ts_; ++ty)
-          for (int tx = r.x0 / ts_; tx <= r.x1 / ts_; ++tx) b.scratch.push_back({uint32_t(ty * tiles_x_ + tx), id});
+        const int tx0 = tile_of_x_[size_t(r.x0)], tx1 = tile_of_x_[size_t(r.x1)];
+        const int ty1 = tile_of_y_[size_t(r.y1)];
+        for (int ty = tile_of_y_[size_t(r.y0)]; ty <= ty1; ++ty)
+          for (int tx = tx0; tx <= tx1; ++tx) b.scratch.push_back({uint32_t(ty * tiles_x_ + tx), id});
       };
       auto bin = [&](size_t i) { bin_entry(BinKind(pending_[i].kind), slot_[i], box_of(pending_[i].kind, slot_[i])); };
       // Drops the entries of primitive i, the last binned.
@@ -487,6 +496,7 @@ class Rasterizer {
   Framebuffer& fb_;
   RasterOptions opt_;
   int ts_, tiles_x_, tiles_y_;
+  std::vector<int> tile_of_x_, tile_of_y_;  // a pixel column's (row's) tile: x / ts_
   std::vector<detail::StateKernels> kernels_;  // per DrawList state
   BatchVector<PendingPrim>& pending_;
   BatchVector<uint32_t>& slot_;
