@@ -14,6 +14,7 @@ add_executable(refsplat_tests
   raster_paths_test.cpp
   polygon16_test.cpp
   row_spans16_test.cpp
+  setup_copies_test.cpp
   drawlist_file_test.cpp
   image_io_test.cpp
   golden_test.cpp

@@ -146,6 +146,7 @@ class Rasterizer {
       : dl_(dl),
         fb_(fb),
         opt_(opt),
+        setup_(detail::setup_functions(opt.path)),
         pending_(buffers.pending),
         slot_(buffers.slot),
         triangles_(buffers.triangles),
@@ -239,15 +240,15 @@ class Rasterizer {
         } else {
           v[0] = base, v[1] = base + 2, v[2] = base + 3, provoking = base + 3;
         }
-        return detail::setup_triangle(v, *provoking, st, texture_of(st), fb_.width(), fb_.height(), p.state,
+        return setup_.triangle(v, *provoking, st, texture_of(st), fb_.width(), fb_.height(), p.state,
                                       triangles_[index]);
       }
       case PrimKind::Line: {
         const LineVertex* v = &dl_.line_vertices()[p.vertex];
-        return detail::setup_line(v[0], v[1], st, fb_.width(), fb_.height(), p.state, lines_[index]);
+        return setup_.line(v[0], v[1], st, fb_.width(), fb_.height(), p.state, lines_[index]);
       }
       case PrimKind::Point:
-        return detail::setup_point(dl_.line_vertices()[p.vertex], st, fb_.width(), fb_.height(), p.state,
+        return setup_.point(dl_.line_vertices()[p.vertex], st, fb_.width(), fb_.height(), p.state,
                                    points_[index]);
     }
     return false;
@@ -498,6 +499,7 @@ class Rasterizer {
   int ts_, tiles_x_, tiles_y_;
   std::vector<int> tile_of_x_, tile_of_y_;  // a pixel column's (row's) tile: x / ts_
   std::vector<detail::StateKernels> kernels_;  // per DrawList state
+  const detail::SetupFunctions& setup_;         // the tier's set-up copy
   BatchVector<PendingPrim>& pending_;
   BatchVector<uint32_t>& slot_;
   BatchVector<TriangleSetup>& triangles_;

@@ -1,0 +1,139 @@
+// The two compiled copies of primitive set-up (setup_body_p.h): the
+// baseline one the reference and scalar tiers use, and the AVX2 one of the
+// simd and wide tiers. The image tests compare the tiers only where a
+// difference reaches a pixel; this compares every byte each copy writes,
+// on values no scene makes as well (signed zeros, denormals, the edge of
+// the coordinate range, NaN and infinity, q at zero and below).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "raster/setup_functions_p.h"
+#include "raster/texture.h"
+#include "test_util.h"
+
+namespace {
+
+using refsplat::LineVertex;
+using refsplat::PipelineState;
+using refsplat::Vertex;
+using refsplat::detail::SetupFunctions;
+
+// A coordinate: mostly ordinary, sometimes one that sits on a rounding or
+// range boundary.
+float coordinate(refsplat::test::Rng& rng) {
+  const float inf = std::numeric_limits<float>::infinity();
+  switch (rng.index(12)) {
+    case 0: return std::floor(rng.range(-40.0f, 300.0f));
+    case 1: return std::floor(rng.range(-40.0f, 300.0f)) + 0.5f;
+    case 2: return rng.coin() ? 0.0f : -0.0f;
+    case 3: return rng.coin() ? 1e-40f : -1e-40f;
+    case 4: return (rng.coin() ? 1.0f : -1.0f) * rng.range(32760.0f, 32768.5f);
+    case 5: return rng.coin(0.5) ? std::nanf("") : (rng.coin() ? inf : -inf);
+    case 6: return std::floor(rng.range(-40.0f, 300.0f)) + 1.0f / 512.0f * float(rng.index(3) - 1);
+    default: return rng.range(-40.0f, 300.0f);
+  }
+}
+
+float colour(refsplat::test::Rng& rng) {
+  if (rng.coin(0.05)) return std::nanf("");
+  return rng.range(-0.5f, 1.5f);
+}
+
+PipelineState random_state(refsplat::test::Rng& rng) {
+  PipelineState st;
+  st.line_smooth = rng.coin();
+  st.line_width = rng.coin(0.4) ? 1.0f : rng.range(0.0f, 12.0f);
+  st.point_size = rng.coin(0.4) ? 1.0f : rng.range(0.0f, 12.0f);
+  st.shade_model = rng.coin(0.3) ? refsplat::ShadeModel::Flat : refsplat::ShadeModel::Smooth;
+  st.texture_enable = rng.coin(0.7);
+  st.min_filter = rng.coin() ? refsplat::TexFilter::Linear : refsplat::TexFilter::Nearest;
+  st.mag_filter = rng.coin() ? refsplat::TexFilter::Linear : refsplat::TexFilter::Nearest;
+  return st;
+}
+
+// Both copies start from the same zeroed bytes, so padding compares equal.
+template <class Setup, class Call>
+void expect_same_bytes(Call call, const SetupFunctions& base, const SetupFunctions& wide, const std::string& what) {
+  Setup a, b;
+  std::memset(static_cast<void*>(&a), 0, sizeof a);
+  std::memset(static_cast<void*>(&b), 0, sizeof b);
+  const bool kept_a = call(base, a), kept_b = call(wide, b);
+  ASSERT_EQ(kept_a, kept_b) << what;
+  ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << what << (kept_a ? " (kept)" : " (dropped)");
+}
+
+TEST(SetupCopies, EveryTierGetsTheSameBytes) {
+  const SetupFunctions& base = refsplat::detail::setup_functions(refsplat::RasterPath::Reference);
+  const SetupFunctions& wide = refsplat::detail::setup_functions(refsplat::RasterPath::Wide);
+  if (&base == &wide) GTEST_SKIP() << "one set-up copy on this CPU";
+  EXPECT_EQ(&refsplat::detail::setup_functions(refsplat::RasterPath::Simd), &wide);
+  EXPECT_EQ(&refsplat::detail::setup_functions(refsplat::RasterPath::Scalar), &base);
+
+  const refsplat::Texture tex = refsplat::Texture::from_f32(refsplat::TexFormat::Luminance, 32, 16,
+                                                            std::vector<float>(32 * 16, 0.5f));
+  refsplat::test::Rng rng{2024};
+  int lines_kept = 0, triangles_kept = 0, points_kept = 0;
+  for (int round = 0; round < 100000 && !HasFailure(); ++round) {
+    const PipelineState st = random_state(rng);
+    const int w = 1 + rng.index(400), h = 1 + rng.index(400);
+    const std::string what = "round " + std::to_string(round);
+
+    LineVertex lv[2];
+    for (LineVertex& v : lv) v = {coordinate(rng), coordinate(rng), rng.range(-0.1f, 1.1f),
+                                  colour(rng), colour(rng), colour(rng), colour(rng)};
+    // Short lines as a line bundle's, from one end's neighbourhood.
+    if (rng.coin(0.5)) lv[1].x = lv[0].x + rng.range(-3.0f, 3.0f), lv[1].y = lv[0].y + rng.range(-3.0f, 3.0f);
+    if (rng.coin(0.05)) lv[1] = lv[0];
+    expect_same_bytes<refsplat::detail::LineSetup>(
+        [&](const SetupFunctions& f, auto& l) {
+          const bool kept = f.line(lv[0], lv[1], st, w, h, 7, l);
+          lines_kept += kept && &f == &base;
+          return kept;
+        },
+        base, wide, what + " line");
+    expect_same_bytes<refsplat::detail::PointSetup>(
+        [&](const SetupFunctions& f, auto& p) {
+          const bool kept = f.point(lv[0], st, w, h, 7, p);
+          points_kept += kept && &f == &base;
+          return kept;
+        },
+        base, wide, what + " point");
+
+    Vertex tv[4];
+    const bool affine = rng.coin(0.5);
+    const float q0 = rng.range(0.05f, 3.0f);
+    for (Vertex& v : tv) {
+      v = {coordinate(rng), coordinate(rng), rng.range(-0.1f, 1.1f), affine ? q0 : rng.range(0.05f, 3.0f),
+           colour(rng), colour(rng), colour(rng), colour(rng), rng.range(-2.0f, 3.0f), rng.range(-2.0f, 3.0f)};
+      if (rng.coin(0.03)) v.q = rng.coin() ? 0.0f : -rng.range(0.0f, 1.0f);
+    }
+    if (rng.coin(0.5)) {  // a splat-sized triangle
+      for (int i = 1; i < 3; ++i) tv[i].x = tv[0].x + rng.range(-4.0f, 4.0f), tv[i].y = tv[0].y + rng.range(-4.0f, 4.0f);
+    }
+    if (rng.coin(0.05)) tv[2] = tv[1];
+    if (rng.coin(0.3)) {  // all three colours equal: the constant-colour planes
+      for (int i = 1; i < 3; ++i) tv[i].r = tv[0].r, tv[i].g = tv[0].g, tv[i].b = tv[0].b, tv[i].a = tv[0].a;
+    }
+    const Vertex* v[3] = {&tv[0], &tv[1], &tv[2]};
+    const refsplat::Texture* t = rng.coin(0.8) ? &tex : nullptr;
+    expect_same_bytes<refsplat::detail::TriangleSetup>(
+        [&](const SetupFunctions& f, auto& s) {
+          const bool kept = f.triangle(v, tv[3], st, t, w, h, 7, s);
+          triangles_kept += kept && &f == &base;
+          return kept;
+        },
+        base, wide, what + " triangle");
+  }
+  // Enough of each kept to have compared the planes and bounds, not only
+  // the rejections.
+  EXPECT_GT(lines_kept, 30000);
+  EXPECT_GT(points_kept, 20000);
+  EXPECT_GT(triangles_kept, 24000);
+}
+
+}  // namespace
