@@ -19,26 +19,7 @@ REFSPLAT_TARGET_PUSH("avx2")
 
 namespace refsplat::detail {
 
-namespace {
-
-bool setup_triangle_avx2(const Vertex* const v[3], const Vertex& provoking, const PipelineState& st,
-                         const Texture* tex, int fb_width, int fb_height, uint32_t state, TriangleSetup& t) {
-  return setup_triangle_body(v, provoking, st, tex, fb_width, fb_height, state, t);
-}
-
-bool setup_line_avx2(const LineVertex& a, const LineVertex& b, const PipelineState& st, int fb_width, int fb_height,
-                     uint32_t state, LineSetup& l) {
-  return setup_line_body(a, b, st, fb_width, fb_height, state, l);
-}
-
-bool setup_point_avx2(const LineVertex& v, const PipelineState& st, int fb_width, int fb_height, uint32_t state,
-                      PointSetup& p) {
-  return setup_point_body(v, st, fb_width, fb_height, state, p);
-}
-
-}  // namespace
-
-const SetupFunctions kAvx2Setup{setup_triangle_avx2, setup_line_avx2, setup_point_avx2};
+const SetupFunctions kAvx2Setup{setup_triangle_body, setup_line_body, setup_point_body};
 
 }  // namespace refsplat::detail
 
