@@ -11,8 +11,11 @@ namespace refsplat::detail {
 namespace {  // NOLINT: internal linkage, compiled for the including region's ISA
 
 WIDE __m512i floor_i(V v) { return _mm512_cvttps_epi32(_mm512_roundscale_ps(v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)); }
-WIDE V min_w(V a, V b) { return select(lt(b, a), b, a); }  // min2()
-WIDE V max_w(V a, V b) { return select(gt(b, a), b, a); }  // max2()
+// min2() and max2(): vminps(b, a) is (b < a) ? b : a, NaN and signed zeros
+// included (the second operand whenever the compare is false), and
+// vmaxps(b, a) is (b > a) ? b : a.
+WIDE V min_w(V a, V b) { return _mm512_min_ps(b, a); }
+WIDE V max_w(V a, V b) { return _mm512_max_ps(b, a); }
 
 // smooth_row_span() of rows py..py+15 (those <= r.y1): the lanes with
 // pixels, and their spans in lo and hi.
@@ -30,9 +33,11 @@ WIDE M row_spans16(const LineSetup& l, int py, const PixelRect& r, int lo[16], i
   for (int i = 0; i < 4; ++i) {
     const int j = (i + 1) & 3;
     V lo = set1(3.0e38f), hi = set1(-3.0e38f);
+    // lo = (m && x < lo) ? x : lo, in one masked vminps (min_w() above);
+    // a masked compare and a masked move were twice the operations.
     auto widen = [&](M m, V x) {
-      lo = _mm512_mask_mov_ps(lo, M(m & lt(x, lo)), x);
-      hi = _mm512_mask_mov_ps(hi, M(m & gt(x, hi)), x);
+      lo = _mm512_mask_min_ps(lo, m, x, lo);
+      hi = _mm512_mask_max_ps(hi, m, x, hi);
     };
     const V cx = set1(l.corner_x[i]), cy = set1(l.corner_y[i]), slope = set1(l.edge_slope[i]);
     widen(M(ge(cy, b0) & le(cy, b1)), cx);
