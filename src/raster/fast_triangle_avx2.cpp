@@ -41,6 +41,8 @@ struct Avx2 {
   OP V sub(V a, V b) { return _mm256_sub_ps(a, b); }
   OP V mul(V a, V b) { return _mm256_mul_ps(a, b); }
   OP V div(V a, V b) { return _mm256_div_ps(a, b); }
+  OP V min(V a, V b) { return _mm256_min_ps(a, b); }
+  OP V max(V a, V b) { return _mm256_max_ps(a, b); }
   OP V floor(V a) { return _mm256_floor_ps(a); }
   OP V abs(V a) { return _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff))); }
   OP I cvtt(V a) { return _mm256_cvttps_epi32(a); }

@@ -42,6 +42,8 @@ struct Avx512 {
   OP V sub(V a, V b) { return _mm512_sub_ps(a, b); }
   OP V mul(V a, V b) { return _mm512_mul_ps(a, b); }
   OP V div(V a, V b) { return _mm512_div_ps(a, b); }
+  OP V min(V a, V b) { return _mm512_min_ps(a, b); }
+  OP V max(V a, V b) { return _mm512_max_ps(a, b); }
   OP V floor(V a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   OP V abs(V a) { return _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(a), _mm512_set1_epi32(0x7fffffff))); }
   OP I cvtt(V a) { return _mm512_cvttps_epi32(a); }

@@ -17,6 +17,8 @@
 // on CPUs that lack it. O provides, for float vectors V, int vectors I and
 // lane masks M:
 //   set1 seti iota add sub mul div floor abs cvtt cvt iadd imul
+//   min(a, b) = a < b ? a : b, max(a, b) = a > b ? a : b  (x86 MINPS and
+//     MAXPS: b whenever the compare is false, NaN and equal zeros included)
 //   lt gt le select(m, a, b) = m ? a : b, both either but(a, b) = a & ~b,
 //   none all first(n) (lanes 0..n-1, n in 0..W)
 //   load(p, m, full) store(p, m, v, full)  (full: every lane, unmasked)
@@ -47,9 +49,12 @@ enum class SimdTex { None, LA_Blend, LA_Modulate };
 
 template <class O>
 REFSPLAT_ALWAYS_INLINE inline typename O::V clamp01_v(typename O::V v) {
-  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
-  const auto one = O::set1(1.0f), zero = O::set1(0.0f);
-  return O::select(O::gt(v, zero), O::select(O::lt(v, one), v, one), zero);
+  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01(), in two
+  // operations instead of two compares and two blends: m = min(1, v) is
+  // (1 < v) ? 1 : v, so v itself when v is NaN, below 1 or a zero; then
+  // max(m, 0) is m > 0 ? m : 0, which is 0 exactly when v is not above 0
+  // (NaN and -0 included: +0 as clamp01() gives).
+  return O::max(O::min(O::set1(1.0f), v), O::set1(0.0f));
 }
 
 // wrap_coordinate() for a group of lanes.
@@ -59,15 +64,13 @@ REFSPLAT_ALWAYS_INLINE inline typename O::V wrap_coordinate_v(typename O::V s, T
   switch (wrap) {
     case TexWrap::Repeat:
       return O::sub(s, O::floor(s));
-    case TexWrap::Clamp: {
-      const auto hi = O::select(O::gt(s, O::set1(1.0f)), O::set1(1.0f), s);
-      return O::select(O::lt(s, O::set1(0.0f)), O::set1(0.0f), hi);
-    }
+    // s > hi ? hi : s is min(hi, s); then s < lo ? lo : h is max(lo, h),
+    // as h is s itself whenever s < lo <= hi (s is finite here).
+    case TexWrap::Clamp:
+      return O::max(O::set1(0.0f), O::min(O::set1(1.0f), s));
     case TexWrap::ClampToEdge: {
       const float lo_s = 1.0f / float(2 * n);
-      const auto lo = O::set1(lo_s), hi = O::set1(1.0f - lo_s);
-      const auto h = O::select(O::gt(s, hi), hi, s);
-      return O::select(O::lt(s, lo), lo, h);
+      return O::max(O::set1(lo_s), O::min(O::set1(1.0f - lo_s), s));
     }
   }
   return s;
