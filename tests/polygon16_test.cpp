@@ -8,15 +8,23 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
+#include <vector>
 
 #include "raster/fast_paths_p.h"
+#include "raster/fragment_p.h"
 #include "raster/line_coverage_p.h"
 #include "raster/simd_target_p.h"
 #include "test_util.h"
 
 #if defined(__x86_64__)
 #include "raster/avx512_p.h"
+#if !defined(__clang__)
+// The same GCC 12 bug as in avx512_p.h, here as -Wuninitialized: the lane
+// header's vminps and vmaxps (clamp01_w()) are inlined into a test function.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 
 REFSPLAT_TARGET_PUSH(REFSPLAT_AVX512_TARGET)
 #include "raster/polygon16_avx512_p.h"
@@ -54,6 +62,10 @@ unsigned clip16(const P2 (*start)[4], const Plane planes[16][4], const int uses[
   return fallback;
 }
 
+void clamp16(const float in[16], float out[16]) {
+  _mm512_storeu_ps(out, refsplat::detail::clamp01_w(_mm512_loadu_ps(in)));
+}
+
 }  // namespace
 
 REFSPLAT_TARGET_POP()
@@ -75,6 +87,24 @@ float scalar_area(const P2 start[4], const Plane* planes, int uses) {
 }
 
 const P2 kSquare[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+
+// clamp01_w() is two operations whose operand order decides NaN and the
+// zeros; no scene reaches those lanes, so they are checked here.
+TEST(Polygon16, Clamp01IsTheScalarClampBitForBit) {
+  if (!refsplat::detail::cpu_has_wide()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<float> v = {nan, -nan, 0.0f, -0.0f, inf, -inf, 1e-45f, -1e-45f, 1.0f, std::nextafter(1.0f, 0.0f),
+                          std::nextafter(1.0f, 2.0f), 0.5f, -1.0f, 3e38f, -3e38f, 2.0f};
+  refsplat::test::Rng rng{77};
+  while (v.size() % 16 != 0 || v.size() < 4096) v.push_back(rng.range(-2.0f, 3.0f));
+  for (size_t i = 0; i < v.size(); i += 16) {
+    float got[16];
+    clamp16(v.data() + i, got);
+    for (int k = 0; k < 16; ++k)
+      ASSERT_EQ(std::bit_cast<uint32_t>(got[k]), std::bit_cast<uint32_t>(refsplat::detail::clamp01(v[i + k])))
+          << "clamp01 of " << v[i + k];
+  }
+}
 
 TEST(Polygon16, ConvexClipsGiveTheScalarAreaBitForBit) {
   if (!refsplat::detail::cpu_has_wide()) GTEST_SKIP() << "no AVX-512 on this CPU";

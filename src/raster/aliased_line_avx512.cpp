@@ -47,7 +47,7 @@ WIDE void colour_fragments(Fragments& f, const LineSetup& l) {
       const V cx = sub(add(_mm512_cvtepi32_ps(_mm512_load_si512(f.fx + i)), half), x0);
       const V cy = sub(add(_mm512_cvtepi32_ps(_mm512_load_si512(f.fy + i)), half), y0);
       t = div(add(mul(cx, dx), mul(cy, dy)), len2);
-      t = select(gt(t, zero), select(lt(t, one), t, one), zero);
+      t = clamp01_w(t);
     }
     const LaneColours c = line_colours(l, t, one);
     _mm512_store_ps(f.fr + i, c.r);

@@ -9,12 +9,6 @@
 namespace refsplat::detail {
 namespace {  // NOLINT: internal linkage, compiled for the including region's ISA
 
-WIDE V clamp01_w(V v) {
-  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
-  const V one = set1(1.0f), zero = _mm512_setzero_ps();
-  return select(gt(v, zero), select(lt(v, one), v, one), zero);
-}
-
 // Fragments per pass, each list with room for one group past its end
 // (groups store sixteen lanes).
 constexpr int kPass = 512;

@@ -27,6 +27,12 @@ WIDE M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 WIDE M le(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
 WIDE M ge(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 WIDE V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
+// clamp01(): v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, in one vminps and one
+// vmaxps instead of two compares and two blends. vminps(a, b) is
+// (a < b) ? a : b, so m = min(1, v) is v itself when v is NaN, below 1 or a
+// zero, and vmaxps(m, 0), m > 0 ? m : 0, is +0 exactly when v is not above
+// 0, NaN and -0 included, as clamp01() gives.
+WIDE V clamp01_w(V v) { return _mm512_max_ps(_mm512_min_ps(set1(1.0f), v), _mm512_setzero_ps()); }
 
 // clipped_area() of sixteen pixels at once. The scalar clip compacts each
 // polygon as it clips; sixteen polygons of different lengths cannot be
@@ -117,8 +123,7 @@ struct Polygon16 {
       const int j = i + 1 < n ? i + 1 : 0;
       twice = add(twice, sub(mul(x[i], y[j]), mul(x[j], y[i])));
     }
-    const V a = mul(set1(0.5f), twice), zero = _mm512_setzero_ps();
-    return select(gt(a, zero), select(lt(a, set1(1.0f)), a, set1(1.0f)), zero);
+    return clamp01_w(mul(set1(0.5f), twice));
   }
 };
 

@@ -145,11 +145,11 @@ struct Lanes {
 // appended to `out` with their slots.
 WIDE void emit_fragments(const LineTable& t, const Lanes& p, Fragments& out, int* slots, __m512i xi, __m512i yi, V cov,
                          M emit) {
-  const V one = set1(1.0f), zero = _mm512_setzero_ps(), half = set1(0.5f);
+  const V half = set1(0.5f);
   const V cx = sub(add(_mm512_cvtepi32_ps(xi), half), p.x0);
   const V cy = sub(add(_mm512_cvtepi32_ps(yi), half), p.y0);
   V u = div(add(mul(cx, p.ux), mul(cy, p.uy)), p.len);
-  u = select(gt(u, zero), select(lt(u, one), u, one), zero);
+  u = clamp01_w(u);
   V c0[5], c1[5];
   for (int k = 0; k < 5; ++k) c0[k] = pick(t.c0[k], p.slot), c1[k] = pick(t.c1[k], p.slot);
   _mm512_mask_compressstoreu_epi32(slots + out.count, emit, p.slot);
@@ -227,7 +227,7 @@ WIDE void candidates16(const LineTable& t, Lists& f, int i) {
   if (!closed) return;
   const Cdf cdf(t, p.slot);
   V area = sub(cdf(add(d.on, p.hw)), cdf(sub(d.on, p.hw)));
-  area = select(gt(area, zero), area, zero);
+  area = _mm512_max_ps(area, zero);  // area > 0 ? area : 0, NaN -> 0
   const M emit = M(closed & gt(area, zero));
   if (emit) emit_fragments(t, p, f.open, f.open_slot, xi, yi, area, emit);
 }
