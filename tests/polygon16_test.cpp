@@ -20,11 +20,6 @@
 
 #if defined(__x86_64__)
 #include "raster/avx512_p.h"
-#if !defined(__clang__)
-// The same GCC 12 bug as in avx512_p.h, here as -Wuninitialized: the lane
-// header's vminps and vmaxps (clamp01_w()) are inlined into a test function.
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#endif
 
 REFSPLAT_TARGET_PUSH(REFSPLAT_AVX512_TARGET)
 #include "raster/polygon16_avx512_p.h"

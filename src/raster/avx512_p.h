@@ -6,9 +6,12 @@
 
 #if !defined(__clang__)
 // GCC 12's AVX-512 intrinsics start from _mm512_undefined_*() and trip a
-// false -Wmaybe-uninitialized (GCC bug 105593, fixed in GCC 13). Ignored for
-// the rest of the including file, which holds only the kernels.
+// false -Wmaybe-uninitialized (GCC bug 105593, fixed in GCC 13), and a
+// false -Wuninitialized where a lane header is inlined into a test's own
+// function. Ignored for the rest of the including file, which holds only
+// the kernels (or a test of them).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 #include <immintrin.h>
 
