@@ -77,6 +77,7 @@ add_library(refsplat_raster STATIC
   src/raster/line_coverage.cpp
   src/raster/triangle_raster.cpp
   src/raster/texture_taps.cpp
+  src/raster/noop_fragments.cpp
   src/raster/fast_paths.cpp
   src/raster/fast_triangle.cpp
   src/raster/fast_triangle_avx2.cpp

@@ -12,6 +12,7 @@ add_executable(refsplat_tests
   line_test.cpp
   determinism_test.cpp
   raster_paths_test.cpp
+  noop_triangles_test.cpp
   polygon16_test.cpp
   row_spans16_test.cpp
   setup_copies_test.cpp

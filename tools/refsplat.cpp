@@ -56,8 +56,8 @@ void render_drawlist(const DrawList& dl, const RasterFlags& flags, ColorFormat f
   bar.reset();  // clears its line before the summary
   const double secs = seconds_since(t0);
   write_image(fb, out, flags.alpha);
-  fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", out, dl.width(), dl.height(),
-             st.primitives, st.culled, st.fragments, secs, hex64(hash_framebuffer(fb)));
+  fmt::print("{}: {}x{}, {} primitives ({} culled{}), {} fragments, {:.3f} s, hash {}\n", out, dl.width(), dl.height(),
+             st.primitives, st.culled, dropped_note(st.dropped), st.fragments, secs, hex64(hash_framebuffer(fb)));
   warn_if_culled(st.culled, st.primitives);
 }
 
@@ -142,8 +142,9 @@ int main(int argc, char** argv) {
                  fi.chunks > 1 ? fmt::format(" ({} chunks of up to {:.1f} MB)", fi.chunks, fi.largest_chunk_bytes / 1e6)
                                : std::string());
       write_image(fb, cl.render.out, cl.render.flags.alpha);
-      fmt::print("{}: {}x{}, {} primitives ({} culled), {} fragments, {:.3f} s, hash {}\n", cl.render.out, fb.width(),
-                 fb.height(), fi.primitives, fi.culled, fi.fragments, fi.raster_seconds, hex64(hash_framebuffer(fb)));
+      fmt::print("{}: {}x{}, {} primitives ({} culled{}), {} fragments, {:.3f} s, hash {}\n", cl.render.out,
+                 fb.width(), fb.height(), fi.primitives, fi.culled, dropped_note(fi.dropped), fi.fragments,
+                 fi.raster_seconds, hex64(hash_framebuffer(fb)));
       warn_if_culled(fi.culled, fi.primitives);
     } else if (command == "record") {
       const Scene scene = load_scene(cl.record.scene);

@@ -29,4 +29,8 @@ void warn_if_culled(uint64_t culled, uint64_t primitives) {
                  100.0 * double(culled) / double(primitives));
 }
 
+std::string dropped_note(uint64_t dropped) {
+  return dropped == 0 ? std::string() : ", " + std::to_string(dropped) + " skipped as changing no pixel";
+}
+
 }  // namespace refsplat::cli

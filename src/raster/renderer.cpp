@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "raster/fast_paths_p.h"
+#include "raster/noop_fragments_p.h"
 #include "raster/setup_functions_p.h"
 #include "raster/texture_taps_p.h"
 #include "raster/tile_raster_p.h"
@@ -172,6 +173,15 @@ class Rasterizer {
     kernels_.resize(dl.states().size());
     for (size_t i = 0; i < dl.states().size(); ++i)
       kernels_[i] = detail::select_kernels(dl.states()[i], texture_of(dl.states()[i]), fb.format(), opt.path);
+    // Never in the reference tier, which the others are tested against.
+    drop_zero_alpha_.assign(dl.states().size(), 0);
+    bool any_drop = false;
+    if (opt.path != RasterPath::Reference && opt.drop_noop_triangles)
+      for (size_t i = 0; i < dl.states().size(); ++i) {
+        drop_zero_alpha_[i] = detail::zero_alpha_is_noop(dl.states()[i], texture_of(dl.states()[i]));
+        any_drop = any_drop || drop_zero_alpha_[i];
+      }
+    if (any_drop && !detail::noop_drop_allowed(dl, fb)) drop_zero_alpha_.assign(dl.states().size(), 0);
   }
 
   RasterStats run() {
@@ -226,7 +236,9 @@ class Rasterizer {
   }
 
   // Sets up primitive p of the batch into slot `index` of its kind's array.
-  bool setup(const PendingPrim& p, uint32_t index) {
+  // False when it is culled, or dropped as changing nothing (then counted
+  // in `dropped` too).
+  bool setup(const PendingPrim& p, uint32_t index, uint64_t& dropped) {
     const PipelineState& st = dl_.states()[p.state];
     switch (p.kind) {
       case PrimKind::Triangle: {
@@ -240,8 +252,13 @@ class Rasterizer {
         } else {
           v[0] = base, v[1] = base + 2, v[2] = base + 3, provoking = base + 3;
         }
-        return setup_.triangle(v, *provoking, st, texture_of(st), fb_.width(), fb_.height(), p.state,
-                                      triangles_[index]);
+        TriangleSetup& t = triangles_[index];
+        if (!setup_.triangle(v, *provoking, st, texture_of(st), fb_.width(), fb_.height(), p.state, t)) return false;
+        if (drop_zero_alpha_[p.state] && detail::zero_alpha(t)) {
+          ++dropped;
+          return false;
+        }
+        return true;
       }
       case PrimKind::Line: {
         const LineVertex* v = &dl_.line_vertices()[p.vertex];
@@ -290,7 +307,7 @@ class Rasterizer {
     const size_t chunks = (n + kBinChunk - 1) / kBinChunk;
     if (bins_.size() < chunks) bins_.resize(chunks);
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
-    std::vector<uint64_t> culled(chunks, 0), paired(chunks, 0);
+    std::vector<uint64_t> culled(chunks, 0), dropped(chunks, 0), paired(chunks, 0);
 
     tbb::parallel_for(size_t(0), chunks, [&](size_t k) {
       enforce_fp_environment();
@@ -312,7 +329,7 @@ class Rasterizer {
       };
       for (size_t i = k * kBinChunk; i < end; ++i) {
         const PendingPrim& p = pending_[i];
-        if (!setup(p, slot_[i])) {
+        if (!setup(p, slot_[i], dropped[k])) {
           ++culled[k];
           continue;
         }
@@ -325,7 +342,7 @@ class Rasterizer {
         bin(i);
         if (!pairable) continue;
         ++i;
-        if (!setup(pending_[i], slot_[i])) {
+        if (!setup(pending_[i], slot_[i], dropped[k])) {
           ++culled[k];
           continue;
         }
@@ -368,7 +385,10 @@ class Rasterizer {
     stats_.primitives += n;
     stats_.batches += 1;
     if (opt_.progress) opt_.progress(stats_.primitives, total_primitives_);
-    for (uint64_t c : culled) stats_.culled += c;
+    for (size_t c = 0; c < chunks; ++c) {
+      stats_.culled += culled[c] - dropped[c];
+      stats_.dropped += dropped[c];
+    }
     for (uint64_t c : paired) stats_.paired_quads += c;
     for (size_t u = 0; u < work_.size(); ++u) {
       stats_.fragments += frags[u];
@@ -499,6 +519,7 @@ class Rasterizer {
   int ts_, tiles_x_, tiles_y_;
   std::vector<int> tile_of_x_, tile_of_y_;  // a pixel column's (row's) tile: x / ts_
   std::vector<detail::StateKernels> kernels_;  // per DrawList state
+  std::vector<uint8_t> drop_zero_alpha_;       // per DrawList state: zero-alpha triangles change nothing
   const detail::SetupFunctions& setup_;         // the tier's set-up copy
   BatchVector<PendingPrim>& pending_;
   BatchVector<uint32_t>& slot_;

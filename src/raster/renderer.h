@@ -41,6 +41,12 @@ struct RasterOptions {
   // 65536 (docs/performance.md); the result never depends on it.
   size_t batch_primitives = 8192;
   RasterPath path = default_raster_path();
+  // The tiers other than the reference drop triangles whose fragments
+  // provably leave every pixel unchanged: alpha 0 under "over" blending
+  // (docs/raster.md, "Triangles that change nothing"). The image is the
+  // same bits either way; RasterStats then counts them as dropped, and
+  // their fragments not at all.
+  bool drop_noop_triangles = true;
   // Called on the calling thread after each batch with the primitives done
   // and the total (for progress reports); may be empty.
   std::function<void(uint64_t done, uint64_t total)> progress;
@@ -49,6 +55,7 @@ struct RasterOptions {
 struct RasterStats {
   uint64_t primitives = 0;  // triangles (a quad counts 2), lines and points submitted
   uint64_t culled = 0;      // dropped at setup: off-screen, degenerate or invalid
+  uint64_t dropped = 0;     // dropped at setup as changing no pixel (RasterOptions::drop_noop_triangles)
   uint64_t fragments = 0;   // fragments that reached the per-fragment operations
   uint64_t batches = 0;
   uint64_t fast_path_primitives = 0;  // tile jobs (a primitive in one tile) drawn by a scalar or SIMD kernel

@@ -1,5 +1,6 @@
 #include "raster/texture.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -47,9 +48,13 @@ Texture Texture::from_u8(TexFormat format, int width, int height, std::vector<ui
 
 Texture Texture::from_f32(TexFormat format, int width, int height, std::vector<float> texels) {
   check_size(format, width, height, texels.size());
-  for (float v : texels)
+  bool negative_zero = false;
+  for (float v : texels) {
     if (!(v >= 0.0f && v <= 1.0f)) throw std::invalid_argument("float texels must lie in [0, 1]");
+    negative_zero = negative_zero || std::signbit(v);
+  }
   Texture t;
+  t.negative_zero_ = negative_zero;
   t.format_ = format;
   t.type_ = TexelType::F32;
   t.width_ = width;

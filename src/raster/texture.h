@@ -43,6 +43,10 @@ class Texture {
   // Texel (i, j) channel c as float; i, j must be in range.
   float texel(int i, int j, int c) const { return values_[(size_t(j) * width_ + i) * channels() + c]; }
   const float* values() const { return values_.data(); }
+  // Whether a texel is -0 (float textures take [-0, 1]; 8-bit ones never
+  // hold -0). The raster skips fragments that change nothing only when no
+  // state can write a -0 (noop_fragments_p.h).
+  bool has_negative_zero() const { return negative_zero_; }
   // Tables derived from the texels for the fast paths (texture_taps_p.h),
   // built on first use and shared by every copy of the texture and every
   // DrawList it is uploaded to. Null for a default-constructed texture.
@@ -60,6 +64,7 @@ class Texture {
   std::vector<uint8_t> u8_;
   std::vector<float> f32_;
   std::vector<float> values_;
+  bool negative_zero_ = false;
   std::shared_ptr<detail::TapCache> taps_;
 };
 

@@ -314,12 +314,14 @@ Framebuffer SceneRenderer::render(int frame, const RasterOptions& options, Frame
         const RasterStats s = rasterize(dl, fb, opt);
         raster_seconds += seconds_since(t0);
         sum.culled += s.culled;
+        sum.dropped += s.dropped;
         sum.fragments += s.fragments;
         sum.paired_quads += s.paired_quads;
         if (options.progress && c.count > 0) options.progress(c.first + c.count, c.total);
       },
       &fi);
   fi.culled = sum.culled;
+  fi.dropped = sum.dropped;
   fi.fragments = sum.fragments;
   fi.paired_quads = sum.paired_quads;
   fi.raster_seconds = raster_seconds;

@@ -35,6 +35,7 @@ struct FrameInfo {
   size_t drawlist_bytes = 0;       // of all the chunks: about the whole DrawList's
   // render() only:
   uint64_t culled = 0;         // primitives the raster dropped (RasterStats::culled)
+  uint64_t dropped = 0;        // triangles skipped as changing no pixel (RasterStats::dropped)
   uint64_t fragments = 0;      // RasterStats::fragments
   uint64_t paired_quads = 0;   // RasterStats::paired_quads
   double build_seconds = 0;    // traversal and DrawList generation
