@@ -31,9 +31,11 @@ namespace {
 AVX2 __m256 select(__m256 mask, __m256 if_true, __m256 if_false) { return _mm256_blendv_ps(if_false, if_true, mask); }
 
 AVX2 __m256 clamp01_v(__m256 v) {
-  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01().
-  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
-  return select(_mm256_cmp_ps(v, zero, _CMP_GT_OQ), select(_mm256_cmp_ps(v, one, _CMP_LT_OQ), v, one), zero);
+  // v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0, exactly as clamp01(): vminps
+  // returns its second operand unless the first is below it, so min(1, v)
+  // is v itself when v is NaN, below 1 or a zero; then max(m, 0) is +0
+  // exactly when v is not above 0 (NaN and -0 included).
+  return _mm256_max_ps(_mm256_min_ps(_mm256_set1_ps(1.0f), v), _mm256_setzero_ps());
 }
 
 // square_cdf()'s per-line constants: everything but c depends on the
@@ -123,7 +125,7 @@ struct LineKernel {
     const __m256 between_ends =
         _mm256_and_ps(_mm256_cmp_ps(umin, zero, _CMP_GE_OQ), _mm256_cmp_ps(umax, len, _CMP_LE_OQ));
     __m256 area = _mm256_sub_ps(square_cdf_v(k, _mm256_add_ps(on, hw)), square_cdf_v(k, _mm256_sub_ps(on, hw)));
-    area = select(_mm256_cmp_ps(area, zero, _CMP_GT_OQ), area, zero);
+    area = _mm256_max_ps(area, zero);  // area > 0 ? area : 0
     __m256 cov = select(outside, zero, area);
     // Pixels an end crosses: the scalar polygon clip.
     int clipped = _mm256_movemask_ps(_mm256_andnot_ps(outside, _mm256_andnot_ps(between_ends, valid)));
@@ -141,7 +143,7 @@ struct LineKernel {
     // parameter(), line_color(), line_depth().
     const __m256 cx = _mm256_sub_ps(_mm256_add_ps(px, _mm256_set1_ps(0.5f)), x0);
     __m256 t = _mm256_div_ps(_mm256_add_ps(_mm256_mul_ps(cx, ux), cy_uy), len);
-    t = select(_mm256_cmp_ps(t, zero, _CMP_GT_OQ), select(_mm256_cmp_ps(t, one, _CMP_LT_OQ), t, one), zero);
+    t = clamp01_v(t);
     const __m256 omt = _mm256_sub_ps(one, t);
     for (int ch = 0; ch < 3; ++ch) c[ch] = clamp01_v(lerp_v(l.c0[ch], l.c1[ch], omt, t));
     c[3] = _mm256_mul_ps(clamp01_v(lerp_v(l.c0[3], l.c1[3], omt, t)), cov);
