@@ -188,3 +188,42 @@ TEST(NoopTriangles, ADrawListThatCanWriteNegativeZeroKeepsThem) {
   const Framebuffer first = render(dl, ColorFormat::Float32, RasterPath::Wide, nullptr);
   EXPECT_EQ(bits(first.plane_f32(0)[5 * 40 + 7]), bits(-0.0f)) << "the first quad should write -0";
 }
+
+// The framebuffer's own record of holding no -0 or NaN, which spares
+// rasterize() its scan: set by construction and clearing, kept by a call
+// that cannot write one, ended by a caller's plane access or by a call that
+// can write one; the next call then finds the -0 it wrote.
+TEST(NoopTriangles, TheFramebufferKnowsWhenItHoldsNoNegativeZero) {
+  Framebuffer fb(40, 30);
+  EXPECT_TRUE(fb.known_sign_clean());
+  fb.plane_f32(0)[0] = -0.0f;
+  EXPECT_FALSE(fb.known_sign_clean());
+  fb.clear_color({0.1f, 0.2f, 0.3f, 0.4f});
+  EXPECT_TRUE(fb.known_sign_clean());
+  RasterOptions o;
+  o.path = RasterPath::Wide;
+  rasterize(zero_alpha_quad(DrawList(40, 30)), fb, o);
+  EXPECT_TRUE(fb.known_sign_clean()) << "a sign-safe DrawList keeps it";
+  const Framebuffer copy = fb;
+  EXPECT_TRUE(copy.known_sign_clean());
+
+  // A DrawList that writes -0 (a float texture's -0 texel, no blending).
+  DrawList writes(40, 30);
+  const uint32_t t = writes.upload_texture(Texture::from_f32(TexFormat::Luminance, 1, 1, {-0.0f}));
+  PipelineState st;
+  st.texture_enable = true;
+  st.texture = t;
+  writes.set_state(st);
+  const Vertex v[4] = {{0, 0, 0.5f, 1, 1, 1, 1, 1, 0, 0},
+                       {40, 0, 0.5f, 1, 1, 1, 1, 1, 1, 0},
+                       {40, 30, 0.5f, 1, 1, 1, 1, 1, 1, 1},
+                       {0, 30, 0.5f, 1, 1, 1, 1, 1, 0, 1}};
+  writes.quads(v);
+  rasterize(writes, fb, o);
+  EXPECT_FALSE(fb.known_sign_clean());
+  EXPECT_EQ(bits(static_cast<const Framebuffer&>(fb).plane_f32(0)[5 * 40 + 7]), bits(-0.0f));
+  RasterStats s = rasterize(zero_alpha_quad(DrawList(40, 30)), fb, o);
+  EXPECT_EQ(s.dropped, 0u);
+  EXPECT_EQ(bits(static_cast<const Framebuffer&>(fb).plane_f32(0)[5 * 40 + 7]), bits(0.0f))
+      << "the zero-alpha quad over the -0 must be drawn, as the reference draws it";
+}

@@ -52,6 +52,7 @@ void Framebuffer::clear_color(const Rgba& c) {
     float v[4];
     for (int k = 0; k < 4; ++k) v[k] = c[k] > 0.0f ? (c[k] < 1.0f ? c[k] : 1.0f) : 0.0f;
     for (int k = 0; k < 4; ++k) std::fill_n(plane_f32(k), n, v[k]);
+    set_known_sign_clean(true);  // clamped: no -0, no NaN
   } else {
     uint8_t v[4];
     for (int k = 0; k < 4; ++k) v[k] = float_to_unorm8(c[k]);

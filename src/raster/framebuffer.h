@@ -7,8 +7,10 @@
 // pixels of one channel at once.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "raster/state.h"
@@ -43,13 +45,42 @@ class Framebuffer {
   size_t pixel_count() const { return size_t(width_) * size_t(height_); }
   // Bytes of the colour and depth planes.
   size_t memory_bytes() const { return f32_.size() * sizeof(float) + u8_.size() + depth_.size() * sizeof(float); }
-  // Channel plane k (0..3) of a Float32 / Unorm8 framebuffer.
-  float* plane_f32(int k) { return f32_.data() + size_t(k) * pixel_count(); }
+  // Channel plane k (0..3) of a Float32 / Unorm8 framebuffer. The
+  // non-const float planes end known_sign_clean().
+  float* plane_f32(int k) {
+    if (sign_clean_.load(std::memory_order_relaxed)) sign_clean_.store(false, std::memory_order_relaxed);
+    return f32_.data() + size_t(k) * pixel_count();
+  }
   const float* plane_f32(int k) const { return f32_.data() + size_t(k) * pixel_count(); }
   uint8_t* plane_u8(int k) { return u8_.data() + size_t(k) * pixel_count(); }
   const uint8_t* plane_u8(int k) const { return u8_.data() + size_t(k) * pixel_count(); }
   float* depth_data() { return depth_.data(); }
   const float* depth_data() const { return depth_.data(); }
+
+  // Whether, as far as the framebuffer knows, no float colour value is -0
+  // or NaN: true after construction and clear_color(), false after any
+  // non-const plane_f32(); rasterize() sets it back when its DrawList could
+  // write neither (raster/noop_fragments_p.h). It spares rasterize() a scan
+  // of the planes; it is never a claim about values a caller wrote.
+  bool known_sign_clean() const { return sign_clean_.load(std::memory_order_relaxed); }
+  void set_known_sign_clean(bool clean) { sign_clean_.store(clean, std::memory_order_relaxed); }
+
+  Framebuffer(const Framebuffer& o)
+      : width_(o.width_), height_(o.height_), format_(o.format_), f32_(o.f32_), u8_(o.u8_), depth_(o.depth_),
+        sign_clean_(o.known_sign_clean()) {}
+  Framebuffer(Framebuffer&& o) noexcept
+      : width_(o.width_), height_(o.height_), format_(o.format_), f32_(std::move(o.f32_)), u8_(std::move(o.u8_)),
+        depth_(std::move(o.depth_)), sign_clean_(o.known_sign_clean()) {}
+  Framebuffer& operator=(const Framebuffer& o) {
+    if (this != &o) *this = Framebuffer(o);
+    return *this;
+  }
+  Framebuffer& operator=(Framebuffer&& o) noexcept {
+    width_ = o.width_, height_ = o.height_, format_ = o.format_;
+    f32_ = std::move(o.f32_), u8_ = std::move(o.u8_), depth_ = std::move(o.depth_);
+    set_known_sign_clean(o.known_sign_clean());
+    return *this;
+  }
 
   // The colour plane's bytes (f32 or u8), for hashing and comparing.
   const uint8_t* color_bytes() const;
@@ -63,6 +94,8 @@ class Framebuffer {
   std::vector<float, BulkAllocator<float>> f32_;
   std::vector<uint8_t, BulkAllocator<uint8_t>> u8_;
   std::vector<float, BulkAllocator<float>> depth_;
+  // Written by the raster's threads (plane_f32()), hence atomic.
+  std::atomic<bool> sign_clean_{true};
 };
 
 // GL's conversion of a colour component to 8-bit unorm: clamp to [0, 1],

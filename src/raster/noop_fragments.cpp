@@ -48,12 +48,15 @@ bool sign_safe_state(const PipelineState& st, const Texture* tex) {
   return !st.blend_enable || (never_negative(st.blend_src) && never_negative(st.blend_dst));
 }
 
-bool noop_drop_allowed(const DrawList& dl, const Framebuffer& fb) {
-  if (fb.format() == ColorFormat::Unorm8) return true;
+bool all_states_sign_safe(const DrawList& dl) {
   for (const PipelineState& st : dl.states()) {
     const Texture* tex = st.texture_enable && st.texture < dl.textures().size() ? &dl.texture(st.texture) : nullptr;
     if (!sign_safe_state(st, tex)) return false;
   }
+  return true;
+}
+
+bool planes_sign_clean(const Framebuffer& fb) {
   // No -0 and no NaN: every value's bits at most +inf's.
   uint32_t worst = 0;
   for (int k = 0; k < 4; ++k) {

@@ -17,7 +17,7 @@
 // tier tests compare the two. A float framebuffer holding -0 or a NaN, or a
 // DrawList that could write a -0 (a -0 texel, an env colour outside [0, 1],
 // a blend factor that turns negative), turns the drop off for the whole
-// rasterize() call (noop_drop_allowed()). An 8-bit framebuffer is exact
+// rasterize() call. An 8-bit framebuffer is exact
 // either way: a pixel reads back as c / 255, and c / 255 * 1 + 0 rounds to c.
 #pragma once
 
@@ -45,9 +45,11 @@ inline bool zero_alpha(const TriangleSetup& t) {
 // negative (1 - dst and the saturate can, once dst exceeds 1).
 bool sign_safe_state(const PipelineState& st, const Texture* tex);
 
-// Whether rasterize() may drop zero-alpha triangles drawing dl into fb:
-// always for an 8-bit framebuffer; for a float one when every state of dl
-// is sign-safe and no value in fb is -0 or NaN (a scan of its planes).
-bool noop_drop_allowed(const DrawList& dl, const Framebuffer& fb);
+// Every state of dl is sign-safe.
+bool all_states_sign_safe(const DrawList& dl);
+
+// No value in fb's float colour planes is -0 or NaN (a scan of the planes;
+// Framebuffer::known_sign_clean() spares it when the framebuffer knows).
+bool planes_sign_clean(const Framebuffer& fb);
 
 }  // namespace refsplat::detail

@@ -181,7 +181,17 @@ class Rasterizer {
         drop_zero_alpha_[i] = detail::zero_alpha_is_noop(dl.states()[i], texture_of(dl.states()[i]));
         any_drop = any_drop || drop_zero_alpha_[i];
       }
-    if (any_drop && !detail::noop_drop_allowed(dl, fb)) drop_zero_alpha_.assign(dl.states().size(), 0);
+    // A float framebuffer must hold no -0 or NaN, and the DrawList must
+    // not be able to write one (noop_fragments_p.h). The framebuffer
+    // usually knows (it was cleared, or the last call could not write one);
+    // otherwise its planes are scanned.
+    if (fb.format() == ColorFormat::Float32) {
+      const Framebuffer& known = fb;
+      states_sign_safe_ = detail::all_states_sign_safe(dl);
+      start_sign_clean_ = known.known_sign_clean();
+      if (any_drop && states_sign_safe_ && !start_sign_clean_) start_sign_clean_ = detail::planes_sign_clean(known);
+      if (!(states_sign_safe_ && start_sign_clean_)) drop_zero_alpha_.assign(dl.states().size(), 0);
+    }
   }
 
   RasterStats run() {
@@ -216,6 +226,7 @@ class Rasterizer {
       }
     }
     flush();
+    if (fb_.format() == ColorFormat::Float32) fb_.set_known_sign_clean(start_sign_clean_ && states_sign_safe_);
     return stats_;
   }
 
@@ -520,6 +531,8 @@ class Rasterizer {
   std::vector<int> tile_of_x_, tile_of_y_;  // a pixel column's (row's) tile: x / ts_
   std::vector<detail::StateKernels> kernels_;  // per DrawList state
   std::vector<uint8_t> drop_zero_alpha_;       // per DrawList state: zero-alpha triangles change nothing
+  bool states_sign_safe_ = false;              // no state can write a -0 (float framebuffers)
+  bool start_sign_clean_ = false;              // the framebuffer held no -0 or NaN at the start
   const detail::SetupFunctions& setup_;         // the tier's set-up copy
   BatchVector<PendingPrim>& pending_;
   BatchVector<uint32_t>& slot_;
