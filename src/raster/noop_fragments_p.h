@@ -28,7 +28,8 @@
 namespace refsplat::detail {
 
 // True when every fragment of a triangle of state st whose alpha plane is
-// zero leaves its pixel unchanged (given noop_drop_allowed()).
+// zero leaves its pixel unchanged (given all_states_sign_safe() and a
+// framebuffer that holds no -0 or NaN).
 bool zero_alpha_is_noop(const PipelineState& st, const Texture* tex);
 
 // True when the triangle's alpha plane is zero everywhere (flat or
