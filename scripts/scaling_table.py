@@ -63,6 +63,14 @@ svg.append(f'<text x="{(L + W - R) / 2}" y="{H - 15}" text-anchor="middle">grid 
 svg.append(f'<text x="18" y="{(T + H - B) / 2}" transform="rotate(-90 18 {(T + H - B) / 2})" '
            'text-anchor="middle">frame time, 2 threads</text>')
 colours = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a"]
+# The end labels, pushed apart where the lines end close together (at 256³
+# the smaller images' times nearly meet), at least a text line apart.
+label_y = {}
+for p in sorted(pixels, key=lambda p: -rows[(max(n for n in sizes if (n, p) in rows), p)]["s"]):
+    y = py(rows[(max(n for n in sizes if (n, p) in rows), p)]["s"]) + 4
+    if label_y:
+        y = max(y, max(label_y.values()) + 14)
+    label_y[p] = y
 for i, p in enumerate(pixels):
     pts = [(px(n ** 3), py(rows[(n, p)]["s"])) for n in sizes if (n, p) in rows]
     c = colours[i % len(colours)]
@@ -70,7 +78,7 @@ for i, p in enumerate(pixels):
                (c, " ".join(f"{x:.1f},{y:.1f}" for x, y in pts)))
     for x, y in pts:
         svg.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3.5" fill="{c}"/>')
-    svg.append(f'<text x="{pts[-1][0] + 10:.1f}" y="{pts[-1][1] + 4:.1f}" fill="{c}">{p}² pixels</text>')
+    svg.append(f'<text x="{pts[-1][0] + 10:.1f}" y="{label_y[p]:.1f}" fill="{c}">{p}² pixels</text>')
 # The slope of a cost proportional to the points, for the eye.
 a, b = xs[0], xs[-1]
 ref = rows[(sizes[0], pixels[0])]["s"]

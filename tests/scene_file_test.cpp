@@ -31,9 +31,9 @@ TEST(SceneFile, DefaultsAndAFullScene) {
     "image": {"width": 320, "height": 200, "background": [1, 1, 1, 1], "framebuffer": "unorm8"},
     "opaque": {"planes": [{"center": [0.5, 0.5, 0], "normal": [0, 0, 1], "size": 2, "color": [0.5, 0.5, 0.5]}],
                "isosurface": {"field": "potential", "value": -3, "color": [1, 0, 0]}},
-    "seed": 7, "threads": 2, "drawlist_chunk_mb": 16})");
-  EXPECT_EQ(s.drawlist_chunk_bytes, size_t(16) << 20);
-  EXPECT_EQ(parse_scene("{}").drawlist_chunk_bytes, size_t(256) << 20);
+    "seed": 7, "threads": 2, "drawlist_chunk_mb": 48})");
+  EXPECT_EQ(s.drawlist_chunk_bytes, size_t(48) << 20);
+  EXPECT_EQ(parse_scene("{}").drawlist_chunk_bytes, size_t(16) << 20);
   EXPECT_EQ(s.procedural, "gravity");
   EXPECT_EQ(s.kind, SplatKind::GaussianMesh);
   EXPECT_EQ(s.kernel, KernelKind::Gaussian);

@@ -245,7 +245,8 @@ Scene parse(const json& root) {
   }
   s.seed = uint64_t(top.integer("seed", 0, INT64_MAX, 1));
   s.threads = int(top.integer("threads", 0, 1024, 0));
-  s.drawlist_chunk_bytes = size_t(top.integer("drawlist_chunk_mb", 0, 1 << 20, 256)) << 20;
+  const int64_t chunk_mb = top.integer("drawlist_chunk_mb", 0, 1 << 20, int64_t(s.drawlist_chunk_bytes >> 20));
+  s.drawlist_chunk_bytes = size_t(chunk_mb) << 20;
   return s;
 }
 
