@@ -33,7 +33,7 @@ TEST(SceneFile, DefaultsAndAFullScene) {
                "isosurface": {"field": "potential", "value": -3, "color": [1, 0, 0]}},
     "seed": 7, "threads": 2, "drawlist_chunk_mb": 48})");
   EXPECT_EQ(s.drawlist_chunk_bytes, size_t(48) << 20);
-  EXPECT_EQ(parse_scene("{}").drawlist_chunk_bytes, size_t(16) << 20);
+  EXPECT_EQ(parse_scene("{}").drawlist_chunk_bytes, size_t(64) << 20);
   EXPECT_EQ(s.procedural, "gravity");
   EXPECT_EQ(s.kind, SplatKind::GaussianMesh);
   EXPECT_EQ(s.kernel, KernelKind::Gaussian);

@@ -56,7 +56,7 @@ void add_raster_flags(CLI::App* cmd, RasterFlags& f, bool with_format = true) {
 void add_chunk_flag(CLI::App* cmd, int& mb) {
   cmd->add_option("--drawlist-chunk-mb", mb,
                   "draw the splats in DrawLists of about this many MiB, one after another, so that memory does not "
-                  "grow with the splat count (0: all at once; default: the scene's drawlist_chunk_mb, 16); the "
+                  "grow with the splat count (0: all at once; default: the scene's drawlist_chunk_mb, 64); the "
                   "same image either way")
       ->check(CLI::Range(0, 1 << 20));
 }

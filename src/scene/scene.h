@@ -110,11 +110,12 @@ struct Scene {
   // bytes (the scene file's drawlist_chunk_mb, in MiB), each generated and
   // rasterized before the next, so that a frame's memory does not grow with
   // its splat count; 0: the whole DrawList at once. The image is the same
-  // bits either way. 16 MiB: each chunk reuses the blocks the one before it
+  // bits either way. 64 MiB: each chunk reuses the blocks the one before it
   // freed, so a frame touches fresh pages for one chunk only, and a first
   // touch is costly on the project's virtual machines; larger chunks were
-  // no faster (docs/performance.md, "The chunk's default size").
-  size_t drawlist_chunk_bytes = size_t(16) << 20;
+  // no faster, smaller ones slower on two threads (docs/performance.md,
+  // "The chunk's default size").
+  size_t drawlist_chunk_bytes = size_t(64) << 20;
 };
 
 // Every field the scene reads by name (derived ones included, so that the
