@@ -35,7 +35,11 @@ constexpr size_t kMaxBatchPrimitives = size_t(1) << 28;
 
 struct RasterOptions {
   int threads = 0;                    // worker threads; 0 = all hardware threads
-  int tile_size = 64;                 // square tiles, in pixels (4..kMaxTileSize)
+  // Square tiles, in pixels (4..kMaxTileSize). 128 drew one-thread frames
+  // 3-6 % faster than 64 (fewer primitives drawn in two tiles or more) and
+  // two-thread frames as fast, heavy tiles being cut into strips
+  // (docs/performance.md, "Tiles of 128 pixels"); the result never depends on it.
+  int tile_size = 128;
   // Bins are flushed after this many primitives. Small enough that a batch's
   // set-ups stay in cache: 8192 drew the tornado scenes 1.1-1.4x faster than
   // 65536 (docs/performance.md); the result never depends on it.
