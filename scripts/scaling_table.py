@@ -65,12 +65,10 @@ svg.append(f'<text x="18" y="{(T + H - B) / 2}" transform="rotate(-90 18 {(T + H
 colours = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a"]
 # The end labels, pushed apart where the lines end close together (at 256³
 # the smaller images' times nearly meet), at least a text line apart.
+end_y = {p: py(rows[(max(n for n in sizes if (n, p) in rows), p)]["s"]) + 4 for p in pixels}
 label_y = {}
-for p in sorted(pixels, key=lambda p: -rows[(max(n for n in sizes if (n, p) in rows), p)]["s"]):
-    y = py(rows[(max(n for n in sizes if (n, p) in rows), p)]["s"]) + 4
-    if label_y:
-        y = max(y, max(label_y.values()) + 14)
-    label_y[p] = y
+for p in sorted(pixels, key=lambda p: end_y[p]):  # top to bottom
+    label_y[p] = max([end_y[p]] + [y + 14 for y in label_y.values()])
 for i, p in enumerate(pixels):
     pts = [(px(n ** 3), py(rows[(n, p)]["s"])) for n in sizes if (n, p) in rows]
     c = colours[i % len(colours)]

@@ -54,10 +54,11 @@ void add_raster_flags(CLI::App* cmd, RasterFlags& f, bool with_format = true) {
 
 // The scene's drawlist_chunk_mb, overridden.
 void add_chunk_flag(CLI::App* cmd, int& mb) {
+  const std::string fallback = std::to_string(Scene{}.drawlist_chunk_bytes >> 20);  // the scene file's default
   cmd->add_option("--drawlist-chunk-mb", mb,
                   "draw the splats in DrawLists of about this many MiB, one after another, so that memory does not "
-                  "grow with the splat count (0: all at once; default: the scene's drawlist_chunk_mb, 64); the "
-                  "same image either way")
+                  "grow with the splat count (0: all at once; default: the scene's drawlist_chunk_mb, " +
+                      fallback + "); the same image either way")
       ->check(CLI::Range(0, 1 << 20));
 }
 
