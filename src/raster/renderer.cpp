@@ -109,7 +109,9 @@ static_assert(uint32_t(BinKind::Triangle) == uint32_t(PrimKind::Triangle) &&
 template <class T>
 using BatchVector = std::vector<T, BulkAllocator<T>>;
 
-struct ChunkBins {
+// A cache line of its own each: the two threads bin neighbouring chunks at
+// once, and every push_back writes its vector's end pointer.
+struct alignas(64) ChunkBins {
   std::vector<uint32_t> offsets;  // per tile, into ids (size tiles + 1)
   BatchVector<uint32_t> ids;      // (kind << 30) | index into the batch's setups
   BatchVector<std::pair<uint32_t, uint32_t>> scratch;  // (tile, id)
@@ -325,6 +327,9 @@ class Rasterizer {
       ChunkBins& b = bins_[k];
       b.scratch.clear();
       const size_t end = std::min(n, (k + 1) * kBinChunk);
+      // Counted here and stored once: neighbouring chunks' counters share a
+      // cache line, which the two threads would pass to and fro.
+      uint64_t chunk_culled = 0, chunk_dropped = 0, chunk_paired = 0;
       auto bin_entry = [&](BinKind kind, uint32_t index, const PixelRect& r) {
         const uint32_t id = (uint32_t(kind) << kKindShift) | index;
         const int tx0 = tile_of_x_[size_t(r.x0)], tx1 = tile_of_x_[size_t(r.x1)];
@@ -340,8 +345,8 @@ class Rasterizer {
       };
       for (size_t i = k * kBinChunk; i < end; ++i) {
         const PendingPrim& p = pending_[i];
-        if (!setup(p, slot_[i], dropped[k])) {
-          ++culled[k];
+        if (!setup(p, slot_[i], chunk_dropped)) {
+          ++chunk_culled;
           continue;
         }
         // The two halves of a quad drawn by a fast path: set up the second
@@ -353,8 +358,8 @@ class Rasterizer {
         bin(i);
         if (!pairable) continue;
         ++i;
-        if (!setup(pending_[i], slot_[i], dropped[k])) {
-          ++culled[k];
+        if (!setup(pending_[i], slot_[i], chunk_dropped)) {
+          ++chunk_culled;
           continue;
         }
         TriangleSetup& a = triangles_[slot_[i - 1]];
@@ -374,8 +379,9 @@ class Rasterizer {
           bin(i);
           continue;
         }
-        ++paired[k];
+        ++chunk_paired;
       }
+      culled[k] = chunk_culled, dropped[k] = chunk_dropped, paired[k] = chunk_paired;
       // Counting sort by tile; stable, so each bin keeps submission order.
       b.offsets.assign(tiles + 1, 0);
       for (const auto& e : b.scratch) ++b.offsets[e.first + 1];
