@@ -46,23 +46,33 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format) : width_(wid
 }
 
 void Framebuffer::clear_color(const Rgba& c) {
-  const size_t n = size_t(width_) * size_t(height_);
+  clear_color_rect(c, 0, 0, width_ - 1, height_ - 1);
+  if (format_ == ColorFormat::Float32) set_known_sign_clean(true);  // clamped: no -0, no NaN
+}
+
+void Framebuffer::clear_color_rect(const Rgba& c, int x0, int y0, int x1, int y1) {
+  const size_t n = size_t(x1 - x0 + 1);
   if (format_ == ColorFormat::Float32) {
     // GL clamps the clear colour to [0, 1].
     float v[4];
     for (int k = 0; k < 4; ++k) v[k] = c[k] > 0.0f ? (c[k] < 1.0f ? c[k] : 1.0f) : 0.0f;
-    for (int k = 0; k < 4; ++k) std::fill_n(plane_f32(k), n, v[k]);
-    set_known_sign_clean(true);  // clamped: no -0, no NaN
+    for (int k = 0; k < 4; ++k)
+      for (int y = y0; y <= y1; ++y)
+        std::fill_n(f32_.data() + size_t(k) * pixel_count() + size_t(y) * size_t(width_) + size_t(x0), n, v[k]);
   } else {
     uint8_t v[4];
     for (int k = 0; k < 4; ++k) v[k] = float_to_unorm8(c[k]);
-    for (int k = 0; k < 4; ++k) std::fill_n(plane_u8(k), n, v[k]);
+    for (int k = 0; k < 4; ++k)
+      for (int y = y0; y <= y1; ++y) std::fill_n(plane_u8(k) + size_t(y) * size_t(width_) + size_t(x0), n, v[k]);
   }
 }
 
-void Framebuffer::clear_depth(float d) {
+void Framebuffer::clear_depth(float d) { clear_depth_rect(d, 0, 0, width_ - 1, height_ - 1); }
+
+void Framebuffer::clear_depth_rect(float d, int x0, int y0, int x1, int y1) {
   d = d > 0.0f ? (d < 1.0f ? d : 1.0f) : 0.0f;
-  std::fill(depth_.begin(), depth_.end(), d);
+  for (int y = y0; y <= y1; ++y)
+    std::fill_n(depth_.data() + size_t(y) * size_t(width_) + size_t(x0), size_t(x1 - x0 + 1), d);
 }
 
 Rgba Framebuffer::color(int x, int y) const {

@@ -37,6 +37,10 @@ class Framebuffer {
 
   void clear_color(const Rgba& c);
   void clear_depth(float d);
+  // The pixels x0..x1 of rows y0..y1 only (a raster thread's cell), inside
+  // the framebuffer; leaves known_sign_clean() as it was.
+  void clear_color_rect(const Rgba& c, int x0, int y0, int x1, int y1);
+  void clear_depth_rect(float d, int x0, int y0, int x1, int y1);
 
   // Pixel colour as float (an 8-bit value c reads as c / 255).
   Rgba color(int x, int y) const;
