@@ -87,6 +87,8 @@ add_library(refsplat_raster STATIC
   src/raster/aliased_line_avx512.cpp
   src/raster/line_raster.cpp
   src/raster/renderer.cpp
+  src/raster/schedule_tiles.cpp
+  src/raster/schedule_cells.cpp
 )
 target_link_libraries(refsplat_raster PUBLIC refsplat_util PRIVATE TBB::tbb)
 

@@ -16,6 +16,7 @@ add_executable(refsplat_tests
   polygon16_test.cpp
   row_spans16_test.cpp
   setup_copies_test.cpp
+  cell_owners_test.cpp
   drawlist_file_test.cpp
   image_io_test.cpp
   golden_test.cpp

@@ -1,6 +1,6 @@
 // The determinism contract: seeded random DrawLists mixing every primitive
-// kind and state render to identical bytes for any thread count, tile size
-// and batch size, and the reference path equals the fast paths.
+// kind and state render to identical bytes for any thread count, tile size,
+// batch size and schedule, and the reference path equals the fast paths.
 #include <gtest/gtest.h>
 
 #include "io/image_hash.h"
@@ -28,16 +28,18 @@ void expect_all_configs_equal(const DrawList& dl, ColorFormat format, const std:
       {2, 128, 1 << 16}, {2, 16, 7},      {8, 64, 1},       {2, 8, 100},
   };
   for (const Config& c : configs)
-    for (RasterPath path : test::kAllPaths) {
-      RasterOptions opt;
-      opt.threads = c.threads;
-      opt.tile_size = c.tile;
-      opt.batch_primitives = c.batch;
-      opt.path = path;
-      if (test::same_pixels(ref, test::render(dl, format, opt))) continue;
-      ADD_FAILURE() << "threads " << c.threads << " tile " << c.tile << " batch " << c.batch << " " << to_string(path)
-                    << ": " << test::compare_renders(dl, format, base, opt, name);
-    }
+    for (RasterPath path : test::kAllPaths)
+      for (RasterSchedule schedule : {RasterSchedule::Tiles, RasterSchedule::Cells}) {
+        RasterOptions opt;
+        opt.threads = c.threads;
+        opt.tile_size = c.tile;
+        opt.batch_primitives = c.batch;
+        opt.path = path;
+        opt.schedule = schedule;
+        if (test::same_pixels(ref, test::render(dl, format, opt))) continue;
+        ADD_FAILURE() << "threads " << c.threads << " tile " << c.tile << " batch " << c.batch << " " << to_string(path)
+                      << " " << to_string(schedule) << ": " << test::compare_renders(dl, format, base, opt, name);
+      }
 }
 
 TEST(Determinism, RandomStreamsFloatFramebuffer) {
@@ -56,28 +58,38 @@ TEST(Determinism, RandomStreamsUnorm8Framebuffer) {
   }
 }
 
-// The counts too: with more than one thread the raster cuts a batch's heavy
-// tiles into strips of rows (renderer.cpp, plan_work()); a tile's primitives
-// still count once, and every fragment once.
-TEST(Determinism, CountsDoNotDependOnTheThreadCount) {
+// The counts too: with more than one thread the tile schedule cuts a batch's
+// heavy tiles into strips of rows (schedule_tiles.cpp, plan_work()), and the
+// cell schedule sets up a primitive in every thread it may reach
+// (schedule_cells.cpp); a tile's primitives still count once, every culled
+// or paired one once, and every fragment once.
+TEST(Determinism, CountsDoNotDependOnTheThreadCountOrSchedule) {
   for (uint64_t seed : {1, 2, 3}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const DrawList dl = test::random_drawlist(seed, 200, 150, 3000);
     RasterStats one;
+    bool first = true;
+    for (RasterSchedule schedule : {RasterSchedule::Tiles, RasterSchedule::Cells})
     for (int threads : {1, 2, 3, 8}) {
       RasterOptions opt;
       opt.threads = threads;
+      opt.schedule = schedule;
       Framebuffer fb(dl.width(), dl.height(), ColorFormat::Float32);
       const RasterStats s = rasterize(dl, fb, opt);
-      if (threads == 1) {
+      EXPECT_EQ(s.schedule, schedule);
+      if (first) {
         one = s;
+        first = false;
         EXPECT_GT(s.fragments, 0u);
         EXPECT_GT(s.fast_path_primitives, 0u);
+        EXPECT_GT(s.culled, 0u);
+        EXPECT_GT(s.paired_quads, 0u);
         continue;
       }
-      SCOPED_TRACE("threads " + std::to_string(threads));
+      SCOPED_TRACE(std::string(to_string(schedule)) + ", threads " + std::to_string(threads));
       EXPECT_EQ(s.primitives, one.primitives);
       EXPECT_EQ(s.culled, one.culled);
+      EXPECT_EQ(s.dropped, one.dropped);
       EXPECT_EQ(s.fragments, one.fragments);
       EXPECT_EQ(s.batches, one.batches);
       EXPECT_EQ(s.fast_path_primitives, one.fast_path_primitives);

@@ -33,6 +33,15 @@ RasterPath default_raster_path();
 constexpr int kMaxTileSize = 1024;
 constexpr size_t kMaxBatchPrimitives = size_t(1) << 28;
 
+// Who sets up and draws what (docs/performance.md, "The cell schedule"). Both
+// give the same bytes and the same RasterStats.
+enum class RasterSchedule : uint8_t {
+  Auto,   // cells for more than one thread when the DrawList's batches each cover a small part of the image, else tiles
+  Tiles,  // set-ups by chunk, then drawing by tile (heavy ones in strips), a barrier between, per batch
+  Cells,  // each thread owns a checkerboard of cells and walks the whole DrawList, never waiting
+};
+const char* to_string(RasterSchedule s);
+
 struct RasterOptions {
   int threads = 0;                    // worker threads; 0 = all hardware threads
   // Square tiles, in pixels (4..kMaxTileSize). 128 drew one-thread frames
@@ -45,6 +54,7 @@ struct RasterOptions {
   // 65536 (docs/performance.md); the result never depends on it.
   size_t batch_primitives = 8192;
   RasterPath path = default_raster_path();
+  RasterSchedule schedule = RasterSchedule::Auto;
   // The tiers other than the reference drop triangles whose fragments
   // provably leave every pixel unchanged: alpha 0 under "over" blending
   // (docs/raster.md, "Triangles that change nothing"). The image is the
@@ -62,6 +72,7 @@ struct RasterStats {
   uint64_t dropped = 0;     // dropped at setup as changing no pixel (RasterOptions::drop_noop_triangles)
   uint64_t fragments = 0;   // fragments that reached the per-fragment operations
   uint64_t batches = 0;
+  RasterSchedule schedule = RasterSchedule::Tiles;  // the one that ran (never Auto)
   uint64_t fast_path_primitives = 0;  // tile jobs (a primitive in one tile) drawn by a scalar or SIMD kernel
   uint64_t paired_quads = 0;          // quads drawn in one pass (TriangleSetup::paired, or a SIMD tier's quad kernel)
 };

@@ -1,0 +1,103 @@
+// Which raster thread owns which pixels, for the cell schedule (private
+// header; renderer.cpp, RasterSchedule::Cells).
+//
+// The framebuffer is cut into cells: bands of `rows` rows, each cut at the
+// tile columns. Cell (band, column) belongs to thread (band + column) mod
+// threads for the whole rasterize() call, a checkerboard. Each thread walks
+// the whole DrawList, sets up the primitives that may reach its cells and
+// draws them there. No pixel, set-up or bin is written by one thread and read
+// by another: on this project's machine the tile schedule (set-ups by chunk,
+// drawing by tile, a barrier between) spent twice the set-up CPU time and
+// 30 % more drawing time on two threads than on one in a texture-splat frame
+// (docs/performance.md, "The cell schedule").
+//
+// A band is a whole divisor of the tile size, so a tile holds whole bands and
+// a primitive's per-tile counts (RasterStats::fast_path_primitives) are kept
+// once whatever the thread count.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace refsplat::detail {
+
+struct CellGrid {
+  int height = 1;  // framebuffer rows
+  int rows = 1;    // rows per band
+  int threads = 1;
+
+  // Bands of at most `max_rows` rows (a divisor of the tile size), and at
+  // least four a thread where the image is tall enough.
+  static CellGrid choose(int height, int tile_size, int threads, int max_rows) {
+    CellGrid g;
+    g.height = height;
+    g.threads = std::max(1, threads);
+    const int want = std::clamp(height / (4 * g.threads), 1, std::max(1, max_rows));
+    for (int d = std::min(want, tile_size); d >= 1; --d)
+      if (tile_size % d == 0) {
+        g.rows = d;
+        break;
+      }
+    return g;
+  }
+
+  int band_of(int row) const { return row / rows; }
+  int band_count() const { return (height + rows - 1) / rows; }
+  int owner(int band, int column) const { return (band + column) % threads; }
+  int first_row(int band) const { return band * rows; }
+  int last_row(int band) const { return std::min(height, (band + 1) * rows) - 1; }
+};
+
+// A range of rows (or columns) that holds every one a primitive's set-up can
+// give it (its box, before clipping), from its vertices' coordinates lo..hi
+// alone: [floor(lo - margin) - 1, floor(hi + margin) + 1], clamped to the
+// framebuffer's 0..size-1. `margin` is 0 for a triangle (pixels whose centres
+// lie between the snapped vertices), line_margin() for a line,
+// point_margin() for a point. Empty (first > last) when the range misses
+// the framebuffer. The set-up itself decides what is drawn: this range only
+// decides which threads run it (CellOwners.* check that it holds the box).
+//
+// Every raster thread computes it for every primitive, so it is float
+// arithmetic without a floor() call (the baseline x86-64 build has no
+// rounding instruction): lo and hi are clamped first to within size + 16 of
+// the framebuffer, which keeps every value below 2^16 and its float error
+// below 1/256 pixel, far inside the slack; a is then clamped to -2 or more,
+// so floor(a) is int(a + 2) - 2.
+struct Extent {
+  int first, last;
+  bool empty() const { return first > last; }
+};
+
+// lo and hi must not be NaN (callers test them); margin as extent_margin()
+// gives it.
+inline Extent conservative_extent(float lo, float hi, float margin, int size) {
+  const float near = float(size) + 16.0f, top = float(size) + 1.0f;
+  const float a = std::clamp(std::clamp(lo, -near, near) - margin, -2.0f, top);
+  const float b = std::clamp(std::clamp(hi, -near, near) + margin, -2.0f, top);
+  const int first = int(a + 2.0f) - 2 - 1, last = int(b + 2.0f) - 2 + 1;
+  return {std::max(first, 0), std::min(last, size - 1)};
+}
+
+// A smooth line's box is the pixels from one left of its rectangle's corners
+// (half its width from the segment) to one right; an aliased line's box
+// reaches 0.5 w + 2 from its ends, w its width rounded (at most the width +
+// 0.5, at least 1), with no pixel more, so the extent's own pixel of slack
+// takes 1 of those 2. Each margin has 1/64 pixel to spare for the float
+// rounding of the set-up's corners and of conservative_extent().
+inline double line_margin(float line_width, bool smooth) {
+  if (smooth) return 0.5 * double(line_width) * (1.0 + 1e-6) + 1.0 / 64;
+  return 0.5 * std::max(double(line_width) + 0.5, 1.0) + 1.0 + 1.0 / 64;
+}
+// A point's square reaches half its size, rounded, at least 1.
+inline double point_margin(float point_size) { return 0.5 * std::max(double(point_size) + 0.5, 1.0) + 1.0 / 64; }
+
+// A margin as conservative_extent() takes it: rounded up to a float, and a
+// NaN, negative, infinite or larger one as size + 8 (every pixel).
+inline float extent_margin(double margin, int size) {
+  const double cap = double(size) + 8.0;
+  if (!(margin >= 0.0) || margin > cap) return float(cap);
+  const float m = float(margin);
+  return double(m) < margin ? std::nextafter(m, 2.0f * m + 1.0f) : m;
+}
+
+}  // namespace refsplat::detail

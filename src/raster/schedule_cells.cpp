@@ -1,0 +1,326 @@
+// The cell schedule: each raster thread owns a checkerboard of cells of the
+// framebuffer for the whole call (cell_owners_p.h), walks the whole DrawList
+// in submission order, and sets up and draws only what may reach its cells.
+// The threads never wait for each other and share nothing they write. Each
+// pixel has one owner, which sees its primitives in submission order, so the
+// image does not depend on the thread count or the cells.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include <vector>
+
+#include "raster/schedule_p.h"
+#include "util/fp_env.h"
+
+namespace refsplat::detail {
+
+namespace {
+
+// Rows per band: 32 drew the two-thread tornado frames as fast as 16 and 64
+// (docs/performance.md, "The cell schedule").
+constexpr int kCellRows = 32;
+
+// One raster thread's working memory, kept between calls (one set per
+// thread): fresh allocations every frame cost page faults that measured
+// 10-15 % of a frame.
+struct ThreadBuffers {
+  BatchVector<PendingPrim> pending;
+  Setups setups;
+  BatchVector<std::pair<uint32_t, uint32_t>> scratch;  // (this thread's cell, bin entry)
+  BatchVector<uint32_t> ids;                           // bin entries by cell
+  std::vector<uint32_t> offsets;                       // per cell, into ids (size cells + 1)
+  std::vector<uint32_t> cursor;
+};
+
+// The cells and their owners, and each state's margins, for one call.
+struct Cells {
+  CellGrid grid;
+  std::vector<int> band_of_row;                         // a pixel row's band
+  std::vector<uint8_t> starts_tile;                     // per band: its first row is a tile's first row
+  std::vector<int> owner;                               // per cell (band * tiles_x + column): the thread that draws it
+  std::vector<uint32_t> local;                          // per cell: its index among its owner's cells
+  std::vector<float> line_x, line_y, point_x, point_y;  // per state: the margins (cell_owners_p.h)
+
+  Cells(const Frame& f, int threads) {
+    grid = CellGrid::choose(f.fb.height(), f.ts, threads, kCellRows);
+    band_of_row.resize(size_t(f.fb.height()));
+    for (int y = 0; y < f.fb.height(); ++y) band_of_row[size_t(y)] = grid.band_of(y);
+    starts_tile.resize(size_t(grid.band_count()));
+    for (int b = 0; b < grid.band_count(); ++b) starts_tile[size_t(b)] = grid.first_row(b) % f.ts == 0;
+    const size_t cells = size_t(grid.band_count()) * size_t(f.tiles_x);
+    owner.resize(cells);
+    local.resize(cells);
+    std::vector<uint32_t> owned(size_t(grid.threads), 0);
+    for (size_t c = 0; c < cells; ++c) {
+      owner[c] = grid.owner(int(c / size_t(f.tiles_x)), int(c % size_t(f.tiles_x)));
+      local[c] = owned[size_t(owner[c])]++;
+    }
+    for (const PipelineState& st : f.dl.states()) {
+      const double lm = line_margin(st.line_width, st.line_smooth), pm = point_margin(st.point_size);
+      line_x.push_back(extent_margin(lm, f.fb.width()));
+      line_y.push_back(extent_margin(lm, f.fb.height()));
+      point_x.push_back(extent_margin(pm, f.fb.width()));
+      point_y.push_back(extent_margin(pm, f.fb.height()));
+    }
+  }
+  size_t cell(int band, int column, int tiles_x) const { return size_t(band) * size_t(tiles_x) + size_t(column); }
+};
+
+// The pixels a primitive's set-up may give it; empty when it has none.
+struct Reach {
+  Extent x, y;
+  bool empty() const { return x.empty() || y.empty(); }
+};
+
+Reach reach_of(const Frame& f, const Cells& c, const PendingPrim& p) {
+  const int w = f.fb.width(), h = f.fb.height();
+  constexpr Reach kNone{{0, -1}, {0, -1}};
+  switch (p.kind) {
+    case PrimKind::Triangle: {
+      const Vertex* base = &f.dl.vertices()[p.vertex];
+      const Vertex &v0 = base[0], &v1 = base[p.sub == 2 ? 2 : 1], &v2 = base[p.sub == 2 ? 3 : 2];
+      // std::min and max pass a NaN on only in some argument positions.
+      if (v0.x != v0.x || v1.x != v1.x || v2.x != v2.x || v0.y != v0.y || v1.y != v1.y || v2.y != v2.y) return kNone;
+      return {conservative_extent(std::min({v0.x, v1.x, v2.x}), std::max({v0.x, v1.x, v2.x}), 0.0f, w),
+              conservative_extent(std::min({v0.y, v1.y, v2.y}), std::max({v0.y, v1.y, v2.y}), 0.0f, h)};
+    }
+    case PrimKind::Line: {
+      const LineVertex* v = &f.dl.line_vertices()[p.vertex];
+      if (v[0].x != v[0].x || v[1].x != v[1].x || v[0].y != v[0].y || v[1].y != v[1].y) return kNone;
+      return {conservative_extent(std::min(v[0].x, v[1].x), std::max(v[0].x, v[1].x), c.line_x[p.state], w),
+              conservative_extent(std::min(v[0].y, v[1].y), std::max(v[0].y, v[1].y), c.line_y[p.state], h)};
+    }
+    case PrimKind::Point: {
+      const LineVertex& v = f.dl.line_vertices()[p.vertex];
+      if (v.x != v.x || v.y != v.y) return kNone;
+      return {conservative_extent(v.x, v.x, c.point_x[p.state], w),
+              conservative_extent(v.y, v.y, c.point_y[p.state], h)};
+    }
+  }
+  return kNone;
+}
+
+// One raster thread. A batch of primitives is set up (those that may reach
+// its cells), binned by its cells and drawn cell by cell, so that a cell's
+// lines are drawn as runs and its pixels stay in cache.
+class CellWorker {
+ public:
+  CellWorker(Frame& f, const Cells& c, int thread, ThreadBuffers& b, bool reports)
+      : f_(f), c_(c), t_(thread), reports_(reports), b_(b), s_(b.setups) {
+    for (size_t cell = 0; cell < c.owner.size(); ++cell)
+      if (c.owner[cell] == thread) cells_.push_back(uint32_t(cell));
+    b_.pending.clear();
+  }
+
+  RasterStats run() {
+    for_each_primitive(
+        f_.dl,
+        [&](const PendingPrim& p) {
+          b_.pending.push_back(p);
+          if (b_.pending.size() >= f_.opt.batch_primitives) flush();
+        },
+        [&](const ClearValues& v) {
+          flush();
+          for (const uint32_t cell : cells_) {
+            const PixelRect r = rect_of(cell);
+            if (v.clear_color) f_.fb.clear_color_rect(v.color, r.x0, r.y0, r.x1, r.y1);
+            if (v.clear_depth) f_.fb.clear_depth_rect(v.depth, r.x0, r.y0, r.x1, r.y1);
+          }
+        });
+    flush();
+    return stats_;
+  }
+
+ private:
+  PixelRect rect_of(uint32_t cell) const {
+    const int band = int(cell / uint32_t(f_.tiles_x)), tx = int(cell % uint32_t(f_.tiles_x));
+    return {tx * f_.ts, c_.grid.first_row(band), std::min(f_.fb.width(), (tx + 1) * f_.ts) - 1, c_.grid.last_row(band)};
+  }
+
+  // The thread that counts a primitive as culled, dropped or paired: the
+  // owner of the cell of its reach's first pixel (of cell 0 when it has none).
+  int counter_of(const Reach& r) const {
+    if (r.empty()) return 0;
+    return c_.owner[c_.cell(c_.band_of_row[size_t(r.y.first)], f_.tile_of_x[size_t(r.x.first)], f_.tiles_x)];
+  }
+  bool reaches_me(const Reach& r) const {
+    if (r.empty()) return false;
+    const int b0 = c_.band_of_row[size_t(r.y.first)], b1 = c_.band_of_row[size_t(r.y.last)];
+    const int x0 = f_.tile_of_x[size_t(r.x.first)], x1 = f_.tile_of_x[size_t(r.x.last)];
+    // A row (or column) of as many cells as threads has one of each.
+    if (b1 - b0 + 1 >= c_.grid.threads || x1 - x0 + 1 >= c_.grid.threads) return true;
+    for (int b = b0; b <= b1; ++b)
+      for (int x = x0; x <= x1; ++x)
+        if (c_.owner[c_.cell(b, x, f_.tiles_x)] == t_) return true;
+    return false;
+  }
+
+  // Whether a primitive binned with this kind and state goes to a fast
+  // kernel, and as how many primitives (as draw_bin() counts them).
+  uint64_t fast_count(BinKind kind, uint32_t state) const {
+    const StateKernels& sk = f_.kernels[state];
+    switch (kind) {
+      case BinKind::Triangle:
+        return sk.triangle != nullptr ? 1 : 0;
+      case BinKind::Quad:
+        return 2;
+      case BinKind::Line:
+        return sk.lines != nullptr || sk.line != nullptr ? 1 : 0;
+      case BinKind::Point:
+        return 0;
+    }
+    return 0;
+  }
+
+  // Bins an entry into this thread's cells that box r meets. Each (primitive,
+  // tile) counts once in fast_path_primitives, as in the tile schedule: in
+  // the cell that holds the box's first row in that tile.
+  void bin(BinKind kind, uint32_t index, uint32_t state, const PixelRect& r) {
+    const uint32_t id = (uint32_t(kind) << kKindShift) | index;
+    const int x0 = f_.tile_of_x[size_t(r.x0)], x1 = f_.tile_of_x[size_t(r.x1)];
+    const int b0 = c_.band_of_row[size_t(r.y0)], b1 = c_.band_of_row[size_t(r.y1)];
+    const uint64_t fast = fast_count(kind, state);
+    for (int b = b0; b <= b1; ++b) {
+      const bool counts = fast != 0 && (b == b0 || c_.starts_tile[size_t(b)]);
+      for (int x = x0; x <= x1; ++x) {
+        const size_t cell = c_.cell(b, x, f_.tiles_x);
+        if (c_.owner[cell] != t_) continue;
+        b_.scratch.push_back({c_.local[cell], id});
+        if (counts) stats_.fast_path_primitives += fast;
+      }
+    }
+  }
+
+  void flush() {
+    const BatchVector<PendingPrim>& pending = b_.pending;
+    if (pending.empty()) return;
+    const size_t n = pending.size();
+    // Slots are taken in submission order, as many as this thread sets up.
+    if (s_.triangles.size() < n) s_.triangles.resize(n);
+    if (s_.lines.size() < n) s_.lines.resize(n);
+    if (s_.points.size() < n) s_.points.resize(n);
+    uint32_t slots[3] = {0, 0, 0};  // the next free slot of each PrimKind
+    b_.scratch.clear();
+    auto set_up = [&](const PendingPrim& p, uint32_t slot, bool counter) {
+      bool dropped = false;
+      if (setup_primitive(f_, p, slot, s_, dropped)) return true;
+      if (counter) {
+        ++stats_.culled;
+        if (dropped) ++stats_.dropped;
+      }
+      return false;
+    };
+    // One thread owns every pixel: no primitive needs its reach.
+    const bool all_mine = c_.grid.threads == 1;
+    for (size_t i = 0; i < n; ++i) {
+      const PendingPrim& p = pending[i];
+      const Reach own = all_mine ? Reach{} : reach_of(f_, c_, p);
+      const bool counter = all_mine || counter_of(own) == t_;
+      if (!pairable(f_, pending.data(), i, n)) {
+        if (!counter && !reaches_me(own)) continue;
+        const uint32_t slot = slots[size_t(p.kind)];
+        if (!set_up(p, slot, counter)) continue;
+        ++slots[size_t(p.kind)];
+        bin(BinKind(p.kind), slot, p.state, s_.box(p.kind, slot));
+        continue;
+      }
+      // A quad's halves: both or neither, so that every thread that sets up
+      // the first pairs it as the others do.
+      const PendingPrim& q = pending[i + 1];
+      const Reach own2 = all_mine ? Reach{} : reach_of(f_, c_, q);
+      const bool counter2 = all_mine || counter_of(own2) == t_;
+      if (!counter && !counter2 && !reaches_me(own) && !reaches_me(own2)) {
+        ++i;
+        continue;
+      }
+      const uint32_t slot = slots[0];
+      if (!set_up(p, slot, counter)) continue;  // the second half on its own, next
+      ++i;
+      TriangleSetup& a = s_.triangles[slot];
+      if (!set_up(q, slot + 1, counter2)) {
+        slots[0] = slot + 1;
+        bin(BinKind::Triangle, slot, p.state, a.box);
+        continue;
+      }
+      const TriangleSetup& second = s_.triangles[slot + 1];
+      if (join_halves(a, second)) {
+        slots[0] = slot + 1;
+        bin(BinKind::Triangle, slot, p.state, a.box);
+      } else if (f_.kernels[p.state].quad != nullptr) {
+        slots[0] = slot + 2;
+        bin(BinKind::Quad, slot, p.state, bounding(a.box, second.box));  // the second is the next slot
+      } else {
+        slots[0] = slot + 2;
+        bin(BinKind::Triangle, slot, p.state, a.box);
+        bin(BinKind::Triangle, slot + 1, q.state, second.box);
+        continue;
+      }
+      if (counter) ++stats_.paired_quads;
+    }
+    // Counting sort by cell; stable, so each cell keeps submission order.
+    const size_t cells = cells_.size();
+    b_.offsets.assign(cells + 1, 0);
+    for (const auto& e : b_.scratch) ++b_.offsets[e.first + 1];
+    for (size_t c = 0; c < cells; ++c) b_.offsets[c + 1] += b_.offsets[c];
+    b_.ids.resize(b_.scratch.size());
+    b_.cursor.assign(b_.offsets.begin(), b_.offsets.end() - 1);
+    for (const auto& e : b_.scratch) b_.ids[b_.cursor[e.first]++] = e.second;
+    uint64_t ignored = 0;  // counted at binning, per (primitive, tile)
+    for (size_t c = 0; c < cells; ++c)
+      if (b_.offsets[c + 1] > b_.offsets[c])
+        stats_.fragments +=
+            draw_bin(f_, s_, b_.ids.data(), b_.offsets[c], b_.offsets[c + 1], rect_of(cells_[c]), ignored);
+
+    stats_.primitives += n;
+    stats_.batches += 1;
+    if (reports_) f_.report(stats_.primitives);
+    b_.pending.clear();
+  }
+
+  Frame& f_;
+  const Cells& c_;
+  const int t_;
+  const bool reports_;  // runs on the calling thread: tells opt.progress
+  ThreadBuffers& b_;
+  Setups& s_;
+  std::vector<uint32_t> cells_;  // this thread's cells, in the order of their bins
+  RasterStats stats_;
+};
+
+}  // namespace
+
+RasterStats rasterize_cells(Frame& f, int threads) {
+  const Cells cells(f, threads);
+  const int calling = tbb::this_task_arena::current_thread_index();
+  std::vector<RasterStats> per_thread(static_cast<size_t>(threads));
+  // One task per cell owner; each walks the whole DrawList.
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, threads, 1),
+      [&](const tbb::blocked_range<int>& range) {
+        enforce_fp_environment();
+        thread_local ThreadBuffers buffers;
+        for (int t = range.begin(); t != range.end(); ++t) {
+          CellWorker w(f, cells, t, buffers, tbb::this_task_arena::current_thread_index() == calling);
+          per_thread[size_t(t)] = w.run();
+        }
+      },
+      tbb::simple_partitioner());
+  // Every thread saw every primitive and batch; each culled, dropped or
+  // paired primitive and each fast (primitive, tile) was counted by one.
+  RasterStats stats;
+  stats.primitives = per_thread[0].primitives;
+  stats.batches = per_thread[0].batches;
+  for (const RasterStats& s : per_thread) {
+    stats.culled += s.culled;
+    stats.dropped += s.dropped;
+    stats.fragments += s.fragments;
+    stats.fast_path_primitives += s.fast_path_primitives;
+    stats.paired_quads += s.paired_quads;
+  }
+  stats.culled -= stats.dropped;  // RasterStats::culled leaves the dropped out
+  return stats;
+}
+
+}  // namespace refsplat::detail

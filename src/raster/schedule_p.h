@@ -1,0 +1,284 @@
+// What the two raster schedules share (private header): the call's read-only
+// context, a primitive before set-up, the set-up of one, and the drawing of
+// one bin. schedule_tiles.cpp and schedule_cells.cpp decide who sets up and
+// draws what; renderer.cpp picks one of them per call.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "raster/cell_owners_p.h"
+#include "raster/fast_paths_p.h"
+#include "raster/noop_fragments_p.h"
+#include "raster/renderer.h"
+#include "raster/setup_functions_p.h"
+#include "raster/tile_raster_p.h"
+#include "util/bulk_allocator.h"
+
+namespace refsplat::detail {
+
+// A primitive of the current batch before setup.
+struct PendingPrim {
+  PrimKind kind;
+  uint8_t sub;      // 0: a triangle; a quad's halves: 1: v0 v1 v2, 2: v0 v2 v3 (both flat-shaded from v3)
+  uint32_t vertex;  // first vertex of the primitive in its vertex table
+  uint32_t state;
+};
+
+// A quad's halves are drawn together only inside one chunk of this many
+// primitives of a batch, so the pairs (and RasterStats::paired_quads) are the
+// same in both schedules and for every thread count.
+constexpr size_t kPairChunk = 2048;
+// Lines handed to a batch kernel at once (LineBatchFn): enough to fill its
+// passes with short lines' pixels.
+constexpr int kLineRun = 64;
+constexpr uint32_t kLinePrefetchAhead = 4;  // bin entries
+// A bin entry is (kind << kKindShift) | index into the batch's set-ups. A
+// primitive's entry has its PrimKind; Quad entries are the two triangles of
+// a quad that a quad kernel draws together (the index is the first's set-up,
+// the second's is the next).
+enum class BinKind : uint32_t { Triangle, Line, Point, Quad };
+constexpr uint32_t kKindShift = 30;
+constexpr uint32_t kIndexMask = (1u << kKindShift) - 1;
+static_assert(kMaxBatchPrimitives <= (size_t(1) << kKindShift), "bin entries must hold any batch index");
+static_assert(uint32_t(BinKind::Quad) < (1u << (32 - kKindShift)), "bin entries must hold every kind");
+static_assert(uint32_t(BinKind::Triangle) == uint32_t(PrimKind::Triangle) &&
+              uint32_t(BinKind::Line) == uint32_t(PrimKind::Line) &&
+              uint32_t(BinKind::Point) == uint32_t(PrimKind::Point));
+
+// The batch tables: bulk blocks, so that the large ones are huge pages (on
+// the project's virtual machines a 4 KB page's first touch costs about
+// 16 us: 36 ms for a 32,768-primitive batch's set-ups, in a process that
+// draws one frame).
+template <class T>
+using BatchVector = std::vector<T, BulkAllocator<T>>;
+
+// One batch's set-ups, by kind.
+struct Setups {
+  BatchVector<TriangleSetup> triangles;
+  BatchVector<LineSetup> lines;
+  BatchVector<PointSetup> points;
+
+  const PixelRect& box(PrimKind k, uint32_t index) const {
+    switch (k) {
+      case PrimKind::Triangle:
+        return triangles[index].box;
+      case PrimKind::Line:
+        return lines[index].box;
+      default:
+        return points[index].box;
+    }
+  }
+};
+
+// What every raster thread of one rasterize() call reads and none writes
+// (but `reported`, which only the calling thread touches).
+struct Frame {
+  const DrawList& dl;
+  Framebuffer& fb;
+  const RasterOptions& opt;
+  const SetupFunctions& setup;
+  int ts, tiles_x, tiles_y;
+  // Looked up, not divided: four integer divisions a primitive were a third
+  // of the binning in a line-bundle frame's profile.
+  std::vector<int> tile_of_x, tile_of_y;  // a pixel column's (row's) tile: x / ts
+  std::vector<StateKernels> kernels;      // per DrawList state
+  std::vector<uint8_t> drop_zero_alpha;   // per DrawList state: zero-alpha triangles change nothing
+  bool states_sign_safe = false;          // no state can write a -0 (float framebuffers)
+  bool start_sign_clean = false;          // the framebuffer held no -0 or NaN at the start
+  uint64_t total_primitives = 0;          // as RasterStats counts them (a quad is two triangles)
+  uint64_t reported = 0;                  // progress told so far
+
+  Frame(const DrawList& dl, Framebuffer& fb, const RasterOptions& opt);
+
+  const Texture* texture_of(const PipelineState& st) const {
+    if (!st.texture_enable || st.texture == kNoTexture || st.texture >= dl.textures().size()) return nullptr;
+    return &dl.texture(st.texture);
+  }
+  // Tells opt.progress, if it is set and `done` is news.
+  void report(uint64_t done) {
+    if (!opt.progress || done <= reported) return;
+    reported = done;
+    opt.progress(done, total_primitives);
+  }
+};
+
+// Calls prim(PendingPrim) for each primitive of the DrawList in submission
+// order, and clear(ClearValues) at each Clear.
+template <class OnPrim, class OnClear>
+void for_each_primitive(const DrawList& dl, OnPrim&& prim, OnClear&& clear) {
+  uint32_t state = 0;
+  for (const Command& c : dl.commands()) {
+    switch (c.op) {
+      case Op::Clear:
+        clear(dl.clears()[c.index]);
+        break;
+      case Op::SetState:
+        state = c.index;
+        break;
+      case Op::UploadTexture:
+        break;  // textures are immutable and live in the DrawList
+      case Op::Triangles:
+        for (uint32_t i = 0; i < c.count; i += 3) prim(PendingPrim{PrimKind::Triangle, 0, c.index + i, state});
+        break;
+      case Op::Quads:
+        for (uint32_t i = 0; i < c.count; i += 4) {
+          prim(PendingPrim{PrimKind::Triangle, 1, c.index + i, state});
+          prim(PendingPrim{PrimKind::Triangle, 2, c.index + i, state});
+        }
+        break;
+      case Op::Lines:
+        for (uint32_t i = 0; i < c.count; i += 2) prim(PendingPrim{PrimKind::Line, 0, c.index + i, state});
+        break;
+      case Op::Points:
+        for (uint32_t i = 0; i < c.count; ++i) prim(PendingPrim{PrimKind::Point, 0, c.index + i, state});
+        break;
+    }
+  }
+}
+
+// Whether primitive i of a batch and the next are the two halves of a quad
+// that a fast path draws in one pass.
+inline bool pairable(const Frame& f, const PendingPrim* batch, size_t i, size_t n) {
+  const PendingPrim& p = batch[i];
+  const size_t chunk_end = std::min(n, (i / kPairChunk + 1) * kPairChunk);
+  return p.sub == 1 && i + 1 < chunk_end && batch[i + 1].sub == 2 && batch[i + 1].vertex == p.vertex &&
+         f.kernels[p.state].triangle != nullptr;
+}
+
+// Sets up primitive p into slot `index` of its kind's table. False when it
+// is culled, or dropped as changing nothing (then `dropped` is set).
+inline bool setup_primitive(const Frame& f, const PendingPrim& p, uint32_t index, Setups& out, bool& dropped) {
+  const PipelineState& st = f.dl.states()[p.state];
+  switch (p.kind) {
+    case PrimKind::Triangle: {
+      const Vertex* base = &f.dl.vertices()[p.vertex];
+      const Vertex* v[3];
+      const Vertex* provoking;
+      if (p.sub == 0) {
+        v[0] = base, v[1] = base + 1, v[2] = base + 2, provoking = base + 2;
+      } else if (p.sub == 1) {
+        v[0] = base, v[1] = base + 1, v[2] = base + 2, provoking = base + 3;
+      } else {
+        v[0] = base, v[1] = base + 2, v[2] = base + 3, provoking = base + 3;
+      }
+      TriangleSetup& t = out.triangles[index];
+      if (!f.setup.triangle(v, *provoking, st, f.texture_of(st), f.fb.width(), f.fb.height(), p.state, t)) return false;
+      if (f.drop_zero_alpha[p.state] && zero_alpha(t)) {
+        dropped = true;
+        return false;
+      }
+      return true;
+    }
+    case PrimKind::Line: {
+      const LineVertex* v = &f.dl.line_vertices()[p.vertex];
+      return f.setup.line(v[0], v[1], st, f.fb.width(), f.fb.height(), p.state, out.lines[index]);
+    }
+    case PrimKind::Point:
+      return f.setup.point(f.dl.line_vertices()[p.vertex], st, f.fb.width(), f.fb.height(), p.state, out.points[index]);
+  }
+  return false;
+}
+
+// Joins the second half of a quad into the first when their planes are the
+// same bits (TriangleSetup::paired): true then, and the first is drawn alone.
+inline bool join_halves(TriangleSetup& a, const TriangleSetup& second) {
+  if (!same_attributes(a, second)) return false;
+  a.paired = true;
+  std::copy(second.ea, second.ea + 3, a.ea2);
+  std::copy(second.eb, second.eb + 3, a.eb2);
+  std::copy(second.ec, second.ec + 3, a.ec2);
+  a.box = bounding(a.box, second.box);
+  return true;
+}
+
+// The first two cache lines of a line's set-up (all an aliased line reads;
+// the smooth run kernel fetches the rest itself), a few bin entries ahead: a
+// tile's lines are scattered over its batch's set-ups, which outgrow the L2,
+// and the first read of each missed.
+inline void prefetch_line(const Setups& s, uint32_t id) {
+  if (BinKind(id >> kKindShift) != BinKind::Line) return;
+  const char* p = reinterpret_cast<const char*>(&s.lines[id & kIndexMask]);
+  __builtin_prefetch(p);
+  __builtin_prefetch(p + 64);
+}
+
+// Draws bin entries ids[begin, end) in order, clipped to `clip`; returns the
+// fragments, and adds to `fast` the primitives a fast kernel drew.
+inline uint64_t draw_bin(const Frame& f, const Setups& s, const uint32_t* ids, uint32_t begin, uint32_t end,
+                         const PixelRect& clip, uint64_t& fast) {
+  Framebuffer& fb = f.fb;
+  uint64_t nf = 0;
+  for (uint32_t e = begin; e < end; ++e) {
+    if (e + kLinePrefetchAhead < end) prefetch_line(s, ids[e + kLinePrefetchAhead]);
+    const uint32_t id = ids[e];
+    const uint32_t index = id & kIndexMask;
+    switch (BinKind(id >> kKindShift)) {
+      case BinKind::Triangle: {
+        const TriangleSetup& t = s.triangles[index];
+        const PipelineState& st = f.dl.states()[t.state];
+        const StateKernels& sk = f.kernels[t.state];
+        if (sk.triangle != nullptr) {
+          nf += sk.triangle(t, st, f.texture_of(st), sk.taps, fb, clip);
+          ++fast;
+        } else {
+          nf += raster_triangle_reference(t, st, f.texture_of(st), fb, clip);
+        }
+        break;
+      }
+      case BinKind::Line: {
+        const LineSetup& l = s.lines[index];
+        const PipelineState& st = f.dl.states()[l.state];
+        if (LineBatchFn fn = f.kernels[l.state].lines) {
+          // The run of lines that follows and that this kernel draws, at
+          // once. The run may cross states: the kernel reads only its class
+          // (blend, depth, format), and the table gives it to a state only
+          // if it draws that state's lines.
+          const LineSetup* run[kLineRun] = {&l};
+          int count = 1;
+          for (; count < kLineRun && e + 1 < end; ++count, ++e) {
+            const uint32_t next = ids[e + 1];
+            if (BinKind(next >> kKindShift) != BinKind::Line) break;
+            const LineSetup& nl = s.lines[next & kIndexMask];
+            if (f.kernels[nl.state].lines != fn) break;
+            run[count] = &nl;
+          }
+          nf += fn(run, count, st, fb, clip);
+          fast += uint64_t(count);
+        } else if (LineRasterFn fn = f.kernels[l.state].line) {
+          nf += fn(l, st, fb, clip);
+          ++fast;
+        } else {
+          nf += raster_line(l, st, fb, clip);
+        }
+        break;
+      }
+      case BinKind::Quad: {
+        const TriangleSetup& t = s.triangles[index];
+        const PipelineState& st = f.dl.states()[t.state];
+        const StateKernels& sk = f.kernels[t.state];
+        nf += sk.quad(t, s.triangles[index + 1], st, f.texture_of(st), sk.taps, fb, clip);
+        fast += 2;
+        break;
+      }
+      case BinKind::Point: {
+        const PointSetup& p = s.points[index];
+        nf += raster_point(p, f.dl.states()[p.state], fb, clip);
+        break;
+      }
+    }
+  }
+  return nf;
+}
+
+// The two schedules (RasterSchedule); each returns the call's statistics.
+RasterStats rasterize_tiles(Frame& f, int threads);
+RasterStats rasterize_cells(Frame& f, int threads);
+// Whether the DrawList's batches each cover a small part of the image (the
+// octree's drawing order does), which the cell schedule draws faster on more
+// than one thread; the tile schedule is faster for batches spread over it.
+bool batches_are_local(const Frame& f);
+
+}  // namespace refsplat::detail
