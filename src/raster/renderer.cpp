@@ -124,6 +124,7 @@ bool batches_are_local(const Frame& f) {
   };
   std::vector<Bounds> batches;
   uint64_t prim = 0;  // primitives before the command
+  uint64_t next = 0;  // the next primitive to sample (a DrawList may draw one quad a command)
   auto sample = [&](uint64_t index, float x, float y) {
     if (!(x == x) || !(y == y)) return;
     const size_t b = size_t(index / f.opt.batch_primitives);
@@ -154,7 +155,8 @@ bool batches_are_local(const Frame& f) {
     }
     const uint64_t groups = c.count / verts;
     const uint64_t step = std::max<uint64_t>(1, kStride / prims);
-    for (uint64_t g = 0; g < groups; g += step) {
+    for (uint64_t g = next > prim ? (next - prim + prims - 1) / prims : 0; g < groups; g += step) {
+      next = prim + g * prims + kStride;
       const uint32_t v = c.index + uint32_t(g * verts);
       if (lines) {
         const LineVertex& lv = f.dl.line_vertices()[v];

@@ -11,6 +11,7 @@
 
 #include <vector>
 
+#include "raster/cell_owners_p.h"
 #include "raster/schedule_p.h"
 #include "util/fp_env.h"
 
@@ -115,21 +116,13 @@ class CellWorker {
   }
 
   RasterStats run() {
-    for_each_primitive(
-        f_.dl,
-        [&](const PendingPrim& p) {
-          b_.pending.push_back(p);
-          if (b_.pending.size() >= f_.opt.batch_primitives) flush();
-        },
-        [&](const ClearValues& v) {
-          flush();
-          for (const uint32_t cell : cells_) {
-            const PixelRect r = rect_of(cell);
-            if (v.clear_color) f_.fb.clear_color_rect(v.color, r.x0, r.y0, r.x1, r.y1);
-            if (v.clear_depth) f_.fb.clear_depth_rect(v.depth, r.x0, r.y0, r.x1, r.y1);
-          }
-        });
-    flush();
+    for_each_batch(f_.dl, b_.pending, f_.opt.batch_primitives, [&] { flush(); }, [&](const ClearValues& v) {
+      for (const uint32_t cell : cells_) {
+        const PixelRect r = rect_of(cell);
+        if (v.clear_color) f_.fb.clear_color_rect(v.color, r.x0, r.y0, r.x1, r.y1);
+        if (v.clear_depth) f_.fb.clear_depth_rect(v.depth, r.x0, r.y0, r.x1, r.y1);
+      }
+    });
     return stats_;
   }
 

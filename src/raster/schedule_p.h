@@ -9,7 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "raster/cell_owners_p.h"
 #include "raster/fast_paths_p.h"
 #include "raster/noop_fragments_p.h"
 #include "raster/renderer.h"
@@ -105,14 +104,22 @@ struct Frame {
   }
 };
 
-// Calls prim(PendingPrim) for each primitive of the DrawList in submission
-// order, and clear(ClearValues) at each Clear.
-template <class OnPrim, class OnClear>
-void for_each_primitive(const DrawList& dl, OnPrim&& prim, OnClear&& clear) {
+// Walks the DrawList in submission order, gathering its primitives into
+// `pending` in batches of at most `batch` primitives: flush() takes each
+// batch (and leaves `pending` empty), at the end, at a full batch and before
+// each Clear, which clear(ClearValues) then applies.
+template <class Flush, class OnClear>
+void for_each_batch(const DrawList& dl, BatchVector<PendingPrim>& pending, size_t batch, Flush&& flush,
+                    OnClear&& clear) {
+  auto push = [&](const PendingPrim& p) {
+    pending.push_back(p);
+    if (pending.size() >= batch) flush();
+  };
   uint32_t state = 0;
   for (const Command& c : dl.commands()) {
     switch (c.op) {
       case Op::Clear:
+        flush();
         clear(dl.clears()[c.index]);
         break;
       case Op::SetState:
@@ -121,22 +128,23 @@ void for_each_primitive(const DrawList& dl, OnPrim&& prim, OnClear&& clear) {
       case Op::UploadTexture:
         break;  // textures are immutable and live in the DrawList
       case Op::Triangles:
-        for (uint32_t i = 0; i < c.count; i += 3) prim(PendingPrim{PrimKind::Triangle, 0, c.index + i, state});
+        for (uint32_t i = 0; i < c.count; i += 3) push(PendingPrim{PrimKind::Triangle, 0, c.index + i, state});
         break;
       case Op::Quads:
         for (uint32_t i = 0; i < c.count; i += 4) {
-          prim(PendingPrim{PrimKind::Triangle, 1, c.index + i, state});
-          prim(PendingPrim{PrimKind::Triangle, 2, c.index + i, state});
+          push(PendingPrim{PrimKind::Triangle, 1, c.index + i, state});
+          push(PendingPrim{PrimKind::Triangle, 2, c.index + i, state});
         }
         break;
       case Op::Lines:
-        for (uint32_t i = 0; i < c.count; i += 2) prim(PendingPrim{PrimKind::Line, 0, c.index + i, state});
+        for (uint32_t i = 0; i < c.count; i += 2) push(PendingPrim{PrimKind::Line, 0, c.index + i, state});
         break;
       case Op::Points:
-        for (uint32_t i = 0; i < c.count; ++i) prim(PendingPrim{PrimKind::Point, 0, c.index + i, state});
+        for (uint32_t i = 0; i < c.count; ++i) push(PendingPrim{PrimKind::Point, 0, c.index + i, state});
         break;
     }
   }
+  flush();
 }
 
 // Whether primitive i of a batch and the next are the two halves of a quad

@@ -67,18 +67,10 @@ class TileScheduler {
   }
 
   RasterStats run() {
-    for_each_primitive(
-        f_.dl,
-        [&](const PendingPrim& p) {
-          b_.pending.push_back(p);
-          if (b_.pending.size() >= f_.opt.batch_primitives) flush();
-        },
-        [&](const ClearValues& c) {
-          flush();
-          if (c.clear_color) f_.fb.clear_color(c.color);
-          if (c.clear_depth) f_.fb.clear_depth(c.depth);
-        });
-    flush();
+    for_each_batch(f_.dl, b_.pending, f_.opt.batch_primitives, [&] { flush(); }, [&](const ClearValues& c) {
+      if (c.clear_color) f_.fb.clear_color(c.color);
+      if (c.clear_depth) f_.fb.clear_depth(c.depth);
+    });
     return stats_;
   }
 
