@@ -1,6 +1,7 @@
 // The cell schedule: each raster thread owns a checkerboard of cells of the
 // framebuffer for the whole call (cell_owners_p.h), walks the whole DrawList
-// in submission order, and sets up and draws only what may reach its cells.
+// in submission order, and sets up and draws only what may reach its cells
+// (each primitive's cells found once a call, before the threads start).
 // The threads never wait for each other and share nothing they write. Each
 // pixel has one owner, which sees its primitives in submission order, so the
 // image does not depend on the thread count or the cells.
@@ -103,13 +104,52 @@ Reach reach_of(const Frame& f, const Cells& c, const PendingPrim& p) {
   return kNone;
 }
 
+// The cells a primitive may reach (its Reach, as bands and tile columns),
+// or none (b0 > b1). Found once a call for every thread (cells_of_prims()):
+// each thread computing them for every primitive cost two threads a tenth
+// of a line-bundle frame's time, and would grow with the thread count.
+struct PrimCells {
+  uint16_t b0, b1, x0, x1;  // Framebuffer::kMaxSize rows or columns fit
+  bool empty() const { return b0 > b1; }
+};
+static_assert(Framebuffer::kMaxSize <= 65535, "PrimCells holds a band or column in 16 bits");
+
+PrimCells cells_of(const Frame& f, const Cells& c, const PendingPrim& p) {
+  const Reach r = reach_of(f, c, p);
+  if (r.empty()) return {1, 0, 0, 0};
+  return {uint16_t(c.band_of_row[size_t(r.y.first)]), uint16_t(c.band_of_row[size_t(r.y.last)]),
+          uint16_t(f.tile_of_x[size_t(r.x.first)]), uint16_t(f.tile_of_x[size_t(r.x.last)])};
+}
+
+// Every primitive's cells, in submission order (for_each_batch()'s), found
+// in parallel over the DrawList's commands.
+void cells_of_prims(const Frame& f, const Cells& c, BatchVector<PrimCells>& out) {
+  const std::vector<Command>& commands = f.dl.commands();
+  // Each command's first primitive, and its state.
+  std::vector<uint64_t> first(commands.size() + 1, 0);
+  std::vector<uint32_t> state_of(commands.size(), 0);
+  uint32_t state = 0;
+  for (size_t i = 0; i < commands.size(); ++i) {
+    if (commands[i].op == Op::SetState) state = commands[i].index;
+    state_of[i] = state;
+    first[i + 1] = first[i] + primitives_of(commands[i]);
+  }
+  out.resize(first.back());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, commands.size()), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t i = range.begin(); i != range.end(); ++i) {
+      PrimCells* dst = out.data() + first[i];
+      for_each_primitive(commands[i], state_of[i], [&](const PendingPrim& p) { *dst++ = cells_of(f, c, p); });
+    }
+  });
+}
+
 // One raster thread. A batch of primitives is set up (those that may reach
 // its cells), binned by its cells and drawn cell by cell, so that a cell's
 // lines are drawn as runs and its pixels stay in cache.
 class CellWorker {
  public:
-  CellWorker(Frame& f, const Cells& c, int thread, ThreadBuffers& b, bool reports)
-      : f_(f), c_(c), t_(thread), reports_(reports), b_(b), s_(b.setups) {
+  CellWorker(Frame& f, const Cells& c, const PrimCells* prims, int thread, ThreadBuffers& b, bool reports)
+      : f_(f), c_(c), t_(thread), reports_(reports), b_(b), s_(b.setups), prims_(prims) {
     for (size_t cell = 0; cell < c.owner.size(); ++cell)
       if (c.owner[cell] == thread) cells_.push_back(uint32_t(cell));
     b_.pending.clear();
@@ -133,19 +173,17 @@ class CellWorker {
   }
 
   // The thread that counts a primitive as culled, dropped or paired: the
-  // owner of the cell of its reach's first pixel (of cell 0 when it has none).
-  int counter_of(const Reach& r) const {
+  // owner of its first cell (of cell 0 when it has none).
+  int counter_of(const PrimCells& r) const {
     if (r.empty()) return 0;
-    return c_.owner[c_.cell(c_.band_of_row[size_t(r.y.first)], f_.tile_of_x[size_t(r.x.first)], f_.tiles_x)];
+    return c_.owner[c_.cell(r.b0, r.x0, f_.tiles_x)];
   }
-  bool reaches_me(const Reach& r) const {
+  bool reaches_me(const PrimCells& r) const {
     if (r.empty()) return false;
-    const int b0 = c_.band_of_row[size_t(r.y.first)], b1 = c_.band_of_row[size_t(r.y.last)];
-    const int x0 = f_.tile_of_x[size_t(r.x.first)], x1 = f_.tile_of_x[size_t(r.x.last)];
     // A row (or column) of as many cells as threads has one of each.
-    if (b1 - b0 + 1 >= c_.grid.threads || x1 - x0 + 1 >= c_.grid.threads) return true;
-    for (int b = b0; b <= b1; ++b)
-      for (int x = x0; x <= x1; ++x)
+    if (r.b1 - r.b0 + 1 >= c_.grid.threads || r.x1 - r.x0 + 1 >= c_.grid.threads) return true;
+    for (int b = r.b0; b <= r.b1; ++b)
+      for (int x = r.x0; x <= r.x1; ++x)
         if (c_.owner[c_.cell(b, x, f_.tiles_x)] == t_) return true;
     return false;
   }
@@ -205,11 +243,12 @@ class CellWorker {
       }
       return false;
     };
-    // One thread owns every pixel: no primitive needs its reach.
+    // One thread owns every pixel: no primitive needs its cells.
     const bool all_mine = c_.grid.threads == 1;
+    const PrimCells* batch_cells = all_mine ? nullptr : prims_ + done_;
     for (size_t i = 0; i < n; ++i) {
       const PendingPrim& p = pending[i];
-      const Reach own = all_mine ? Reach{} : reach_of(f_, c_, p);
+      const PrimCells own = all_mine ? PrimCells{} : batch_cells[i];
       const bool counter = all_mine || counter_of(own) == t_;
       if (!pairable(f_, pending.data(), i, n)) {
         if (!counter && !reaches_me(own)) continue;
@@ -222,7 +261,7 @@ class CellWorker {
       // A quad's halves: both or neither, so that every thread that sets up
       // the first pairs it as the others do.
       const PendingPrim& q = pending[i + 1];
-      const Reach own2 = all_mine ? Reach{} : reach_of(f_, c_, q);
+      const PrimCells own2 = all_mine ? PrimCells{} : batch_cells[i + 1];
       const bool counter2 = all_mine || counter_of(own2) == t_;
       if (!counter && !counter2 && !reaches_me(own) && !reaches_me(own2)) {
         ++i;
@@ -266,6 +305,7 @@ class CellWorker {
         stats_.fragments +=
             draw_bin(f_, s_, b_.ids.data(), b_.offsets[c], b_.offsets[c + 1], rect_of(cells_[c]), ignored);
 
+    done_ += n;
     stats_.primitives += n;
     stats_.batches += 1;
     if (reports_) f_.report(stats_.primitives);
@@ -279,6 +319,8 @@ class CellWorker {
   ThreadBuffers& b_;
   Setups& s_;
   std::vector<uint32_t> cells_;  // this thread's cells, in the order of their bins
+  const PrimCells* prims_;       // every primitive's cells (none with one thread)
+  size_t done_ = 0;              // primitives of earlier batches: the batch's first in prims_
   RasterStats stats_;
 };
 
@@ -286,6 +328,10 @@ class CellWorker {
 
 RasterStats rasterize_cells(Frame& f, int threads) {
   const Cells cells(f, threads);
+  thread_local BatchVector<PrimCells> prims;  // kept between calls, as ThreadBuffers
+  prims.clear();
+  if (threads > 1) cells_of_prims(f, cells, prims);
+  const PrimCells* prim_cells = prims.data();  // the calling thread's table, for every thread
   const int calling = tbb::this_task_arena::current_thread_index();
   std::vector<RasterStats> per_thread(static_cast<size_t>(threads));
   // One task per cell owner; each walks the whole DrawList.
@@ -295,7 +341,7 @@ RasterStats rasterize_cells(Frame& f, int threads) {
         enforce_fp_environment();
         thread_local ThreadBuffers buffers;
         for (int t = range.begin(); t != range.end(); ++t) {
-          CellWorker w(f, cells, t, buffers, tbb::this_task_arena::current_thread_index() == calling);
+          CellWorker w(f, cells, prim_cells, t, buffers, tbb::this_task_arena::current_thread_index() == calling);
           per_thread[size_t(t)] = w.run();
         }
       },

@@ -104,6 +104,48 @@ struct Frame {
   }
 };
 
+// The primitives of one drawing command in order, each given to fn as a
+// PendingPrim (a quad as its two halves); other commands give none.
+template <class Fn>
+void for_each_primitive(const Command& c, uint32_t state, Fn&& fn) {
+  switch (c.op) {
+    case Op::Triangles:
+      for (uint32_t i = 0; i < c.count; i += 3) fn(PendingPrim{PrimKind::Triangle, 0, c.index + i, state});
+      break;
+    case Op::Quads:
+      for (uint32_t i = 0; i < c.count; i += 4) {
+        fn(PendingPrim{PrimKind::Triangle, 1, c.index + i, state});
+        fn(PendingPrim{PrimKind::Triangle, 2, c.index + i, state});
+      }
+      break;
+    case Op::Lines:
+      for (uint32_t i = 0; i < c.count; i += 2) fn(PendingPrim{PrimKind::Line, 0, c.index + i, state});
+      break;
+    case Op::Points:
+      for (uint32_t i = 0; i < c.count; ++i) fn(PendingPrim{PrimKind::Point, 0, c.index + i, state});
+      break;
+    default:
+      break;
+  }
+}
+
+// How many primitives for_each_primitive() gives for c.
+inline uint64_t primitives_of(const Command& c) {
+  const uint64_t n = c.count;
+  switch (c.op) {
+    case Op::Triangles:
+      return (n + 2) / 3;
+    case Op::Quads:
+      return 2 * ((n + 3) / 4);
+    case Op::Lines:
+      return (n + 1) / 2;
+    case Op::Points:
+      return n;
+    default:
+      return 0;
+  }
+}
+
 // Walks the DrawList in submission order, gathering its primitives into
 // `pending` in batches of at most `batch` primitives: flush() takes each
 // batch (and leaves `pending` empty), at the end, at a full batch and before
@@ -117,31 +159,13 @@ void for_each_batch(const DrawList& dl, BatchVector<PendingPrim>& pending, size_
   };
   uint32_t state = 0;
   for (const Command& c : dl.commands()) {
-    switch (c.op) {
-      case Op::Clear:
-        flush();
-        clear(dl.clears()[c.index]);
-        break;
-      case Op::SetState:
-        state = c.index;
-        break;
-      case Op::UploadTexture:
-        break;  // textures are immutable and live in the DrawList
-      case Op::Triangles:
-        for (uint32_t i = 0; i < c.count; i += 3) push(PendingPrim{PrimKind::Triangle, 0, c.index + i, state});
-        break;
-      case Op::Quads:
-        for (uint32_t i = 0; i < c.count; i += 4) {
-          push(PendingPrim{PrimKind::Triangle, 1, c.index + i, state});
-          push(PendingPrim{PrimKind::Triangle, 2, c.index + i, state});
-        }
-        break;
-      case Op::Lines:
-        for (uint32_t i = 0; i < c.count; i += 2) push(PendingPrim{PrimKind::Line, 0, c.index + i, state});
-        break;
-      case Op::Points:
-        for (uint32_t i = 0; i < c.count; ++i) push(PendingPrim{PrimKind::Point, 0, c.index + i, state});
-        break;
+    if (c.op == Op::Clear) {
+      flush();
+      clear(dl.clears()[c.index]);
+    } else if (c.op == Op::SetState) {
+      state = c.index;
+    } else {
+      for_each_primitive(c, state, push);  // textures are immutable and live in the DrawList
     }
   }
   flush();
