@@ -20,9 +20,11 @@ namespace refsplat::detail {
 
 namespace {
 
-// Rows per band: 32 drew the two-thread tornado frames as fast as 16 and 64
-// (docs/performance.md, "The cell schedule").
-constexpr int kCellRows = 32;
+// Rows per band, at most: 64 drew every two-thread tornado frame 2-9 % faster
+// than 32 once each primitive's cells were found in one shared pass, and as
+// fast as 128 (docs/performance.md, "The cell schedule"). CellGrid::choose()
+// keeps four bands a thread where the image is tall enough.
+constexpr int kCellRows = 64;
 
 // One raster thread's working memory, kept between calls (one set per
 // thread): fresh allocations every frame cost page faults that measured
