@@ -29,13 +29,10 @@ constexpr int kCellRows = 64;
 // One raster thread's working memory, kept between calls (one set per
 // thread): fresh allocations every frame cost page faults that measured
 // 10-15 % of a frame.
-struct ThreadBuffers {
+// Its bins are its own cells, by their index among them.
+struct ThreadBuffers : Bins {
   BatchVector<PendingPrim> pending;
   Setups setups;
-  BatchVector<std::pair<uint32_t, uint32_t>> scratch;  // (this thread's cell, bin entry)
-  BatchVector<uint32_t> ids;                           // bin entries by cell
-  std::vector<uint32_t> offsets;                       // per cell, into ids (size cells + 1)
-  std::vector<uint32_t> cursor;
 };
 
 // The cells and their owners, and each state's margins, for one call.
@@ -293,14 +290,8 @@ class CellWorker {
       }
       if (counter) ++stats_.paired_quads;
     }
-    // Counting sort by cell; stable, so each cell keeps submission order.
     const size_t cells = cells_.size();
-    b_.offsets.assign(cells + 1, 0);
-    for (const auto& e : b_.scratch) ++b_.offsets[e.first + 1];
-    for (size_t c = 0; c < cells; ++c) b_.offsets[c + 1] += b_.offsets[c];
-    b_.ids.resize(b_.scratch.size());
-    b_.cursor.assign(b_.offsets.begin(), b_.offsets.end() - 1);
-    for (const auto& e : b_.scratch) b_.ids[b_.cursor[e.first]++] = e.second;
+    b_.sort(cells);
     uint64_t ignored = 0;  // counted at binning, per (primitive, tile)
     for (size_t c = 0; c < cells; ++c)
       if (b_.offsets[c + 1] > b_.offsets[c])

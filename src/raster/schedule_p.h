@@ -54,6 +54,25 @@ static_assert(uint32_t(BinKind::Triangle) == uint32_t(PrimKind::Triangle) &&
 template <class T>
 using BatchVector = std::vector<T, BulkAllocator<T>>;
 
+// One batch's bin entries, gathered as (bin, entry) pairs in submission order
+// and then sorted by bin: a counting sort, stable, so that each bin keeps
+// submission order. Bin k's entries are ids[offsets[k], offsets[k + 1]).
+struct Bins {
+  BatchVector<std::pair<uint32_t, uint32_t>> scratch;  // (bin, entry)
+  BatchVector<uint32_t> ids;                           // entries by bin: (kind << kKindShift) | set-up index
+  std::vector<uint32_t> offsets;                       // per bin, into ids (size bins + 1)
+  std::vector<uint32_t> cursor;
+
+  void sort(size_t bins) {
+    offsets.assign(bins + 1, 0);
+    for (const auto& e : scratch) ++offsets[e.first + 1];
+    for (size_t k = 0; k < bins; ++k) offsets[k + 1] += offsets[k];
+    ids.resize(scratch.size());
+    cursor.assign(offsets.begin(), offsets.end() - 1);
+    for (const auto& e : scratch) ids[cursor[e.first]++] = e.second;
+  }
+};
+
 // One batch's set-ups, by kind.
 struct Setups {
   BatchVector<TriangleSetup> triangles;

@@ -29,12 +29,8 @@ constexpr size_t kBinChunk = kPairChunk;
 
 // A cache line of its own each: the two threads bin neighbouring chunks at
 // once, and every push_back writes its vector's end pointer.
-struct alignas(64) ChunkBins {
-  std::vector<uint32_t> offsets;                       // per tile, into ids (size tiles + 1)
-  BatchVector<uint32_t> ids;                           // (kind << 30) | index into the batch's setups
-  BatchVector<std::pair<uint32_t, uint32_t>> scratch;  // (tile, id)
-  std::vector<uint32_t> cursor;
-};
+// The bins are the tiles.
+struct alignas(64) ChunkBins : Bins {};
 
 // One raster task: rows y0..y1 of a tile (the whole tile, or a strip of a
 // heavy one; first marks the tile's first strip).
@@ -145,13 +141,7 @@ class TileScheduler {
         ++chunk_paired;
       }
       culled[k] = chunk_culled, dropped[k] = chunk_dropped, paired[k] = chunk_paired;
-      // Counting sort by tile; stable, so each bin keeps submission order.
-      b.offsets.assign(tiles + 1, 0);
-      for (const auto& e : b.scratch) ++b.offsets[e.first + 1];
-      for (size_t t = 0; t < tiles; ++t) b.offsets[t + 1] += b.offsets[t];
-      b.ids.resize(b.scratch.size());
-      b.cursor.assign(b.offsets.begin(), b.offsets.end() - 1);
-      for (const auto& e : b.scratch) b.ids[b.cursor[e.first]++] = e.second;
+      b.sort(tiles);
     });
 
     plan_work(chunks, tiles);
