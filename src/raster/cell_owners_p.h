@@ -58,11 +58,11 @@ struct CellGrid {
 // decides which threads run it (CellOwners.* check that it holds the box).
 //
 // It is computed for every primitive of a call (once, in a pass that all
-// threads then read), so it is float arithmetic without a floor() call (the baseline x86-64 build has no
-// rounding instruction): lo and hi are clamped first to within size + 16 of
-// the framebuffer, which keeps every value below 2^16 and its float error
-// below 1/256 pixel, far inside the slack; a is then clamped to -2 or more,
-// so floor(a) is int(a + 2) - 2.
+// threads then read), so it is float arithmetic without a floor() call
+// (the baseline x86-64 build has no rounding instruction): lo and hi are
+// clamped first to within size + 16 of the framebuffer, which keeps every
+// value below 2^16 and its float error below 1/256 pixel, far inside the
+// slack; a is then clamped to -2 or more, so floor(a) is int(a + 2) - 2.
 struct Extent {
   int first, last;
   bool empty() const { return first > last; }

@@ -10,6 +10,7 @@
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include <cassert>
 #include <vector>
 
 #include "raster/cell_owners_p.h"
@@ -138,6 +139,7 @@ void cells_of_prims(const Frame& f, const Cells& c, BatchVector<PrimCells>& out)
     for (size_t i = range.begin(); i != range.end(); ++i) {
       PrimCells* dst = out.data() + first[i];
       for_each_primitive(commands[i], state_of[i], [&](const PendingPrim& p) { *dst++ = cells_of(f, c, p); });
+      assert(dst == out.data() + first[i + 1]);  // primitives_of() counts what for_each_primitive() gives
     }
   });
 }
