@@ -195,20 +195,13 @@ glm::vec3 hsv_to_rgb(glm::vec3 hsv) {
   const int i = std::min(5, int(h));
   const float f = h - float(i);
   const float p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  switch (i) {
-    case 0:
-      return {v, t, p};
-    case 1:
-      return {q, v, p};
-    case 2:
-      return {p, v, t};
-    case 3:
-      return {p, q, v};
-    case 4:
-      return {t, p, v};
-    default:
-      return {v, p, q};
-  }
+  // The sector's (r, g, b) picked from (v, p, q, t) by a table, not by a
+  // switch: a line bundle's jittered hues cross sectors at random, and the
+  // switch's jump mispredicted often enough to be 4 % of a bundle frame.
+  static constexpr unsigned char kPick[6][3] = {{0, 3, 1}, {2, 0, 1}, {1, 0, 3}, {1, 2, 0}, {3, 1, 0}, {0, 1, 2}};
+  const float vpqt[4] = {v, p, q, t};
+  const unsigned char* k = kPick[i < 0 ? 5 : i];  // (i < 0 only for a NaN hue: the switch's default)
+  return {vpqt[k[0]], vpqt[k[1]], vpqt[k[2]]};
 }
 
 glm::vec3 jitter_hsv(glm::vec3 hsv, glm::vec3 delta) {
