@@ -177,3 +177,39 @@ TEST(CellOwners, AutoTakesCellsForLocalBatches) {
 }
 
 }  // namespace
+
+// The cells' owners by cost: one run of consecutive cells a thread, every
+// cell owned, and no thread's cost above its even share by more than twice
+// the dearest cell, one for each end of its run (each cell counts one more
+// than its cost).
+TEST(CellOwners, BalancedOwnersAreRunsNearTheShare) {
+  using refsplat::detail::balanced_owners;
+  refsplat::test::Rng rng{11};
+  for (int round = 0; round < 2000; ++round) {
+    const size_t cells = 1 + rng.index(64);
+    const int threads = 1 + int(rng.index(9));
+    std::vector<uint64_t> cost(cells);
+    const int shape = int(rng.index(4));
+    for (uint64_t& c : cost)
+      c = shape == 0 ? 0 : shape == 1 ? rng.index(10) : shape == 2 ? rng.index(100000) : (rng.coin() ? 0 : rng.index(1 << 30));
+    const std::vector<int> owner = balanced_owners(cost, threads);
+    ASSERT_EQ(owner.size(), cells);
+    std::vector<uint64_t> load(size_t(threads), 0);
+    uint64_t total = 0, dearest = 0;
+    for (size_t k = 0; k < cells; ++k) {
+      ASSERT_GE(owner[k], 0);
+      ASSERT_LT(owner[k], threads);
+      if (k > 0) {
+        ASSERT_GE(owner[k], owner[k - 1]) << "not one run a thread";
+      }
+      load[size_t(owner[k])] += cost[k] + 1;
+      total += cost[k] + 1;
+      dearest = std::max(dearest, cost[k] + 1);
+    }
+    for (int t = 0; t < threads; ++t)
+      EXPECT_LE(load[size_t(t)], total / uint64_t(threads) + 2 * dearest) << "thread " << t << " of " << threads;
+  }
+  // Even costs: even runs.
+  const std::vector<int> even = balanced_owners(std::vector<uint64_t>(32, 5), 2);
+  EXPECT_EQ(std::count(even.begin(), even.end(), 0), 16);
+}

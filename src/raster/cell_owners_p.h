@@ -2,13 +2,14 @@
 // header; renderer.cpp, RasterSchedule::Cells).
 //
 // The framebuffer is cut into cells: bands of `rows` rows, each cut at the
-// tile columns. Cell (band, column) belongs to thread (band + column) mod
-// threads for the whole rasterize() call, a checkerboard. Each thread walks
-// the whole DrawList, sets up the primitives that may reach its cells and
-// draws them there. No pixel, set-up or bin is written by one thread and read
-// by another: on this project's machine the tile schedule (set-ups by chunk,
-// drawing by tile, a barrier between) spent twice the set-up CPU time and
-// 30 % more drawing time on two threads than on one in a texture-splat frame
+// tile columns. Each thread owns one run of consecutive cells, in band-major
+// order, for the whole rasterize() call, the runs cut by the cells'
+// estimated costs (balanced_owners()). Each thread walks the whole DrawList,
+// sets up the primitives that may reach its cells and draws them there. No
+// pixel, set-up or bin is written by one thread and read by another: on
+// this project's machine the tile schedule (set-ups by chunk, drawing by
+// tile, a barrier between) spent twice the set-up CPU time and 30 % more
+// drawing time on two threads than on one in a texture-splat frame
 // (docs/performance.md, "The cell schedule").
 //
 // A band is a whole divisor of the tile size, so a tile holds whole bands and
@@ -18,6 +19,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 namespace refsplat::detail {
 
@@ -43,10 +47,37 @@ struct CellGrid {
 
   int band_of(int row) const { return row / rows; }
   int band_count() const { return (height + rows - 1) / rows; }
-  int owner(int band, int column) const { return (band + column) % threads; }
   int first_row(int band) const { return band * rows; }
   int last_row(int band) const { return std::min(height, (band + 1) * rows) - 1; }
 };
+
+// Owners for cells by their estimated costs: each thread takes one run of
+// consecutive cells (in band-major order), the runs cut where the running
+// sum of costs comes nearest to each thread's even share. So a primitive is
+// set up by two threads only where it crosses a cut, and the threads' loads
+// differ by about one cell's cost. Only which thread draws a pixel depends
+// on the costs, never what is drawn there.
+inline std::vector<int> balanced_owners(std::span<const uint64_t> cost, int threads) {
+  const size_t n = cost.size();
+  std::vector<uint64_t> prefix(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + cost[i] + 1;  // + 1: no cell is free
+  std::vector<int> owner(n, 0);
+  size_t begin = 0;
+  for (int t = 0; t < threads; ++t) {
+    size_t end = n;
+    if (t + 1 < threads) {
+      // The cut nearest the share: prefix[end] within half a cell of it.
+      const uint64_t total = prefix[n], k = uint64_t(t + 1), m = uint64_t(threads);
+      const uint64_t share = total / m * k + total % m * k / m;  // floor(total * k / m), without overflow
+      end = size_t(std::lower_bound(prefix.begin() + std::ptrdiff_t(begin), prefix.end(), share) - prefix.begin());
+      if (end > begin && share - prefix[end - 1] < prefix[end] - share) --end;
+      end = std::min(end, n);
+    }
+    for (size_t i = begin; i < end; ++i) owner[i] = t;
+    begin = end;
+  }
+  return owner;
+}
 
 // A range of rows (or columns) that holds every one a primitive's set-up can
 // give it (its box, before clipping), from its vertices' coordinates lo..hi

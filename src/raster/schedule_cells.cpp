@@ -1,7 +1,8 @@
-// The cell schedule: each raster thread owns a checkerboard of cells of the
+// The cell schedule: each raster thread owns a run of cells of the
 // framebuffer for the whole call (cell_owners_p.h), walks the whole DrawList
-// in submission order, and sets up and draws only what may reach its cells
-// (each primitive's cells found once a call, before the threads start).
+// in submission order, and sets up and draws only what may reach its cells.
+// Each primitive's cells, and each cell's estimated cost, are found once a
+// call, before the threads start; the runs are cut by those costs.
 // The threads never wait for each other and share nothing they write. Each
 // pixel has one owner, which sees its primitives in submission order, so the
 // image does not depend on the thread count or the cells.
@@ -10,6 +11,7 @@
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cassert>
 #include <vector>
 
@@ -51,14 +53,7 @@ struct Cells {
     for (int y = 0; y < f.fb.height(); ++y) band_of_row[size_t(y)] = grid.band_of(y);
     starts_tile.resize(size_t(grid.band_count()));
     for (int b = 0; b < grid.band_count(); ++b) starts_tile[size_t(b)] = grid.first_row(b) % f.ts == 0;
-    const size_t cells = size_t(grid.band_count()) * size_t(f.tiles_x);
-    owner.resize(cells);
-    local.resize(cells);
-    std::vector<uint32_t> owned(size_t(grid.threads), 0);
-    for (size_t c = 0; c < cells; ++c) {
-      owner[c] = grid.owner(int(c / size_t(f.tiles_x)), int(c % size_t(f.tiles_x)));
-      local[c] = owned[size_t(owner[c])]++;
-    }
+    set_owners(std::vector<int>(size_t(grid.band_count()) * size_t(f.tiles_x), 0));
     for (const PipelineState& st : f.dl.states()) {
       const double lm = line_margin(st.line_width, st.line_smooth), pm = point_margin(st.point_size);
       line_x.push_back(extent_margin(lm, f.fb.width()));
@@ -68,6 +63,23 @@ struct Cells {
     }
   }
   size_t cell(int band, int column, int tiles_x) const { return size_t(band) * size_t(tiles_x) + size_t(column); }
+
+  // Each cell's owner (a run of cells a thread, balanced_owners()), and
+  // each thread's first cell and one past its last.
+  std::vector<size_t> run_begin, run_end;
+  void set_owners(std::vector<int> o) {
+    owner = std::move(o);
+    local.assign(owner.size(), 0);
+    run_begin.assign(size_t(grid.threads), owner.size());
+    run_end.assign(size_t(grid.threads), 0);
+    std::vector<uint32_t> owned(size_t(grid.threads), 0);
+    for (size_t c = 0; c < owner.size(); ++c) {
+      const size_t t = size_t(owner[c]);
+      local[c] = owned[t]++;
+      run_begin[t] = std::min(run_begin[t], c);
+      run_end[t] = c + 1;
+    }
+  }
 };
 
 // The pixels a primitive's set-up may give it; empty when it has none.
@@ -114,16 +126,46 @@ struct PrimCells {
 };
 static_assert(Framebuffer::kMaxSize <= 65535, "PrimCells holds a band or column in 16 bits");
 
-PrimCells cells_of(const Frame& f, const Cells& c, const PendingPrim& p) {
-  const Reach r = reach_of(f, c, p);
+PrimCells cells_of(const Cells& c, const Reach& r, const Frame& f) {
   if (r.empty()) return {1, 0, 0, 0};
   return {uint16_t(c.band_of_row[size_t(r.y.first)]), uint16_t(c.band_of_row[size_t(r.y.last)]),
           uint16_t(f.tile_of_x[size_t(r.x.first)]), uint16_t(f.tile_of_x[size_t(r.x.last)])};
 }
 
+// What drawing a primitive is estimated to cost in each cell it may reach:
+// the pixels of its reach there, and a set-up's worth more (about a bundle
+// line's few pixels); a triangle whose set-up will drop it (every corner
+// of alpha 0 where zero alpha changes nothing) only the set-up, in its
+// first cell. Only the balance of the threads depends on these numbers.
+constexpr uint64_t kSetupCost = 8;
+
+void add_cost(const Frame& f, const Cells& c, const PendingPrim& p, const Reach& r, const PrimCells& pc,
+              uint64_t* cost) {
+  if (pc.empty()) return;
+  if (p.kind == PrimKind::Triangle && f.drop_zero_alpha[p.state]) {
+    const Vertex* v = &f.dl.vertices()[p.vertex];
+    if (v[0].a == 0 && v[p.sub == 2 ? 2 : 1].a == 0 && v[p.sub == 2 ? 3 : 2].a == 0) {
+      cost[c.cell(pc.b0, pc.x0, f.tiles_x)] += kSetupCost;
+      return;
+    }
+  }
+  const auto area = [](int x0, int x1, int y0, int y1) { return uint64_t(x1 - x0 + 1) * uint64_t(y1 - y0 + 1); };
+  if (pc.b0 == pc.b1 && pc.x0 == pc.x1) {  // most primitives: one cell
+    cost[c.cell(pc.b0, pc.x0, f.tiles_x)] += area(r.x.first, r.x.last, r.y.first, r.y.last) + kSetupCost;
+    return;
+  }
+  for (int b = pc.b0; b <= pc.b1; ++b) {
+    const int y0 = std::max(r.y.first, c.grid.first_row(b)), y1 = std::min(r.y.last, c.grid.last_row(b));
+    for (int x = pc.x0; x <= pc.x1; ++x) {
+      const int x0 = std::max(r.x.first, x * f.ts), x1 = std::min(r.x.last, (x + 1) * f.ts - 1);
+      cost[c.cell(b, x, f.tiles_x)] += area(x0, x1, y0, y1) + kSetupCost;
+    }
+  }
+}
+
 // Every primitive's cells, in submission order (for_each_batch()'s), found
-// in parallel over the DrawList's commands.
-void cells_of_prims(const Frame& f, const Cells& c, BatchVector<PrimCells>& out) {
+// in parallel, and each cell's estimated cost (add_cost()).
+std::vector<uint64_t> cells_of_prims(const Frame& f, const Cells& c, BatchVector<PrimCells>& out) {
   const std::vector<Command>& commands = f.dl.commands();
   // Each command's first primitive, and its state.
   std::vector<uint64_t> first(commands.size() + 1, 0);
@@ -135,13 +177,34 @@ void cells_of_prims(const Frame& f, const Cells& c, BatchVector<PrimCells>& out)
     first[i + 1] = first[i] + primitives_of(commands[i]);
   }
   out.resize(first.back());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, commands.size()), [&](const tbb::blocked_range<size_t>& range) {
-    for (size_t i = range.begin(); i != range.end(); ++i) {
-      PrimCells* dst = out.data() + first[i];
-      for_each_primitive(commands[i], state_of[i], [&](const PendingPrim& p) { *dst++ = cells_of(f, c, p); });
-      assert(dst == out.data() + first[i + 1]);  // primitives_of() counts what for_each_primitive() gives
+  // One row of costs per arena slot, rows a cache line apart or more: the
+  // threads add to their own rows in every primitive.
+  const size_t cells = c.owner.size(), slots = size_t(tbb::this_task_arena::max_concurrency());
+  const size_t stride = (cells + 15) / 8 * 8;
+  std::vector<uint64_t> costs(slots * stride, 0);
+  // In ranges of primitives, not of commands: a texture-splat DrawList is a
+  // handful of commands of many thousand quads each.
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, first.back(), 4096), [&](const tbb::blocked_range<uint64_t>& range) {
+    uint64_t* cost = costs.data() + size_t(tbb::this_task_arena::current_thread_index()) * stride;
+    PrimCells* dst = out.data() + range.begin();
+    // The command that holds the range's first primitive, and those after.
+    size_t i = size_t(std::upper_bound(first.begin(), first.end(), range.begin()) - first.begin()) - 1;
+    for (uint64_t at = range.begin(); at < range.end(); ++i) {
+      const uint64_t end = std::min<uint64_t>(range.end(), first[i + 1]);
+      for_each_primitive_in(commands[i], state_of[i], at - first[i], end - first[i], [&](const PendingPrim& p) {
+        const Reach r = reach_of(f, c, p);
+        const PrimCells pc = cells_of(c, r, f);
+        add_cost(f, c, p, r, pc, cost);
+        *dst++ = pc;
+      });
+      at = end;
     }
+    assert(dst == out.data() + range.end());  // primitives_of() counts what for_each_primitive_in() gives
   });
+  std::vector<uint64_t> total(cells, 0);  // integer sums: the same in any order
+  for (size_t t = 0; t < slots; ++t)
+    for (size_t k = 0; k < cells; ++k) total[k] += costs[t * stride + k];
+  return total;
 }
 
 // One raster thread. A batch of primitives is set up (those that may reach
@@ -179,13 +242,13 @@ class CellWorker {
     if (r.empty()) return 0;
     return c_.owner[c_.cell(r.b0, r.x0, f_.tiles_x)];
   }
+  // Whether r's cells meet this thread's run of cells, band by band.
   bool reaches_me(const PrimCells& r) const {
     if (r.empty()) return false;
-    // A row (or column) of as many cells as threads has one of each.
-    if (r.b1 - r.b0 + 1 >= c_.grid.threads || r.x1 - r.x0 + 1 >= c_.grid.threads) return true;
+    const size_t lo = c_.run_begin[size_t(t_)], hi = c_.run_end[size_t(t_)];
+    if (c_.cell(r.b1, r.x1, f_.tiles_x) < lo || c_.cell(r.b0, r.x0, f_.tiles_x) >= hi) return false;
     for (int b = r.b0; b <= r.b1; ++b)
-      for (int x = r.x0; x <= r.x1; ++x)
-        if (c_.owner[c_.cell(b, x, f_.tiles_x)] == t_) return true;
+      if (c_.cell(b, r.x1, f_.tiles_x) >= lo && c_.cell(b, r.x0, f_.tiles_x) < hi) return true;
     return false;
   }
 
@@ -322,10 +385,10 @@ class CellWorker {
 }  // namespace
 
 RasterStats rasterize_cells(Frame& f, int threads) {
-  const Cells cells(f, threads);
+  Cells cells(f, threads);
   thread_local BatchVector<PrimCells> prims;  // kept between calls, as ThreadBuffers
   prims.clear();
-  if (threads > 1) cells_of_prims(f, cells, prims);
+  if (threads > 1) cells.set_owners(balanced_owners(cells_of_prims(f, cells, prims), threads));
   const PrimCells* prim_cells = prims.data();  // the calling thread's table, for every thread
   const int calling = tbb::this_task_arena::current_thread_index();
   std::vector<RasterStats> per_thread(static_cast<size_t>(threads));

@@ -123,32 +123,31 @@ struct Frame {
   }
 };
 
-// The primitives of one drawing command in order, each given to fn as a
-// PendingPrim (a quad as its two halves); other commands give none.
+// Primitives [first, last) of one drawing command in order, each given to fn
+// as a PendingPrim (a quad as its two halves, two primitives); other
+// commands give none.
 template <class Fn>
-void for_each_primitive(const Command& c, uint32_t state, Fn&& fn) {
+void for_each_primitive_in(const Command& c, uint32_t state, uint64_t first, uint64_t last, Fn&& fn) {
   switch (c.op) {
     case Op::Triangles:
-      for (uint32_t i = 0; i < c.count; i += 3) fn(PendingPrim{PrimKind::Triangle, 0, c.index + i, state});
+      for (uint64_t k = first; k < last; ++k) fn(PendingPrim{PrimKind::Triangle, 0, uint32_t(c.index + 3 * k), state});
       break;
     case Op::Quads:
-      for (uint32_t i = 0; i < c.count; i += 4) {
-        fn(PendingPrim{PrimKind::Triangle, 1, c.index + i, state});
-        fn(PendingPrim{PrimKind::Triangle, 2, c.index + i, state});
-      }
+      for (uint64_t k = first; k < last; ++k)
+        fn(PendingPrim{PrimKind::Triangle, uint8_t(1 + (k & 1)), uint32_t(c.index + 4 * (k >> 1)), state});
       break;
     case Op::Lines:
-      for (uint32_t i = 0; i < c.count; i += 2) fn(PendingPrim{PrimKind::Line, 0, c.index + i, state});
+      for (uint64_t k = first; k < last; ++k) fn(PendingPrim{PrimKind::Line, 0, uint32_t(c.index + 2 * k), state});
       break;
     case Op::Points:
-      for (uint32_t i = 0; i < c.count; ++i) fn(PendingPrim{PrimKind::Point, 0, c.index + i, state});
+      for (uint64_t k = first; k < last; ++k) fn(PendingPrim{PrimKind::Point, 0, uint32_t(c.index + k), state});
       break;
     default:
       break;
   }
 }
 
-// How many primitives for_each_primitive() gives for c.
+// How many primitives command c holds.
 inline uint64_t primitives_of(const Command& c) {
   const uint64_t n = c.count;
   switch (c.op) {
@@ -163,6 +162,12 @@ inline uint64_t primitives_of(const Command& c) {
     default:
       return 0;
   }
+}
+
+// The primitives of one drawing command in order.
+template <class Fn>
+void for_each_primitive(const Command& c, uint32_t state, Fn&& fn) {
+  for_each_primitive_in(c, state, 0, primitives_of(c), fn);
 }
 
 // Walks the DrawList in submission order, gathering its primitives into
