@@ -133,11 +133,14 @@ PrimCells cells_of(const Cells& c, const Reach& r, const Frame& f) {
 }
 
 // What drawing a primitive is estimated to cost in each cell it may reach:
-// the pixels of its reach there, and a set-up's worth more (about a bundle
-// line's few pixels); a triangle whose set-up will drop it (every corner
-// of alpha 0 where zero alpha changes nothing) only the set-up, in its
-// first cell. Only the balance of the threads depends on these numbers.
-constexpr uint64_t kSetupCost = 8;
+// for a triangle or point, the pixels of its reach there and a set-up's
+// worth more; for a line, its longer side there and kLineCost more, since a
+// bundle's lines of a few pixels each cost their set-up and passes more than
+// their pixels (a thread with 12 % more lines and the same fragments took
+// 20 % longer). A triangle whose set-up will drop it (every corner of alpha
+// 0 where zero alpha changes nothing) costs only the set-up, in its first
+// cell. Only the balance of the threads depends on these numbers.
+constexpr uint64_t kSetupCost = 8, kLineCost = 64;
 
 void add_cost(const Frame& f, const Cells& c, const PendingPrim& p, const Reach& r, const PrimCells& pc,
               uint64_t* cost) {
@@ -149,16 +152,20 @@ void add_cost(const Frame& f, const Cells& c, const PendingPrim& p, const Reach&
       return;
     }
   }
-  const auto area = [](int x0, int x1, int y0, int y1) { return uint64_t(x1 - x0 + 1) * uint64_t(y1 - y0 + 1); };
+  const bool line = p.kind == PrimKind::Line;
+  const auto area = [line](int x0, int x1, int y0, int y1) {
+    const uint64_t w = uint64_t(x1 - x0 + 1), h = uint64_t(y1 - y0 + 1);
+    return line ? std::max(w, h) + kLineCost : w * h + kSetupCost;
+  };
   if (pc.b0 == pc.b1 && pc.x0 == pc.x1) {  // most primitives: one cell
-    cost[c.cell(pc.b0, pc.x0, f.tiles_x)] += area(r.x.first, r.x.last, r.y.first, r.y.last) + kSetupCost;
+    cost[c.cell(pc.b0, pc.x0, f.tiles_x)] += area(r.x.first, r.x.last, r.y.first, r.y.last);
     return;
   }
   for (int b = pc.b0; b <= pc.b1; ++b) {
     const int y0 = std::max(r.y.first, c.grid.first_row(b)), y1 = std::min(r.y.last, c.grid.last_row(b));
     for (int x = pc.x0; x <= pc.x1; ++x) {
       const int x0 = std::max(r.x.first, x * f.ts), x1 = std::min(r.x.last, (x + 1) * f.ts - 1);
-      cost[c.cell(b, x, f.tiles_x)] += area(x0, x1, y0, y1) + kSetupCost;
+      cost[c.cell(b, x, f.tiles_x)] += area(x0, x1, y0, y1);
     }
   }
 }
