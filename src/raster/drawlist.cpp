@@ -61,7 +61,9 @@ void DrawList::set_state(const PipelineState& s) {
     index = uint32_t(states_.size() - 2);
   else
     index = add_state_entry(s);
-  append_command({Op::SetState, index, 0});
+  // append_command() would validate the state a second time.
+  commands_.push_back({Op::SetState, index, 0});
+  current_state_ = index;
 }
 
 uint32_t DrawList::add_state_entry(const PipelineState& s) {
@@ -166,15 +168,20 @@ void DrawList::quad(const Vertex& a, const Vertex& b, const Vertex& c, const Ver
   quads(v);
 }
 
-void DrawList::reserve_more(size_t vertices, size_t line_vertices) {
+void DrawList::reserve_more(size_t vertices, size_t line_vertices, size_t states, size_t commands) {
   // The generators reserve a frame's primitives here: the place to refuse a
   // DrawList over the memory limit before it is built.
   check_memory(double(vertices_.size() + vertices) * sizeof(Vertex) +
-                   double(line_vertices_.size() + line_vertices) * sizeof(LineVertex),
+                   double(line_vertices_.size() + line_vertices) * sizeof(LineVertex) +
+                   double(states_.size() + states) * sizeof(PipelineState) +
+                   double(commands_.size() + commands) * sizeof(Command),
                "the frame's DrawList (" + std::to_string(vertices_.size() + vertices) + " vertices, " +
-                   std::to_string(line_vertices_.size() + line_vertices) + " line vertices)");
+                   std::to_string(line_vertices_.size() + line_vertices) + " line vertices, " +
+                   std::to_string(states_.size() + states) + " states)");
   vertices_.reserve(vertices_.size() + vertices);
   line_vertices_.reserve(line_vertices_.size() + line_vertices);
+  states_.reserve(states_.size() + states);
+  commands_.reserve(commands_.size() + commands);
 }
 
 void DrawList::lines(std::span<const LineVertex> v) {

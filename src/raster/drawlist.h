@@ -94,9 +94,10 @@ class DrawList {
   void lines(std::span<const LineVertex> v);
   void points(std::span<const LineVertex> v);
   void quad(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d);
-  // Room for this many more vertices, so that large appends do not
-  // reallocate (and copy) the tables repeatedly.
-  void reserve_more(size_t vertices, size_t line_vertices);
+  // Room for this many more vertices, states and commands, so that large
+  // appends (a state a splat, in some techniques) do not reallocate (and
+  // copy) the tables repeatedly.
+  void reserve_more(size_t vertices, size_t line_vertices, size_t states = 0, size_t commands = 0);
   void line(const LineVertex& a, const LineVertex& b);
   // Appends `count` (even) line vertices as lines and returns them for the
   // caller to fill, in parallel if it likes, before the DrawList is used:

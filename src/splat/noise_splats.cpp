@@ -213,7 +213,8 @@ size_t NoiseSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
     });
   });
   size_t drawn = 0;
-  dl.reserve_more(4 * points.size(), 0);
+  // A state change and a quad a splat; with a colour field, a state too.
+  dl.reserve_more(4 * points.size(), 0, color_field_ != nullptr ? points.size() : 0, 2 * points.size());
   uint32_t current = UINT32_MAX;
   Rgba current_env{-1, -1, -1, -1};
   for (const NoiseRecord& r : rec) {

@@ -137,7 +137,7 @@ size_t emit_textured_splats(DrawList& dl, const SplatPoints& points, const Field
     });
   });
   size_t drawn = 0;
-  dl.reserve_more(4 * points.size(), 0);
+  dl.reserve_more(4 * points.size(), 0, points.size(), 2 * points.size());  // a state and a quad a splat
   for (const SplatRecord& r : rec) {
     if (!r.drawn) continue;
     PipelineState st = base;
