@@ -38,7 +38,7 @@ constexpr size_t kMaxBatchPrimitives = size_t(1) << 28;
 enum class RasterSchedule : uint8_t {
   Auto,   // cells for more than one thread when the DrawList's batches each cover a small part of the image, else tiles
   Tiles,  // set-ups by chunk, then drawing by tile (heavy ones in strips), a barrier between, per batch
-  Cells,  // each thread owns a checkerboard of cells and walks the whole DrawList, never waiting
+  Cells,  // each thread owns a run of cells and walks the whole DrawList, never waiting
 };
 const char* to_string(RasterSchedule s);
 
