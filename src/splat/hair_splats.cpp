@@ -13,6 +13,7 @@
 #include "splat/chunk_parts_p.h"
 #include "splat/splat_common.h"
 #include "splat/splat_rng.h"
+#include "volume/hsv_p.h"
 #include "volume/sample.h"
 
 namespace refsplat {
@@ -25,7 +26,7 @@ glm::vec3 blend_hair_hsv(glm::vec3 root, glm::vec3 head, glm::vec3 splat, float 
 
 glm::vec3 blend_hair_rgb(glm::vec3 root, glm::vec3 head, glm::vec3 splat_hsv, float rb, float vb, float sb,
                          glm::vec3 jitter) {
-  const glm::vec3 splat = hsv_to_rgb(jitter_hsv(splat_hsv, jitter));
+  const glm::vec3 splat = detail::hsv_to_rgb(detail::jitter_hsv(splat_hsv, jitter));
   return glm::clamp(root * rb + head * vb + splat * sb, glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
@@ -94,7 +95,7 @@ int for_each_hair(const Grid& grid, double grid_unit, const HairFields& f, const
       const glm::vec3 jit = p.hsv_jitter[v] * j;
       const glm::vec3 rgb =
           p.color_space == HairColorSpace::Hsv
-              ? hsv_to_rgb(blend_hair_hsv(p.root_color, p.vector_color, splat_hsv, p.root_blend[v], p.vec_blend[v],
+              ? detail::hsv_to_rgb(blend_hair_hsv(p.root_color, p.vector_color, splat_hsv, p.root_blend[v], p.vec_blend[v],
                                           p.splat_blend[v], jit))
               : blend_hair_rgb(p.root_color, p.vector_color, splat_hsv, p.root_blend[v], p.vec_blend[v],
                                p.splat_blend[v], jit);

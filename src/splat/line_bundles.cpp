@@ -9,6 +9,7 @@
 #include "splat/chunk_parts_p.h"
 #include "splat/splat_common.h"
 #include "splat/splat_rng.h"
+#include "volume/hsv_p.h"
 
 namespace refsplat {
 
@@ -38,12 +39,12 @@ std::vector<LocalLine> local_bundle(SplatRng& rng, const LineBundleParams& prm, 
     l.p = {rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
     const glm::vec3 j{rng.symmetric() * prm.hsv_jitter.x, rng.symmetric() * prm.hsv_jitter.y,
                       rng.symmetric() * prm.hsv_jitter.z};
-    const glm::vec3 c = jitter_hsv(hsv, j);
-    const glm::vec3 rgb = hsv_to_rgb(c);
+    const glm::vec3 c = detail::jitter_hsv(hsv, j);
+    const glm::vec3 rgb = detail::hsv_to_rgb(c);
     if (prm.head_and_tail) {
       l.tail = with_alpha(rgb, 0.0f);
       l.middle = with_alpha(rgb, alpha);
-      l.head = with_alpha(hsv_to_rgb({c.x, c.y * (1.0f - prm.head_desaturation), c.z}), alpha * prm.head_alpha);
+      l.head = with_alpha(detail::hsv_to_rgb({c.x, c.y * (1.0f - prm.head_desaturation), c.z}), alpha * prm.head_alpha);
     } else {
       l.tail = l.middle = l.head = with_alpha(rgb, alpha);
     }
