@@ -17,6 +17,7 @@
 
 #include "raster/cell_owners_p.h"
 #include "raster/schedule_p.h"
+#include "raster/simd_target_p.h"
 #include "util/fp_env.h"
 
 namespace refsplat::detail {
@@ -88,7 +89,7 @@ struct Reach {
   bool empty() const { return x.empty() || y.empty(); }
 };
 
-Reach reach_of(const Frame& f, const Cells& c, const PendingPrim& p) {
+REFSPLAT_ALWAYS_INLINE inline Reach reach_of(const Frame& f, const Cells& c, const PendingPrim& p) {
   const int w = f.fb.width(), h = f.fb.height();
   constexpr Reach kNone{{0, -1}, {0, -1}};
   switch (p.kind) {
