@@ -127,7 +127,7 @@ struct PrimCells {
 };
 static_assert(Framebuffer::kMaxSize <= 65535, "PrimCells holds a band or column in 16 bits");
 
-PrimCells cells_of(const Cells& c, const Reach& r, const Frame& f) {
+PrimCells cells_of(const Frame& f, const Cells& c, const Reach& r) {
   if (r.empty()) return {1, 0, 0, 0};
   return {uint16_t(c.band_of_row[size_t(r.y.first)]), uint16_t(c.band_of_row[size_t(r.y.last)]),
           uint16_t(f.tile_of_x[size_t(r.x.first)]), uint16_t(f.tile_of_x[size_t(r.x.last)])};
@@ -201,7 +201,7 @@ std::vector<uint64_t> cells_of_prims(const Frame& f, const Cells& c, BatchVector
       const uint64_t end = std::min<uint64_t>(range.end(), first[i + 1]);
       for_each_primitive_in(commands[i], state_of[i], at - first[i], end - first[i], [&](const PendingPrim& p) {
         const Reach r = reach_of(f, c, p);
-        const PrimCells pc = cells_of(c, r, f);
+        const PrimCells pc = cells_of(f, c, r);
         add_cost(f, c, p, r, pc, cost);
         *dst++ = pc;
       });

@@ -95,8 +95,8 @@ int for_each_hair(const Grid& grid, double grid_unit, const HairFields& f, const
       const glm::vec3 jit = p.hsv_jitter[v] * j;
       const glm::vec3 rgb =
           p.color_space == HairColorSpace::Hsv
-              ? detail::hsv_to_rgb(blend_hair_hsv(p.root_color, p.vector_color, splat_hsv, p.root_blend[v], p.vec_blend[v],
-                                          p.splat_blend[v], jit))
+              ? detail::hsv_to_rgb(blend_hair_hsv(p.root_color, p.vector_color, splat_hsv, p.root_blend[v],
+                                                  p.vec_blend[v], p.splat_blend[v], jit))
               : blend_hair_rgb(p.root_color, p.vector_color, splat_hsv, p.root_blend[v], p.vec_blend[v],
                                p.splat_blend[v], jit);
       colors[v] = glm::vec4(rgb, p.opacity[v]);

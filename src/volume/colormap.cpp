@@ -1,11 +1,11 @@
 #include "volume/colormap.h"
-#include "volume/hsv_p.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "util/pinned_math.h"
+#include "volume/hsv_p.h"
 
 namespace refsplat {
 
