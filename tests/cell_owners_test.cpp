@@ -129,10 +129,10 @@ TEST(CellOwners, ExtentsAtTheEdges) {
   EXPECT_EQ(wide.last, 99);
 }
 
-// Auto takes cells for more than one thread when each batch covers a small
-// part of the image (a DrawList in the octree's order), tiles otherwise; and
-// both draw the same bytes.
-TEST(CellOwners, AutoTakesCellsForLocalBatches) {
+// Auto takes cells for more than one thread, whether each batch covers a
+// small part of the image (a DrawList in the octree's order) or all of it,
+// and tiles for one; and both draw the same bytes.
+TEST(CellOwners, AutoTakesCellsForMoreThanOneThread) {
   using namespace refsplat;
   DrawList local(256, 256), spread(256, 256);
   PipelineState st;
@@ -161,8 +161,8 @@ TEST(CellOwners, AutoTakesCellsForLocalBatches) {
     opt.threads = 2;
     Framebuffer fa(256, 256), fb(256, 256), fc(256, 256);
     const RasterStats a = rasterize(*dl, fa, opt);
-    EXPECT_EQ(a.schedule, dl == &local ? RasterSchedule::Cells : RasterSchedule::Tiles);
-    opt.schedule = a.schedule == RasterSchedule::Cells ? RasterSchedule::Tiles : RasterSchedule::Cells;
+    EXPECT_EQ(a.schedule, RasterSchedule::Cells);
+    opt.schedule = RasterSchedule::Tiles;
     const RasterStats b = rasterize(*dl, fb, opt);
     EXPECT_EQ(b.schedule, opt.schedule);
     EXPECT_TRUE(test::same_pixels(fa, fb));

@@ -8,12 +8,9 @@
 
 #include <tbb/task_arena.h>
 
-#include <algorithm>
 #include <cstdlib>
-#include <limits>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "raster/schedule_p.h"
 #include "util/fp_env.h"
@@ -109,78 +106,6 @@ Frame::Frame(const DrawList& d, Framebuffer& f, const RasterOptions& o)
   total_primitives = d.primitive_count();
 }
 
-// Samples about every 64th primitive's first vertex and bounds the samples of each
-// batch (batch_primitives primitives in submission order). The batches are
-// local when, on average, their bounds cover less than a quarter of the
-// framebuffer: the octree's back-to-front order gives the tornado frames'
-// batches about 1 % of it each, random primitives all of it. Either answer
-// draws the same bytes.
-bool batches_are_local(const Frame& f) {
-  constexpr uint64_t kStride = 64;
-  struct Bounds {
-    float x0 = std::numeric_limits<float>::max(), y0 = std::numeric_limits<float>::max();
-    float x1 = std::numeric_limits<float>::lowest(), y1 = std::numeric_limits<float>::lowest();
-    uint32_t samples = 0;
-  };
-  std::vector<Bounds> batches;
-  uint64_t prim = 0;  // primitives before the command
-  uint64_t next = 0;  // the next primitive to sample (a DrawList may draw one quad a command)
-  auto sample = [&](uint64_t index, float x, float y) {
-    if (!(x == x) || !(y == y)) return;
-    const size_t b = size_t(index / f.opt.batch_primitives);
-    if (batches.size() <= b) batches.resize(b + 1);
-    Bounds& r = batches[b];
-    r.x0 = std::min(r.x0, x), r.y0 = std::min(r.y0, y), r.x1 = std::max(r.x1, x), r.y1 = std::max(r.y1, y);
-    ++r.samples;
-  };
-  for (const Command& c : f.dl.commands()) {
-    // Vertices and primitives per group of the command.
-    uint32_t verts = 0, prims = 0;
-    bool lines = false;
-    switch (c.op) {
-      case Op::Triangles:
-        verts = 3, prims = 1;
-        break;
-      case Op::Quads:
-        verts = 4, prims = 2;
-        break;
-      case Op::Lines:
-        verts = 2, prims = 1, lines = true;
-        break;
-      case Op::Points:
-        verts = 1, prims = 1, lines = true;
-        break;
-      default:
-        continue;
-    }
-    const uint64_t groups = c.count / verts;
-    const uint64_t step = std::max<uint64_t>(1, kStride / prims);
-    for (uint64_t g = next > prim ? (next - prim + prims - 1) / prims : 0; g < groups; g += step) {
-      next = prim + g * prims + kStride;
-      const uint32_t v = c.index + uint32_t(g * verts);
-      if (lines) {
-        const LineVertex& lv = f.dl.line_vertices()[v];
-        sample(prim + g * prims, lv.x, lv.y);
-      } else {
-        const Vertex& tv = f.dl.vertices()[v];
-        sample(prim + g * prims, tv.x, tv.y);
-      }
-    }
-    prim += groups * prims;
-  }
-  const double area = double(f.fb.width()) * double(f.fb.height());
-  double sum = 0;
-  size_t counted = 0;
-  for (const Bounds& r : batches) {
-    if (r.samples < 2) continue;
-    const double w = std::clamp(double(r.x1), 0.0, double(f.fb.width())) - std::clamp(double(r.x0), 0.0, double(f.fb.width()));
-    const double h = std::clamp(double(r.y1), 0.0, double(f.fb.height())) - std::clamp(double(r.y0), 0.0, double(f.fb.height()));
-    sum += w * h / area;
-    ++counted;
-  }
-  return counted > 0 && sum < 0.25 * double(counted);
-}
-
 }  // namespace detail
 
 RasterStats rasterize(const DrawList& dl, Framebuffer& fb, const RasterOptions& options) {
@@ -201,7 +126,7 @@ RasterStats rasterize(const DrawList& dl, Framebuffer& fb, const RasterOptions& 
     detail::Frame frame(dl, fb, options);
     RasterSchedule schedule = options.schedule;
     if (schedule == RasterSchedule::Auto)
-      schedule = threads > 1 && detail::batches_are_local(frame) ? RasterSchedule::Cells : RasterSchedule::Tiles;
+      schedule = threads > 1 ? RasterSchedule::Cells : RasterSchedule::Tiles;
     stats = schedule == RasterSchedule::Cells ? detail::rasterize_cells(frame, threads)
                                               : detail::rasterize_tiles(frame, threads);
     stats.schedule = schedule;

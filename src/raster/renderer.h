@@ -36,7 +36,7 @@ constexpr size_t kMaxBatchPrimitives = size_t(1) << 28;
 // Who sets up and draws what (docs/performance.md, "The cell schedule"). Both
 // give the same bytes and the same RasterStats.
 enum class RasterSchedule : uint8_t {
-  Auto,   // cells for more than one thread when the DrawList's batches each cover a small part of the image, else tiles
+  Auto,   // cells for more than one thread, tiles for one
   Tiles,  // set-ups by chunk, then drawing by tile (heavy ones in strips), a barrier between, per batch
   Cells,  // each thread owns a run of cells and walks the whole DrawList, never waiting
 };

@@ -332,9 +332,5 @@ inline uint64_t draw_bin(const Frame& f, const Setups& s, const uint32_t* ids, u
 // The two schedules (RasterSchedule); each returns the call's statistics.
 RasterStats rasterize_tiles(Frame& f, int threads);
 RasterStats rasterize_cells(Frame& f, int threads);
-// Whether the DrawList's batches each cover a small part of the image (the
-// octree's drawing order does), which the cell schedule draws faster on more
-// than one thread; the tile schedule is faster for batches spread over it.
-bool batches_are_local(const Frame& f);
 
 }  // namespace refsplat::detail
