@@ -94,8 +94,8 @@ REFSPLAT_ALWAYS_INLINE inline Reach reach_of(const Frame& f, const Cells& c, con
   constexpr Reach kNone{{0, -1}, {0, -1}};
   switch (p.kind) {
     case PrimKind::Triangle: {
-      const Vertex* base = &f.dl.vertices()[p.vertex];
-      const Vertex &v0 = base[0], &v1 = base[p.sub == 2 ? 2 : 1], &v2 = base[p.sub == 2 ? 3 : 2];
+      const TriangleCorners k = corners_of(f.dl, p);
+      const Vertex &v0 = *k.v[0], &v1 = *k.v[1], &v2 = *k.v[2];
       // std::min and max pass a NaN on only in some argument positions.
       if (v0.x != v0.x || v1.x != v1.x || v2.x != v2.x || v0.y != v0.y || v1.y != v1.y || v2.y != v2.y) return kNone;
       return {conservative_extent(std::min({v0.x, v1.x, v2.x}), std::max({v0.x, v1.x, v2.x}), 0.0f, w),
@@ -147,8 +147,8 @@ void add_cost(const Frame& f, const Cells& c, const PendingPrim& p, const Reach&
               uint64_t* cost) {
   if (pc.empty()) return;
   if (p.kind == PrimKind::Triangle && f.drop_zero_alpha[p.state]) {
-    const Vertex* v = &f.dl.vertices()[p.vertex];
-    if (v[0].a == 0 && v[p.sub == 2 ? 2 : 1].a == 0 && v[p.sub == 2 ? 3 : 2].a == 0) {
+    const TriangleCorners k = corners_of(f.dl, p);
+    if (k.v[0]->a == 0 && k.v[1]->a == 0 && k.v[2]->a == 0) {
       cost[c.cell(pc.b0, pc.x0, f.tiles_x)] += kSetupCost;
       return;
     }
@@ -192,7 +192,8 @@ std::vector<uint64_t> cells_of_prims(const Frame& f, const Cells& c, BatchVector
   std::vector<uint64_t> costs(slots * stride, 0);
   // In ranges of primitives, not of commands: a texture-splat DrawList is a
   // handful of commands of many thousand quads each.
-  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, first.back(), 4096), [&](const tbb::blocked_range<uint64_t>& range) {
+  const tbb::blocked_range<uint64_t> all(0, first.back(), 4096);
+  tbb::parallel_for(all, [&](const tbb::blocked_range<uint64_t>& range) {
     uint64_t* cost = costs.data() + size_t(tbb::this_task_arena::current_thread_index()) * stride;
     PrimCells* dst = out.data() + range.begin();
     // The command that holds the range's first primitive, and those after.

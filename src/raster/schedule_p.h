@@ -26,6 +26,17 @@ struct PendingPrim {
   uint32_t state;
 };
 
+// A triangle primitive's corners in set-up order and its provoking vertex
+// (PendingPrim::sub), from the DrawList's vertex table.
+struct TriangleCorners {
+  const Vertex* v[3];
+  const Vertex* provoking;
+};
+inline TriangleCorners corners_of(const DrawList& dl, const PendingPrim& p) {
+  const Vertex* base = &dl.vertices()[p.vertex];
+  return {{base, base + (p.sub == 2 ? 2 : 1), base + (p.sub == 2 ? 3 : 2)}, base + (p.sub == 0 ? 2 : 3)};
+}
+
 // A quad's halves are drawn together only inside one chunk of this many
 // primitives of a batch, so the pairs (and RasterStats::paired_quads) are the
 // same in both schedules and for every thread count.
@@ -210,18 +221,10 @@ inline bool setup_primitive(const Frame& f, const PendingPrim& p, uint32_t index
   const PipelineState& st = f.dl.states()[p.state];
   switch (p.kind) {
     case PrimKind::Triangle: {
-      const Vertex* base = &f.dl.vertices()[p.vertex];
-      const Vertex* v[3];
-      const Vertex* provoking;
-      if (p.sub == 0) {
-        v[0] = base, v[1] = base + 1, v[2] = base + 2, provoking = base + 2;
-      } else if (p.sub == 1) {
-        v[0] = base, v[1] = base + 1, v[2] = base + 2, provoking = base + 3;
-      } else {
-        v[0] = base, v[1] = base + 2, v[2] = base + 3, provoking = base + 3;
-      }
+      const TriangleCorners k = corners_of(f.dl, p);
       TriangleSetup& t = out.triangles[index];
-      if (!f.setup.triangle(v, *provoking, st, f.texture_of(st), f.fb.width(), f.fb.height(), p.state, t)) return false;
+      if (!f.setup.triangle(k.v, *k.provoking, st, f.texture_of(st), f.fb.width(), f.fb.height(), p.state, t))
+        return false;
       if (f.drop_zero_alpha[p.state] && zero_alpha(t)) {
         dropped = true;
         return false;
