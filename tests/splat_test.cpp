@@ -14,6 +14,7 @@
 #include "io/scene_volume.h"
 #include "scene/examples.h"
 #include "splat/frame.h"
+#include "splat/splat_common.h"
 #include "splat/techniques.h"
 #include "test_util.h"
 #include "volume/vertical.h"
@@ -59,6 +60,30 @@ Ripple constant_layer(KernelKind kind, int tex_size, TexelType type, SplatKind s
       r.hi = std::max(r.hi, val);
     }
   return r;
+}
+
+// The generators take their splats' bases from splat_bases(), a block of
+// points at a time: each must be splat_basis()'s, bit for bit, whatever the
+// block's first point.
+TEST(SplatBases, AreSplatBasisOfEachPointOfTheBlock) {
+  const Grid grid = Grid::regular({8, 8, 8});
+  std::vector<uint32_t> order(512);
+  for (uint32_t i = 0; i < 512; ++i) order[i] = (i * 37u) % 512u;  // not the grid's order
+  const SplatPoints points(grid, order);
+  for (const Projection proj : {Projection::Perspective, Projection::Orthographic}) {
+    const Camera cam({-6.5, 21.0, 13.25}, {3.5, 3.5, 3.5}, {0, 0, 1}, proj, 256, 192);
+    std::vector<SplatBasis> out(3);  // resized by the call
+    splat_bases(cam, points, 37, 300, out);
+    ASSERT_EQ(out.size(), 263u);
+    for (size_t n = 37; n < 300; ++n) {
+      glm::dvec3 u, v;
+      splat_basis(cam, points[n].position, u, v);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(out[n - 37].u[k], u[k]) << n;
+        EXPECT_EQ(out[n - 37].v[k], v[k]) << n;
+      }
+    }
+  }
 }
 
 TEST(Splat, ConstantLayerIsFlatWithinTheLatticeRipple) {

@@ -1,11 +1,13 @@
 #include "splat/noise_splats.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -166,50 +168,56 @@ size_t NoiseSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
 
   std::vector<NoiseRecord, BulkAllocator<NoiseRecord>> rec(points.size());
   tbb::task_arena arena(resolve_threads(f.threads));
+  // One splat; its basis comes from splat_bases(), a block of points at a time.
+  const auto splat = [&](size_t n, const SplatBasis& basis) {
+    const SplatPoint sp = points[n];
+    const uint32_t p = sp.index;
+    const glm::dvec3 c = sp.position;
+    if (!cam.in_front(c)) return;
+    const glm::vec4 rgba = (*tf_)(density_->data[p]);
+    const float alpha = std::clamp(rgba.a * opacity_scale_ * alpha_scale, 0.0f, 1.0f);
+    const int row = noise_row(noise_field_->data[p], noise_range_.first, noise_range_.second, rows);
+    const glm::dvec3 us = basis.u, vs = basis.v;
+    glm::dvec3 a = us, b = vs;
+    size_t entry;
+    if (icons) {
+      const glm::dvec3 v(vectors_->vector(p));
+      if (!(glm::length(v) > 0)) return;  // no direction for the icons
+      const IconOrientation io = icon_orientation(cam, c, us, vs, v, unit, F);
+      const double ct = pm::cosd(io.theta), st = pm::sind(io.theta);
+      a = ct * us + st * vs;
+      b = -st * us + ct * vs;
+      // The icons' phase and the dots' column move together (8.4).
+      const int phase = icon_phase(sp.node_id, f.frame, params_.sparkle ? 1.0 / 16 : 0.0, P, params_.loop_length, params_.seed);
+      entry = (size_t(io.row) * size_t(rows) + size_t(row)) * size_t(P) + size_t(phase);
+    } else {
+      const int col = noise_column(params_.seed, sp.node_id, f.frame, columns, params_.sparkle, params_.loop_length);
+      entry = size_t(row) * size_t(columns) + size_t(col);
+    }
+    NoiseRecord& r = rec[n];
+    r.env = {params_.color.r, params_.color.g, params_.color.b, 1.0f};
+    if (color_field_ != nullptr && !color_field_->is_missing(p)) {
+      const glm::vec4 cc = (*color_tf_)(color_field_->data[p]);
+      r.env = {cc.r, cc.g, cc.b, 1.0f};
+    }
+    const double h = extent_ * splat_size_ * unit;
+    auto vert = [&](const glm::dvec3& q, float s, float t) {
+      const WindowPoint w = cam.to_window(q);
+      return Vertex{float(w.x), float(w.y), float(w.z), float(w.q), rgba.r, rgba.g, rgba.b, alpha, s, t};
+    };
+    r.v[0] = vert(c - h * a - h * b, 0, 0);
+    r.v[1] = vert(c + h * a - h * b, 1, 0);
+    r.v[2] = vert(c + h * a + h * b, 1, 1);
+    r.v[3] = vert(c - h * a + h * b, 0, 1);
+    r.state = uint32_t(entry);
+    r.drawn = true;
+  };
   arena.execute([&] {
-    tbb::parallel_for(size_t(0), points.size(), [&](size_t n) {
-      const SplatPoint sp = points[n];
-      const uint32_t p = sp.index;
-      const glm::dvec3 c = sp.position;
-      if (!cam.in_front(c)) return;
-      const glm::vec4 rgba = (*tf_)(density_->data[p]);
-      const float alpha = std::clamp(rgba.a * opacity_scale_ * alpha_scale, 0.0f, 1.0f);
-      const int row = noise_row(noise_field_->data[p], noise_range_.first, noise_range_.second, rows);
-      glm::dvec3 us, vs;
-      splat_basis(cam, c, us, vs);
-      glm::dvec3 a = us, b = vs;
-      size_t entry;
-      if (icons) {
-        const glm::dvec3 v(vectors_->vector(p));
-        if (!(glm::length(v) > 0)) return;  // no direction for the icons
-        const IconOrientation io = icon_orientation(cam, c, us, vs, v, unit, F);
-        const double ct = pm::cosd(io.theta), st = pm::sind(io.theta);
-        a = ct * us + st * vs;
-        b = -st * us + ct * vs;
-        // The icons' phase and the dots' column move together (8.4).
-        const int phase = icon_phase(sp.node_id, f.frame, params_.sparkle ? 1.0 / 16 : 0.0, P, params_.loop_length, params_.seed);
-        entry = (size_t(io.row) * size_t(rows) + size_t(row)) * size_t(P) + size_t(phase);
-      } else {
-        const int col = noise_column(params_.seed, sp.node_id, f.frame, columns, params_.sparkle, params_.loop_length);
-        entry = size_t(row) * size_t(columns) + size_t(col);
-      }
-      NoiseRecord& r = rec[n];
-      r.env = {params_.color.r, params_.color.g, params_.color.b, 1.0f};
-      if (color_field_ != nullptr && !color_field_->is_missing(p)) {
-        const glm::vec4 cc = (*color_tf_)(color_field_->data[p]);
-        r.env = {cc.r, cc.g, cc.b, 1.0f};
-      }
-      const double h = extent_ * splat_size_ * unit;
-      auto vert = [&](const glm::dvec3& q, float s, float t) {
-        const WindowPoint w = cam.to_window(q);
-        return Vertex{float(w.x), float(w.y), float(w.z), float(w.q), rgba.r, rgba.g, rgba.b, alpha, s, t};
-      };
-      r.v[0] = vert(c - h * a - h * b, 0, 0);
-      r.v[1] = vert(c + h * a - h * b, 1, 0);
-      r.v[2] = vert(c + h * a + h * b, 1, 1);
-      r.v[3] = vert(c - h * a + h * b, 0, 1);
-      r.state = uint32_t(entry);
-      r.drawn = true;
+    const tbb::blocked_range<size_t> all(0, points.size(), kBasisBlock);
+    tbb::parallel_for(all, [&](const tbb::blocked_range<size_t>& r) {
+      thread_local std::vector<SplatBasis> bases;  // kept between blocks
+      splat_bases(cam, points, r.begin(), r.end(), bases);
+      for (size_t n = r.begin(); n < r.end(); ++n) splat(n, bases[n - r.begin()]);
     });
   });
   size_t drawn = 0;

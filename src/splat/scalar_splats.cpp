@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -89,6 +90,8 @@ size_t emit_scalar_splats(DrawList& dl, const SplatPoints& points, const Field& 
   auto fill = [&](size_t begin, size_t end, VertexTable& out) {
     size_t drawn = 0;
     out.reserve((end - begin) * per_splat);
+    thread_local std::vector<SplatBasis> bases;  // kept between parts
+    splat_bases(cam, points, begin, end, bases);
     for (size_t n = begin; n < end; ++n) {
       const SplatPoint sp = points[n];
       const uint32_t p = sp.index;
@@ -110,8 +113,7 @@ size_t emit_scalar_splats(DrawList& dl, const SplatPoints& points, const Field& 
           col[0] = col[1] = col[2] = 0.0f, col[3] = alpha;
           break;
       }
-      glm::dvec3 u, v;
-      splat_basis(cam, c, u, v);
+      const glm::dvec3 u = bases[n - begin].u, v = bases[n - begin].v;
       auto scaled = [&](float f) {  // the colour at a vertex whose footprint is f of the peak
         return std::array<float, 4>{cfg.model == OpticalModel::Over ? col[0] : col[0] * f,
                                     cfg.model == OpticalModel::Over ? col[1] : col[1] * f,

@@ -30,4 +30,9 @@ void splat_basis(const Camera& cam, const glm::dvec3& centre, glm::dvec3& u, glm
   v = glm::cross(u, n);
 }
 
+void splat_bases(const Camera& cam, const SplatPoints& points, size_t begin, size_t end, std::vector<SplatBasis>& out) {
+  out.resize(end - begin);
+  for (size_t n = begin; n < end; ++n) splat_basis(cam, points[n].position, out[n - begin].u, out[n - begin].v);
+}
+
 }  // namespace refsplat
