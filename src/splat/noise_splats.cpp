@@ -214,10 +214,10 @@ size_t NoiseSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
   };
   arena.execute([&] {
     const tbb::blocked_range<size_t> all(0, points.size(), kBasisBlock);
-    tbb::parallel_for(all, [&](const tbb::blocked_range<size_t>& r) {
+    tbb::parallel_for(all, [&](const tbb::blocked_range<size_t>& block) {
       thread_local std::vector<SplatBasis> bases;  // kept between blocks
-      splat_bases(cam, points, r.begin(), r.end(), bases);
-      for (size_t n = r.begin(); n < r.end(); ++n) splat(n, bases[n - r.begin()]);
+      splat_bases(cam, points, block.begin(), block.end(), bases);
+      for (size_t n = block.begin(); n < block.end(); ++n) splat(n, bases[n - block.begin()]);
     });
   });
   size_t drawn = 0;
