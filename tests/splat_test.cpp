@@ -78,7 +78,9 @@ TEST(SplatBases, AreSplatBasisOfEachPointOfTheBlock) {
     for (size_t n = 37; n < 300; ++n) {
       glm::dvec3 u, v;
       splat_basis(cam, points[n].position, u, v);
+      EXPECT_EQ(out[n - 37].point.index, points[n].index) << n;
       for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(out[n - 37].point.position[k], points[n].position[k]) << n;
         EXPECT_EQ(out[n - 37].u[k], u[k]) << n;
         EXPECT_EQ(out[n - 37].v[k], v[k]) << n;
       }

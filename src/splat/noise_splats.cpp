@@ -170,7 +170,7 @@ size_t NoiseSplatTechnique::emit(DrawList& dl, const FrameInputs& f) const {
   tbb::task_arena arena(resolve_threads(f.threads));
   // One splat; its basis comes from splat_bases(), a block of points at a time.
   const auto splat = [&](size_t n, const SplatBasis& basis) {
-    const SplatPoint sp = points[n];
+    const SplatPoint& sp = basis.point;
     const uint32_t p = sp.index;
     const glm::dvec3 c = sp.position;
     if (!cam.in_front(c)) return;

@@ -93,7 +93,7 @@ size_t emit_scalar_splats(DrawList& dl, const SplatPoints& points, const Field& 
     thread_local std::vector<SplatBasis> bases;  // kept between parts
     splat_bases(cam, points, begin, end, bases);
     for (size_t n = begin; n < end; ++n) {
-      const SplatPoint sp = points[n];
+      const SplatPoint& sp = bases[n - begin].point;
       const uint32_t p = sp.index;
       const glm::dvec3 c = sp.position;
       if (!cam.in_front(c)) continue;

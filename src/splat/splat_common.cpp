@@ -32,7 +32,11 @@ void splat_basis(const Camera& cam, const glm::dvec3& centre, glm::dvec3& u, glm
 
 void splat_bases(const Camera& cam, const SplatPoints& points, size_t begin, size_t end, std::vector<SplatBasis>& out) {
   out.resize(end - begin);
-  for (size_t n = begin; n < end; ++n) splat_basis(cam, points[n].position, out[n - begin].u, out[n - begin].v);
+  for (size_t n = begin; n < end; ++n) {
+    SplatBasis& b = out[n - begin];
+    b.point = points[n];
+    splat_basis(cam, b.point.position, b.u, b.v);
+  }
 }
 
 }  // namespace refsplat

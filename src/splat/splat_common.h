@@ -23,13 +23,16 @@ PipelineState translucent_state();
 // image plane; perspective ones face the eye along the ray through `centre`.
 void splat_basis(const Camera& camera, const glm::dvec3& centre, glm::dvec3& u, glm::dvec3& v);
 
-// splat_basis() of points [begin, end), into out[0, end - begin). It is a
-// chain of two square roots and six divisions; in a loop of its own the
-// chains of many points overlap, where inside a generator's long loop body
-// they did not (generation on one thread: texture splats 28.2-29.0 ->
-// 22.6-22.9 ms a frame, noise splats 40.7-41.1 -> 36.2-36.7 ms; VandS, whose
-// loop goes on with another such chain, icon_orientation(), did not move).
+// Points [begin, end) and their splat_basis(), into out[0, end - begin):
+// the generator takes both from here (a SplatPoint's grid indices cost
+// divisions, so it is made once). The basis is a chain of two square roots
+// and six divisions; in a loop of its own the chains of many points
+// overlap, where inside a generator's long loop body they did not
+// (generation on one thread: texture splats 28.2-29.0 -> 22.6-22.9 ms a
+// frame, noise splats 40.7-41.1 -> 36.2-36.7 ms; VandS, whose loop goes on
+// with another such chain, icon_orientation(), did not move).
 struct SplatBasis {
+  SplatPoint point;
   glm::dvec3 u, v;
 };
 void splat_bases(const Camera& camera, const SplatPoints& points, size_t begin, size_t end,
