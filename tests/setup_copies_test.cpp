@@ -56,6 +56,28 @@ PipelineState random_state(refsplat::test::Rng& rng) {
   return st;
 }
 
+// A triangle's three corners and a provoking vertex: splat-sized half the
+// time, affine (one q) half the time, with one colour in a share
+// `constant` of them (the constant-colour planes).
+void random_triangle(refsplat::test::Rng& rng, Vertex tv[4], double constant) {
+  const bool affine = rng.coin(0.5);
+  const float q0 = rng.range(0.05f, 3.0f);
+  for (int i = 0; i < 4; ++i) {
+    Vertex& v = tv[i];
+    v = {coordinate(rng), coordinate(rng), rng.range(-0.1f, 1.1f), affine ? q0 : rng.range(0.05f, 3.0f),
+         colour(rng), colour(rng), colour(rng), colour(rng), rng.range(-2.0f, 3.0f), rng.range(-2.0f, 3.0f)};
+    if (rng.coin(0.03)) v.q = rng.coin() ? 0.0f : -rng.range(0.0f, 1.0f);
+    if (rng.coin(0.02)) (rng.coin() ? v.s : v.t) = rng.coin() ? std::nanf("") : std::numeric_limits<float>::infinity();
+  }
+  if (rng.coin(0.5)) {  // a splat-sized triangle
+    for (int i = 1; i < 3; ++i) tv[i].x = tv[0].x + rng.range(-4.0f, 4.0f), tv[i].y = tv[0].y + rng.range(-4.0f, 4.0f);
+  }
+  if (rng.coin(0.05)) tv[2] = tv[1];
+  if (rng.coin(constant)) {
+    for (int i = 1; i < 3; ++i) tv[i].r = tv[0].r, tv[i].g = tv[0].g, tv[i].b = tv[0].b, tv[i].a = tv[0].a;
+  }
+}
+
 // Both copies start from the same zeroed bytes, so padding compares equal.
 template <class Setup, class Call>
 void expect_same_bytes(Call call, const SetupFunctions& base, const SetupFunctions& wide, const std::string& what) {
@@ -71,7 +93,7 @@ TEST(SetupCopies, EveryTierGetsTheSameBytes) {
   const SetupFunctions& base = refsplat::detail::setup_functions(refsplat::RasterPath::Reference);
   const SetupFunctions& wide = refsplat::detail::setup_functions(refsplat::RasterPath::Wide);
   if (&base == &wide) GTEST_SKIP() << "one set-up copy on this CPU";
-  EXPECT_EQ(&refsplat::detail::setup_functions(refsplat::RasterPath::Simd), &wide);
+  EXPECT_EQ(refsplat::detail::setup_functions(refsplat::RasterPath::Simd).triangle, wide.triangle);
   EXPECT_EQ(&refsplat::detail::setup_functions(refsplat::RasterPath::Scalar), &base);
 
   const refsplat::Texture tex = refsplat::Texture::from_f32(refsplat::TexFormat::Luminance, 32, 16,
@@ -105,20 +127,7 @@ TEST(SetupCopies, EveryTierGetsTheSameBytes) {
         base, wide, what + " point");
 
     Vertex tv[4];
-    const bool affine = rng.coin(0.5);
-    const float q0 = rng.range(0.05f, 3.0f);
-    for (Vertex& v : tv) {
-      v = {coordinate(rng), coordinate(rng), rng.range(-0.1f, 1.1f), affine ? q0 : rng.range(0.05f, 3.0f),
-           colour(rng), colour(rng), colour(rng), colour(rng), rng.range(-2.0f, 3.0f), rng.range(-2.0f, 3.0f)};
-      if (rng.coin(0.03)) v.q = rng.coin() ? 0.0f : -rng.range(0.0f, 1.0f);
-    }
-    if (rng.coin(0.5)) {  // a splat-sized triangle
-      for (int i = 1; i < 3; ++i) tv[i].x = tv[0].x + rng.range(-4.0f, 4.0f), tv[i].y = tv[0].y + rng.range(-4.0f, 4.0f);
-    }
-    if (rng.coin(0.05)) tv[2] = tv[1];
-    if (rng.coin(0.3)) {  // all three colours equal: the constant-colour planes
-      for (int i = 1; i < 3; ++i) tv[i].r = tv[0].r, tv[i].g = tv[0].g, tv[i].b = tv[0].b, tv[i].a = tv[0].a;
-    }
+    random_triangle(rng, tv, 0.3);
     const Vertex* v[3] = {&tv[0], &tv[1], &tv[2]};
     const refsplat::Texture* t = rng.coin(0.8) ? &tex : nullptr;
     expect_same_bytes<refsplat::detail::TriangleSetup>(
@@ -134,6 +143,67 @@ TEST(SetupCopies, EveryTierGetsTheSameBytes) {
   EXPECT_GT(lines_kept, 30000);
   EXPECT_GT(points_kept, 20000);
   EXPECT_GT(triangles_kept, 24000);
+}
+
+// SetupFunctions::triangles, eight triangles at a time (the wide tier's in
+// AVX-512 lanes), against the baseline copy's setup_triangle() one by one:
+// the same kept triangles and the same bytes. The lanes' states differ, as
+// a noise-splat DrawList's do, and some lanes' shading or texturing differs
+// from the first lane's (they go to the scalar copy).
+TEST(SetupCopies, TrianglesInLanesAreTheScalarSetUps) {
+  using refsplat::detail::TriangleInput;
+  using refsplat::detail::TriangleSetup;
+  const SetupFunctions& base = refsplat::detail::setup_functions(refsplat::RasterPath::Reference);
+  const refsplat::Texture textures[2] = {
+      refsplat::Texture::from_f32(refsplat::TexFormat::Luminance, 32, 16, std::vector<float>(32 * 16, 0.5f)),
+      refsplat::Texture::from_f32(refsplat::TexFormat::Luminance, 8, 64, std::vector<float>(8 * 64, 0.5f))};
+  refsplat::test::Rng rng{2026};
+  int kept_in_lanes = 0, groups = 0;
+  for (const refsplat::RasterPath path : {refsplat::RasterPath::Reference, refsplat::RasterPath::Simd,
+                                          refsplat::RasterPath::Wide}) {
+    const SetupFunctions& tier = refsplat::detail::setup_functions(path);
+    for (int round = 0; round < 20000 && !HasFailure(); ++round) {
+      const int n = 1 + rng.index(refsplat::detail::kSetupLanes);
+      const int w = 1 + rng.index(400), h = 1 + rng.index(400);
+      // A few states a group, mostly alike in shading and texturing.
+      PipelineState states[3];
+      for (PipelineState& st : states) st = random_state(rng);
+      if (rng.coin(0.7)) {
+        for (PipelineState& st : states)
+          st.shade_model = states[0].shade_model, st.texture_enable = states[0].texture_enable;
+      }
+      Vertex tv[refsplat::detail::kSetupLanes][4];
+      TriangleInput in[refsplat::detail::kSetupLanes];
+      TriangleSetup got[refsplat::detail::kSetupLanes], want[refsplat::detail::kSetupLanes];
+      TriangleSetup* out[refsplat::detail::kSetupLanes];
+      for (int k = 0; k < n; ++k) {
+        random_triangle(rng, tv[k], 0.7);
+        const uint32_t s = uint32_t(rng.index(3));
+        const refsplat::Texture* tex = rng.coin(0.9) ? &textures[rng.index(2)] : nullptr;
+        in[k] = {{{&tv[k][0], &tv[k][1], &tv[k][2]}, &tv[k][3]}, &states[s], tex, 7 + s};
+        std::memset(static_cast<void*>(&got[k]), 0, sizeof got[k]);
+        std::memset(static_cast<void*>(&want[k]), 0, sizeof want[k]);
+        out[k] = &got[k];
+      }
+      const unsigned kept = tier.triangles(in, n, w, h, out);
+      ASSERT_EQ(kept >> n, 0u) << "round " << round;
+      for (int k = 0; k < n; ++k) {
+        const TriangleInput& t = in[k];
+        const bool want_kept =
+            base.triangle(t.corners.v, *t.corners.provoking, *t.st, t.tex, w, h, t.state, want[k]);
+        const std::string what = std::string(refsplat::to_string(path)) + " round " + std::to_string(round) +
+                                 " lane " + std::to_string(k) + " of " + std::to_string(n);
+        ASSERT_EQ(((kept >> k) & 1) != 0, want_kept) << what;
+        if (want_kept) {
+          ASSERT_EQ(std::memcmp(&got[k], &want[k], sizeof got[k]), 0) << what;
+        }
+        kept_in_lanes += want_kept && path == refsplat::RasterPath::Wide;
+      }
+      ++groups;
+    }
+  }
+  EXPECT_EQ(groups, 60000);
+  EXPECT_GT(kept_in_lanes, 20000);  // the planes and bounds compared, not only the rejections
 }
 
 }  // namespace

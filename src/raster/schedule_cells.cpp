@@ -37,6 +37,8 @@ constexpr int kCellRows = 64;
 struct ThreadBuffers : Bins {
   BatchVector<PendingPrim> pending;
   Setups setups;
+  BatchVector<uint8_t> fate;    // per primitive of the batch: CellWorker::Fate bits
+  BatchVector<uint32_t> slot;   // per primitive this thread sets up: its slot in its kind's table
 };
 
 // The cells and their owners, and each state's margins, for one call.
@@ -297,72 +299,104 @@ class CellWorker {
     }
   }
 
+  // What flush() found for each primitive of its batch, beside SetupFate's
+  // bits (ThreadBuffers::fate).
+  enum Fate : uint8_t {
+    kSetUp = 4,     // set up (as a quad's half, or on its own)
+    kAlone = 8,     // this thread draws or counts it on its own: if a quad's first half is culled, the second
+    kCounter = 16,  // this thread counts it if culled or dropped (counter_of())
+  };
+
+  // First pass of flush(): which primitives this thread needs, each set up
+  // (LaneSetups) into the next free slot of its kind's table, in
+  // submission order: one thread's set-ups stay together there. The choices
+  // are those the second pass then makes, and a quad's halves are set up
+  // together, into neighbouring slots.
+  void set_up_batch(const PendingPrim* pending, size_t n, const PrimCells* batch_cells, bool all_mine) {
+    uint8_t* fate = b_.fate.data();
+    uint32_t* slot = b_.slot.data();
+    uint32_t next[3] = {0, 0, 0};  // per PrimKind
+    LaneSetups lanes(f_, s_, fate);
+    const auto set_up = [&](size_t i) {
+      fate[i] |= kSetUp;
+      slot[i] = next[size_t(pending[i].kind)]++;
+      lanes.add(pending[i], i, slot[i]);
+    };
+    for (size_t i = 0; i < n; ++i) {
+      const PrimCells own = all_mine ? PrimCells{} : batch_cells[i];
+      const bool counter = all_mine || counter_of(own) == t_;
+      const bool alone = counter || reaches_me(own);
+      fate[i] = uint8_t((counter ? kCounter : 0) | (alone ? kAlone : 0));
+      if (!pairable(f_, pending, i, n)) {
+        if (alone) set_up(i);
+        continue;
+      }
+      const PrimCells own2 = all_mine ? PrimCells{} : batch_cells[i + 1];
+      const bool counter2 = all_mine || counter_of(own2) == t_;
+      const bool alone2 = counter2 || reaches_me(own2);
+      fate[i + 1] = uint8_t((counter2 ? kCounter : 0) | (alone2 ? kAlone : 0));
+      if (alone || alone2) set_up(i), set_up(i + 1);
+      ++i;
+    }
+    lanes.finish();
+  }
+
   void flush() {
     const BatchVector<PendingPrim>& pending = b_.pending;
     if (pending.empty()) return;
     const size_t n = pending.size();
-    // Slots are taken in submission order, as many as this thread sets up.
     if (s_.triangles.size() < n) s_.triangles.resize(n);
     if (s_.lines.size() < n) s_.lines.resize(n);
     if (s_.points.size() < n) s_.points.resize(n);
-    uint32_t slots[3] = {0, 0, 0};  // the next free slot of each PrimKind
+    if (b_.fate.size() < n) b_.fate.resize(n);
+    if (b_.slot.size() < n) b_.slot.resize(n);
     b_.scratch.clear();
-    auto set_up = [&](const PendingPrim& p, uint32_t slot, bool counter) {
-      bool dropped = false;
-      if (setup_primitive(f_, p, slot, s_, dropped)) return true;
-      if (counter) {
+    // One thread owns every pixel: no primitive needs its cells.
+    const bool all_mine = c_.grid.threads == 1;
+    set_up_batch(pending.data(), n, all_mine ? nullptr : prims_ + done_, all_mine);
+    const uint8_t* fate = b_.fate.data();
+    const uint32_t* slots = b_.slot.data();
+    const auto kept = [&](size_t i) {
+      if (fate[i] & kKept) return true;
+      if (fate[i] & kCounter) {
         ++stats_.culled;
-        if (dropped) ++stats_.dropped;
+        if (fate[i] & kDropped) ++stats_.dropped;
       }
       return false;
     };
-    // One thread owns every pixel: no primitive needs its cells.
-    const bool all_mine = c_.grid.threads == 1;
-    const PrimCells* batch_cells = all_mine ? nullptr : prims_ + done_;
     for (size_t i = 0; i < n; ++i) {
       const PendingPrim& p = pending[i];
-      const PrimCells own = all_mine ? PrimCells{} : batch_cells[i];
-      const bool counter = all_mine || counter_of(own) == t_;
       if (!pairable(f_, pending.data(), i, n)) {
-        if (!counter && !reaches_me(own)) continue;
-        const uint32_t slot = slots[size_t(p.kind)];
-        if (!set_up(p, slot, counter)) continue;
-        ++slots[size_t(p.kind)];
-        bin(BinKind(p.kind), slot, p.state, s_.box(p.kind, slot));
+        if (!(fate[i] & kAlone) || !kept(i)) continue;
+        bin(BinKind(p.kind), slots[i], p.state, s_.box(p.kind, slots[i]));
         continue;
       }
       // A quad's halves: both or neither, so that every thread that sets up
       // the first pairs it as the others do.
-      const PendingPrim& q = pending[i + 1];
-      const PrimCells own2 = all_mine ? PrimCells{} : batch_cells[i + 1];
-      const bool counter2 = all_mine || counter_of(own2) == t_;
-      if (!counter && !counter2 && !reaches_me(own) && !reaches_me(own2)) {
+      if (!(fate[i] & kSetUp)) {
         ++i;
         continue;
       }
-      const uint32_t slot = slots[0];
-      if (!set_up(p, slot, counter)) continue;  // the second half on its own, next
+      if (!kept(i)) continue;  // the second half on its own, next
+      const uint32_t slot = slots[i];  // the second half's is the next
       ++i;
+      const PendingPrim& q = pending[i];
       TriangleSetup& a = s_.triangles[slot];
-      if (!set_up(q, slot + 1, counter2)) {
-        slots[0] = slot + 1;
+      if (!kept(i)) {
         bin(BinKind::Triangle, slot, p.state, a.box);
         continue;
       }
       const TriangleSetup& second = s_.triangles[slot + 1];
       if (join_halves(a, second)) {
-        slots[0] = slot + 1;
         bin(BinKind::Triangle, slot, p.state, a.box);
       } else if (f_.kernels[p.state].quad != nullptr) {
-        slots[0] = slot + 2;
         bin(BinKind::Quad, slot, p.state, bounding(a.box, second.box));  // the second is the next slot
       } else {
-        slots[0] = slot + 2;
         bin(BinKind::Triangle, slot, p.state, a.box);
         bin(BinKind::Triangle, slot + 1, q.state, second.box);
         continue;
       }
-      if (counter) ++stats_.paired_quads;
+      if (fate[i - 1] & kCounter) ++stats_.paired_quads;
     }
     const size_t cells = cells_.size();
     b_.sort(cells);

@@ -26,12 +26,8 @@ struct PendingPrim {
   uint32_t state;
 };
 
-// A triangle primitive's corners in set-up order and its provoking vertex
-// (PendingPrim::sub), from the DrawList's vertex table.
-struct TriangleCorners {
-  const Vertex* v[3];
-  const Vertex* provoking;
-};
+// A triangle primitive's corners in set-up order and its provoking vertex,
+// by PendingPrim::sub, from the DrawList's vertex table.
 inline TriangleCorners corners_of(const DrawList& dl, const PendingPrim& p) {
   const Vertex* base = &dl.vertices()[p.vertex];
   return {{base, base + (p.sub == 2 ? 2 : 1), base + (p.sub == 2 ? 3 : 2)}, base + (p.sub == 0 ? 2 : 3)};
@@ -240,6 +236,59 @@ inline bool setup_primitive(const Frame& f, const PendingPrim& p, uint32_t index
   }
   return false;
 }
+
+// What set-up made of a batch's primitive, in a per-primitive byte (the
+// schedules keep their own bits beside these).
+enum SetupFate : uint8_t {
+  kKept = 1,     // set up and kept
+  kDropped = 2,  // set up and dropped as changing nothing (zero_alpha())
+};
+
+// Sets up the primitives handed to add(), each into its slot of its kind's
+// table, and marks fate[i] (i its index in the batch) kKept or kDropped, or
+// neither when culled. Triangles wait to be set up kSetupLanes at a time
+// (SetupFunctions::triangles), so a fate is known only after finish(). The
+// set-ups are the ones setup_primitive() makes.
+class LaneSetups {
+ public:
+  LaneSetups(const Frame& f, Setups& s, uint8_t* fate) : f_(f), s_(s), fate_(fate) {}
+
+  void add(const PendingPrim& p, size_t i, uint32_t slot) {
+    if (p.kind != PrimKind::Triangle) {
+      bool dropped = false;
+      if (setup_primitive(f_, p, slot, s_, dropped)) fate_[i] |= kKept;
+      return;
+    }
+    if (lanes_ == kSetupLanes) finish();
+    const PipelineState& st = f_.dl.states()[p.state];
+    const TriangleCorners k = corners_of(f_.dl, p);
+    // Its corners are read when the lanes are full: fetched from here on.
+    __builtin_prefetch(k.v[0]);
+    __builtin_prefetch(reinterpret_cast<const char*>(k.v[2] + 1) - 1);
+    in_[lanes_] = {k, &st, f_.texture_of(st), p.state};
+    out_[lanes_] = &s_.triangles[slot];
+    index_[lanes_++] = i;
+  }
+
+  void finish() {
+    if (lanes_ == 0) return;
+    const unsigned kept = f_.setup.triangles(in_, lanes_, f_.fb.width(), f_.fb.height(), out_);
+    for (int k = 0; k < lanes_; ++k) {
+      if (!((kept >> k) & 1)) continue;
+      fate_[index_[k]] |= f_.drop_zero_alpha[in_[k].state] && zero_alpha(*out_[k]) ? kDropped : kKept;
+    }
+    lanes_ = 0;
+  }
+
+ private:
+  const Frame& f_;
+  Setups& s_;
+  uint8_t* fate_;
+  TriangleInput in_[kSetupLanes];
+  TriangleSetup* out_[kSetupLanes];
+  size_t index_[kSetupLanes];
+  int lanes_ = 0;
+};
 
 // Joins the second half of a quad into the first when their planes are the
 // same bits (TriangleSetup::paired): true then, and the first is drawn alone.

@@ -49,6 +49,7 @@ constexpr int kMinStripRows = 8;
 struct BatchBuffers {
   BatchVector<PendingPrim> pending;
   BatchVector<uint32_t> slot;
+  BatchVector<uint8_t> fate;  // per primitive: SetupFate
   Setups setups;
   std::vector<ChunkBins> bins;
   std::vector<WorkUnit> work;
@@ -82,6 +83,7 @@ class TileScheduler {
     s_.triangles.resize(count[size_t(PrimKind::Triangle)]);
     s_.lines.resize(count[size_t(PrimKind::Line)]);
     s_.points.resize(count[size_t(PrimKind::Point)]);
+    b_.fate.resize(n);
     const size_t chunks = (n + kBinChunk - 1) / kBinChunk;
     if (b_.bins.size() < chunks) b_.bins.resize(chunks);
     const size_t tiles = size_t(f_.tiles_x) * f_.tiles_y;
@@ -102,11 +104,15 @@ class TileScheduler {
         for (int ty = f_.tile_of_y[size_t(r.y0)]; ty <= ty1; ++ty)
           for (int tx = tx0; tx <= tx1; ++tx) b.scratch.push_back({uint32_t(ty * f_.tiles_x + tx), id});
       };
+      // Every primitive of the chunk is set up once, first.
+      uint8_t* fate = b_.fate.data();
+      LaneSetups lanes(f_, s_, fate);
+      for (size_t i = k * kBinChunk; i < end; ++i) fate[i] = 0, lanes.add(pending[i], i, b_.slot[i]);
+      lanes.finish();
       auto set_up = [&](size_t i) {
-        bool drop = false;
-        if (setup_primitive(f_, pending[i], b_.slot[i], s_, drop)) return true;
+        if (fate[i] & kKept) return true;
         ++chunk_culled;
-        if (drop) ++chunk_dropped;
+        if (fate[i] & kDropped) ++chunk_dropped;
         return false;
       };
       auto bin = [&](size_t i) {

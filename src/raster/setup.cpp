@@ -11,6 +11,10 @@ bool setup_triangle(const Vertex* const v[3], const Vertex& provoking, const Pip
   return setup_triangle_body(v, provoking, st, tex, fb_width, fb_height, state, t);
 }
 
+unsigned setup_triangles(const TriangleInput* tri, int n, int fb_width, int fb_height, TriangleSetup* const* out) {
+  return setup_triangles_body(tri, n, fb_width, fb_height, out);
+}
+
 bool setup_line(const LineVertex& a, const LineVertex& b, const PipelineState& st, int fb_width, int fb_height,
                 uint32_t state, LineSetup& l) {
   return setup_line_body(a, b, st, fb_width, fb_height, state, l);
@@ -23,12 +27,13 @@ bool setup_point(const LineVertex& v, const PipelineState& st, int fb_width, int
 
 namespace {
 
-constexpr SetupFunctions kBaselineSetup{setup_triangle, setup_line, setup_point};
+constexpr SetupFunctions kBaselineSetup{setup_triangle, setup_triangles, setup_line, setup_point};
 
 }  // namespace
 
 const SetupFunctions& setup_functions(RasterPath path) {
 #if defined(__x86_64__)
+  if (path == RasterPath::Wide && cpu_has_wide()) return kWideSetup;
   if ((path == RasterPath::Simd || path == RasterPath::Wide) && cpu_has_simd()) return kAvx2Setup;
 #else
   (void)path;

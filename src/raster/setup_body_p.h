@@ -159,6 +159,16 @@ bool setup_triangle_body(const Vertex* const v[3], const Vertex& provoking, cons
   return true;
 }
 
+unsigned setup_triangles_body(const TriangleInput* tri, int n, int fb_width, int fb_height, TriangleSetup* const* out) {
+  unsigned kept = 0;
+  for (int k = 0; k < n; ++k) {
+    const TriangleInput& t = tri[k];
+    if (setup_triangle_body(t.corners.v, *t.corners.provoking, *t.st, t.tex, fb_width, fb_height, t.state, *out[k]))
+      kept |= 1u << k;
+  }
+  return kept;
+}
+
 bool setup_line_body(const LineVertex& a, const LineVertex& b, const PipelineState& st, int fb_width, int fb_height,
                 uint32_t state, LineSetup& l) {
   if (!finite_xy(a.x, a.y) || !finite_xy(b.x, b.y) || !std::isfinite(a.z) || !std::isfinite(b.z)) return false;

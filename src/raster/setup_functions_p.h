@@ -15,13 +15,37 @@ bool setup_line(const LineVertex& a, const LineVertex& b, const PipelineState& s
 bool setup_point(const LineVertex& v, const PipelineState& st, int fb_width, int fb_height, uint32_t state,
                  PointSetup& p);
 
+// A triangle primitive's corners in set-up order and its provoking vertex.
+struct TriangleCorners {
+  const Vertex* v[3];
+  const Vertex* provoking;
+};
+// A triangle as SetupFunctions::triangles takes it: its corners, its state
+// (and the state's index, which its set-up records) and the texture the
+// state binds, or null.
+struct TriangleInput {
+  TriangleCorners corners;
+  const PipelineState* st;
+  const Texture* tex;
+  uint32_t state;
+};
+// Triangles handed to SetupFunctions::triangles at once, at most.
+constexpr int kSetupLanes = 8;
+// Triangles tri[0..n) (n <= kSetupLanes), each set up into *out[k] as
+// setup_triangle() sets it up: bit k of the result is set when triangle k
+// is kept. What a culled triangle's set-up holds is undefined.
+unsigned setup_triangles(const TriangleInput* tri, int n, int fb_width, int fb_height, TriangleSetup* const* out);
+
 // The set-up a tier uses. The baseline functions above serve the reference
 // and scalar tiers; the simd and wide tiers take a copy compiled for AVX2
-// when the CPU has it (setup_avx2.cpp). Both give the same bits: the
-// reference == fast tests compare the two, and SetupCopies.* does directly.
+// when the CPU has it (setup_avx2.cpp), and the wide tier sets up its
+// triangles eight at a time in AVX-512 lanes (setup_triangles_avx512.cpp).
+// All give the same bits: the reference == fast tests compare them, and
+// SetupCopies.* does directly.
 struct SetupFunctions {
   bool (*triangle)(const Vertex* const v[3], const Vertex& provoking, const PipelineState& st, const Texture* tex,
                    int fb_width, int fb_height, uint32_t state, TriangleSetup& t);
+  unsigned (*triangles)(const TriangleInput* tri, int n, int fb_width, int fb_height, TriangleSetup* const* out);
   bool (*line)(const LineVertex& a, const LineVertex& b, const PipelineState& st, int fb_width, int fb_height,
                uint32_t state, LineSetup& l);
   bool (*point)(const LineVertex& v, const PipelineState& st, int fb_width, int fb_height, uint32_t state,
@@ -30,6 +54,10 @@ struct SetupFunctions {
 const SetupFunctions& setup_functions(RasterPath path);
 #if defined(__x86_64__)
 extern const SetupFunctions kAvx2Setup;  // call only when cpu_has_simd()
+extern const SetupFunctions kWideSetup;  // call only when cpu_has_wide()
+// SetupFunctions::triangles in AVX-512 lanes (setup_triangles_avx512.cpp);
+// its other members are kAvx2Setup's.
+unsigned setup_triangles_wide(const TriangleInput* tri, int n, int fb_width, int fb_height, TriangleSetup* const* out);
 #endif
 
 }  // namespace refsplat::detail
