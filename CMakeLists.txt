@@ -75,6 +75,7 @@ add_library(refsplat_raster STATIC
   src/raster/setup.cpp
   src/raster/setup_avx2.cpp
   src/raster/setup_triangles_avx512.cpp
+  src/raster/setup_lines_avx512.cpp
   src/raster/line_coverage.cpp
   src/raster/triangle_raster.cpp
   src/raster/texture_taps.cpp

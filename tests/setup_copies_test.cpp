@@ -206,4 +206,64 @@ TEST(SetupCopies, TrianglesInLanesAreTheScalarSetUps) {
   EXPECT_GT(kept_in_lanes, 20000);  // the planes and bounds compared, not only the rejections
 }
 
+// SetupFunctions::lines, eight lines at a time (the wide tier's smooth
+// lines in AVX-512 lanes), against the baseline copy's setup_line() one by
+// one: the same kept lines and the same bytes. Each lane has its own state
+// (width, shading, smooth or aliased: aliased lanes go to the scalar copy).
+TEST(SetupCopies, LinesInLanesAreTheScalarSetUps) {
+  using refsplat::detail::LineInput;
+  using refsplat::detail::LineSetup;
+  const SetupFunctions& base = refsplat::detail::setup_functions(refsplat::RasterPath::Reference);
+  refsplat::test::Rng rng{2512};
+  int kept_in_lanes = 0, groups = 0;
+  for (const refsplat::RasterPath path : {refsplat::RasterPath::Reference, refsplat::RasterPath::Simd,
+                                          refsplat::RasterPath::Wide}) {
+    const SetupFunctions& tier = refsplat::detail::setup_functions(path);
+    for (int round = 0; round < 20000 && !HasFailure(); ++round) {
+      const int n = 1 + rng.index(refsplat::detail::kSetupLanes);
+      const int w = 1 + rng.index(400), h = 1 + rng.index(400);
+      PipelineState states[3];
+      for (PipelineState& st : states) st = random_state(rng);
+      if (rng.coin(0.7)) {
+        for (PipelineState& st : states) st.line_smooth = true;
+      }
+      LineVertex lv[refsplat::detail::kSetupLanes][2];
+      LineInput in[refsplat::detail::kSetupLanes];
+      LineSetup got[refsplat::detail::kSetupLanes], want[refsplat::detail::kSetupLanes];
+      LineSetup* out[refsplat::detail::kSetupLanes];
+      for (int k = 0; k < n; ++k) {
+        for (LineVertex& v : lv[k]) v = {coordinate(rng), coordinate(rng), rng.range(-0.1f, 1.1f),
+                                         colour(rng), colour(rng), colour(rng), colour(rng)};
+        // Short lines as a line bundle's, from one end's neighbourhood.
+        if (rng.coin(0.5)) {
+          lv[k][1].x = lv[k][0].x + rng.range(-3.0f, 3.0f);
+          lv[k][1].y = lv[k][0].y + rng.range(-3.0f, 3.0f);
+        }
+        if (rng.coin(0.05)) lv[k][1] = lv[k][0];
+        if (rng.coin(0.02)) lv[k][rng.index(2)].z = rng.coin() ? std::nanf("") : std::numeric_limits<float>::infinity();
+        const uint32_t s = uint32_t(rng.index(3));
+        in[k] = {lv[k], &states[s], 7 + s};
+        std::memset(static_cast<void*>(&got[k]), 0, sizeof got[k]);
+        std::memset(static_cast<void*>(&want[k]), 0, sizeof want[k]);
+        out[k] = &got[k];
+      }
+      const unsigned kept = tier.lines(in, n, w, h, out);
+      ASSERT_EQ(kept >> n, 0u) << "round " << round;
+      for (int k = 0; k < n; ++k) {
+        const bool want_kept = base.line(lv[k][0], lv[k][1], *in[k].st, w, h, in[k].state, want[k]);
+        const std::string what = std::string(refsplat::to_string(path)) + " round " + std::to_string(round) +
+                                 " lane " + std::to_string(k) + " of " + std::to_string(n);
+        ASSERT_EQ(((kept >> k) & 1) != 0, want_kept) << what;
+        if (want_kept) {
+          ASSERT_EQ(std::memcmp(&got[k], &want[k], sizeof got[k]), 0) << what;
+        }
+        kept_in_lanes += want_kept && in[k].st->line_smooth && path == refsplat::RasterPath::Wide;
+      }
+      ++groups;
+    }
+  }
+  EXPECT_EQ(groups, 60000);
+  EXPECT_GT(kept_in_lanes, 20000);  // smooth lines' planes and bounds compared, not only the rejections
+}
+
 }  // namespace

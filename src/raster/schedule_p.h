@@ -246,48 +246,74 @@ enum SetupFate : uint8_t {
 
 // Sets up the primitives handed to add(), each into its slot of its kind's
 // table, and marks fate[i] (i its index in the batch) kKept or kDropped, or
-// neither when culled. Triangles wait to be set up kSetupLanes at a time
-// (SetupFunctions::triangles), so a fate is known only after finish(). The
-// set-ups are the ones setup_primitive() makes.
+// neither when culled. Triangles and lines wait to be set up kSetupLanes at
+// a time (SetupFunctions::triangles and lines), so a fate is known only
+// after finish(). The set-ups are the ones setup_primitive() makes.
 class LaneSetups {
  public:
   LaneSetups(const Frame& f, Setups& s, uint8_t* fate) : f_(f), s_(s), fate_(fate) {}
 
   void add(const PendingPrim& p, size_t i, uint32_t slot) {
+    const PipelineState& st = f_.dl.states()[p.state];
+    if (p.kind == PrimKind::Line && st.line_smooth) {  // an aliased line's set-up is short: one at a time
+      if (line_lanes_ == kSetupLanes) finish_lines();
+      line_in_[line_lanes_] = {&f_.dl.line_vertices()[p.vertex], &st, p.state};
+      line_out_[line_lanes_] = &s_.lines[slot];
+      line_index_[line_lanes_++] = i;
+      return;
+    }
     if (p.kind != PrimKind::Triangle) {
       bool dropped = false;
       if (setup_primitive(f_, p, slot, s_, dropped)) fate_[i] |= kKept;
       return;
     }
-    if (lanes_ == kSetupLanes) finish();
-    const PipelineState& st = f_.dl.states()[p.state];
+    if (triangle_lanes_ == kSetupLanes) finish_triangles();
     const TriangleCorners k = corners_of(f_.dl, p);
     // Its corners are read when the lanes are full: fetched from here on.
     __builtin_prefetch(k.v[0]);
     __builtin_prefetch(reinterpret_cast<const char*>(k.v[2] + 1) - 1);
-    in_[lanes_] = {k, &st, f_.texture_of(st), p.state};
-    out_[lanes_] = &s_.triangles[slot];
-    index_[lanes_++] = i;
+    triangle_in_[triangle_lanes_] = {k, &st, f_.texture_of(st), p.state};
+    triangle_out_[triangle_lanes_] = &s_.triangles[slot];
+    triangle_index_[triangle_lanes_++] = i;
   }
 
   void finish() {
-    if (lanes_ == 0) return;
-    const unsigned kept = f_.setup.triangles(in_, lanes_, f_.fb.width(), f_.fb.height(), out_);
-    for (int k = 0; k < lanes_; ++k) {
-      if (!((kept >> k) & 1)) continue;
-      fate_[index_[k]] |= f_.drop_zero_alpha[in_[k].state] && zero_alpha(*out_[k]) ? kDropped : kKept;
-    }
-    lanes_ = 0;
+    finish_triangles();
+    finish_lines();
   }
 
  private:
+  void finish_lines() {
+    if (line_lanes_ == 0) return;
+    const unsigned kept = f_.setup.lines(line_in_, line_lanes_, f_.fb.width(), f_.fb.height(), line_out_);
+    for (int k = 0; k < line_lanes_; ++k)
+      if ((kept >> k) & 1) fate_[line_index_[k]] |= kKept;
+    line_lanes_ = 0;
+  }
+
+  void finish_triangles() {
+    if (triangle_lanes_ == 0) return;
+    const unsigned kept =
+        f_.setup.triangles(triangle_in_, triangle_lanes_, f_.fb.width(), f_.fb.height(), triangle_out_);
+    for (int k = 0; k < triangle_lanes_; ++k) {
+      if (!((kept >> k) & 1)) continue;
+      const bool drop = f_.drop_zero_alpha[triangle_in_[k].state] && zero_alpha(*triangle_out_[k]);
+      fate_[triangle_index_[k]] |= drop ? kDropped : kKept;
+    }
+    triangle_lanes_ = 0;
+  }
+
   const Frame& f_;
   Setups& s_;
   uint8_t* fate_;
-  TriangleInput in_[kSetupLanes];
-  TriangleSetup* out_[kSetupLanes];
-  size_t index_[kSetupLanes];
-  int lanes_ = 0;
+  TriangleInput triangle_in_[kSetupLanes];
+  TriangleSetup* triangle_out_[kSetupLanes];
+  size_t triangle_index_[kSetupLanes];
+  int triangle_lanes_ = 0;
+  LineInput line_in_[kSetupLanes];
+  LineSetup* line_out_[kSetupLanes];
+  size_t line_index_[kSetupLanes];
+  int line_lanes_ = 0;
 };
 
 // Joins the second half of a quad into the first when their planes are the

@@ -20,6 +20,10 @@ bool setup_line(const LineVertex& a, const LineVertex& b, const PipelineState& s
   return setup_line_body(a, b, st, fb_width, fb_height, state, l);
 }
 
+unsigned setup_lines(const LineInput* in, int n, int fb_width, int fb_height, LineSetup* const* out) {
+  return setup_lines_body(in, n, fb_width, fb_height, out);
+}
+
 bool setup_point(const LineVertex& v, const PipelineState& st, int fb_width, int fb_height, uint32_t state,
                  PointSetup& p) {
   return setup_point_body(v, st, fb_width, fb_height, state, p);
@@ -27,7 +31,7 @@ bool setup_point(const LineVertex& v, const PipelineState& st, int fb_width, int
 
 namespace {
 
-constexpr SetupFunctions kBaselineSetup{setup_triangle, setup_triangles, setup_line, setup_point};
+constexpr SetupFunctions kBaselineSetup{setup_triangle, setup_triangles, setup_line, setup_lines, setup_point};
 
 }  // namespace
 

@@ -239,6 +239,14 @@ bool setup_line_body(const LineVertex& a, const LineVertex& b, const PipelineSta
   return !l.box.empty();
 }
 
+unsigned setup_lines_body(const LineInput* in, int n, int fb_width, int fb_height, LineSetup* const* out) {
+  unsigned kept = 0;
+  for (int k = 0; k < n; ++k)
+    if (setup_line_body(in[k].ends[0], in[k].ends[1], *in[k].st, fb_width, fb_height, in[k].state, *out[k]))
+      kept |= 1u << k;
+  return kept;
+}
+
 bool setup_point_body(const LineVertex& v, const PipelineState& st, int fb_width, int fb_height, uint32_t state,
                  PointSetup& p) {
   if (!finite_xy(v.x, v.y) || !std::isfinite(v.z)) return false;
