@@ -307,22 +307,31 @@ class CellWorker {
     kCounter = 16,  // this thread counts it if culled or dropped (counter_of())
   };
 
-  // First pass of flush(): which primitives this thread needs, each set up
-  // (LaneSetups) into the next free slot of its kind's table, in
-  // submission order: one thread's set-ups stay together there. The choices
-  // are those the second pass then makes, and a quad's halves are set up
-  // together, into neighbouring slots.
+  // Whether a primitive is set up in lanes (SetupFunctions::triangles and
+  // lines), by flush()'s first pass; the others (aliased lines and points,
+  // whose set-ups are short) are set up in its second, one at a time, as
+  // they come: a first pass of their own took L aliased on two threads
+  // from 255-262 to 268-272 ms.
+  bool in_lanes(const PendingPrim& p) const {
+    return p.kind == PrimKind::Triangle || (p.kind == PrimKind::Line && f_.dl.states()[p.state].line_smooth);
+  }
+
+  // First pass of flush(): which of the primitives set up in lanes this
+  // thread needs, each set up (LaneSetups) into the next free slot of its
+  // kind's table (next_), in submission order: one thread's set-ups stay
+  // together there. The choices are those the second pass then makes, and
+  // a quad's halves are set up together, into neighbouring slots.
   void set_up_batch(const PendingPrim* pending, size_t n, const PrimCells* batch_cells, bool all_mine) {
     uint8_t* fate = b_.fate.data();
     uint32_t* slot = b_.slot.data();
-    uint32_t next[3] = {0, 0, 0};  // per PrimKind
     LaneSetups lanes(f_, s_, fate);
     const auto set_up = [&](size_t i) {
       fate[i] |= kSetUp;
-      slot[i] = next[size_t(pending[i].kind)]++;
+      slot[i] = next_[size_t(pending[i].kind)]++;
       lanes.add(pending[i], i, slot[i]);
     };
     for (size_t i = 0; i < n; ++i) {
+      if (!in_lanes(pending[i])) continue;
       const PrimCells own = all_mine ? PrimCells{} : batch_cells[i];
       const bool counter = all_mine || counter_of(own) == t_;
       const bool alone = counter || reaches_me(own);
@@ -353,7 +362,9 @@ class CellWorker {
     b_.scratch.clear();
     // One thread owns every pixel: no primitive needs its cells.
     const bool all_mine = c_.grid.threads == 1;
-    set_up_batch(pending.data(), n, all_mine ? nullptr : prims_ + done_, all_mine);
+    const PrimCells* batch_cells = all_mine ? nullptr : prims_ + done_;
+    next_[0] = next_[1] = next_[2] = 0;
+    set_up_batch(pending.data(), n, batch_cells, all_mine);
     const uint8_t* fate = b_.fate.data();
     const uint32_t* slots = b_.slot.data();
     const auto kept = [&](size_t i) {
@@ -367,8 +378,22 @@ class CellWorker {
     for (size_t i = 0; i < n; ++i) {
       const PendingPrim& p = pending[i];
       if (!pairable(f_, pending.data(), i, n)) {
-        if (!(fate[i] & kAlone) || !kept(i)) continue;
-        bin(BinKind(p.kind), slots[i], p.state, s_.box(p.kind, slots[i]));
+        if (in_lanes(p)) {
+          if (!(fate[i] & kAlone) || !kept(i)) continue;
+          bin(BinKind(p.kind), slots[i], p.state, s_.box(p.kind, slots[i]));
+          continue;
+        }
+        const PrimCells own = all_mine ? PrimCells{} : batch_cells[i];
+        const bool counter = all_mine || counter_of(own) == t_;
+        if (!counter && !reaches_me(own)) continue;
+        const uint32_t slot = next_[size_t(p.kind)]++;
+        bool dropped = false;
+        if (setup_primitive(f_, p, slot, s_, dropped)) {
+          bin(BinKind(p.kind), slot, p.state, s_.box(p.kind, slot));
+        } else if (counter) {
+          ++stats_.culled;
+          if (dropped) ++stats_.dropped;
+        }
         continue;
       }
       // A quad's halves: both or neither, so that every thread that sets up
@@ -422,6 +447,7 @@ class CellWorker {
   std::vector<uint32_t> cells_;  // this thread's cells, in the order of their bins
   const PrimCells* prims_;       // every primitive's cells (none with one thread)
   size_t done_ = 0;              // primitives of earlier batches: the batch's first in prims_
+  uint32_t next_[3] = {};        // per PrimKind: the batch's next free set-up slot
   RasterStats stats_;
 };
 
