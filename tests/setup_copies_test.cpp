@@ -145,12 +145,57 @@ TEST(SetupCopies, EveryTierGetsTheSameBytes) {
   EXPECT_GT(triangles_kept, 24000);
 }
 
+// The groups of the lane tests below: for each tier's SetupFunctions,
+// 20,000 groups of 1 to kSetupLanes primitives, each with a framebuffer
+// size and three random states; group(tier, n, w, h, states, what) builds
+// one, sets it up and compares. Returns the groups made.
+template <class Group>
+int for_each_group(refsplat::test::Rng& rng, Group group) {
+  int groups = 0;
+  for (const refsplat::RasterPath path : {refsplat::RasterPath::Reference, refsplat::RasterPath::Simd,
+                                          refsplat::RasterPath::Wide}) {
+    const SetupFunctions& tier = refsplat::detail::setup_functions(path);
+    for (int round = 0; round < 20000 && !::testing::Test::HasFailure(); ++round) {
+      const int n = 1 + rng.index(refsplat::detail::kSetupLanes);
+      const int w = 1 + rng.index(400), h = 1 + rng.index(400);
+      PipelineState states[3];
+      for (PipelineState& st : states) st = random_state(rng);
+      group(tier, n, w, h, states, std::string(refsplat::to_string(path)) + " round " + std::to_string(round));
+      ++groups;
+    }
+  }
+  return groups;
+}
+
+// One group's set-ups in lanes (`kept`, got[0..n)) against the baseline
+// copy's one at a time (want_one(k, setup) sets up primitive k): the same
+// primitives kept and the same bytes (both from zeroed bytes, so padding
+// compares equal). Returns how many were kept.
+template <class Setup, class WantOne>
+int expect_lanes_match(unsigned kept, int n, const Setup* got, WantOne want_one, const std::string& what) {
+  EXPECT_EQ(kept >> n, 0u) << what;
+  int count = 0;
+  for (int k = 0; k < n; ++k) {
+    Setup want;
+    std::memset(static_cast<void*>(&want), 0, sizeof want);
+    const bool want_kept = want_one(k, want);
+    const std::string lane = what + " lane " + std::to_string(k) + " of " + std::to_string(n);
+    EXPECT_EQ(((kept >> k) & 1) != 0, want_kept) << lane;
+    if (want_kept) {
+      EXPECT_EQ(std::memcmp(&got[k], &want, sizeof want), 0) << lane;
+    }
+    count += want_kept;
+  }
+  return count;
+}
+
 // SetupFunctions::triangles, eight triangles at a time (the wide tier's in
-// AVX-512 lanes), against the baseline copy's setup_triangle() one by one:
-// the same kept triangles and the same bytes. The lanes' states differ, as
-// a noise-splat DrawList's do, and some lanes' shading or texturing differs
-// from the first lane's (they go to the scalar copy).
+// AVX-512 lanes), against the baseline copy's setup_triangle() one by one.
+// The lanes' states differ, as a noise-splat DrawList's do, and some lanes'
+// shading or texturing differs from the first lane's (they go to the
+// scalar copy).
 TEST(SetupCopies, TrianglesInLanesAreTheScalarSetUps) {
+  using refsplat::detail::kSetupLanes;
   using refsplat::detail::TriangleInput;
   using refsplat::detail::TriangleSetup;
   const SetupFunctions& base = refsplat::detail::setup_functions(refsplat::RasterPath::Reference);
@@ -158,112 +203,78 @@ TEST(SetupCopies, TrianglesInLanesAreTheScalarSetUps) {
       refsplat::Texture::from_f32(refsplat::TexFormat::Luminance, 32, 16, std::vector<float>(32 * 16, 0.5f)),
       refsplat::Texture::from_f32(refsplat::TexFormat::Luminance, 8, 64, std::vector<float>(8 * 64, 0.5f))};
   refsplat::test::Rng rng{2026};
-  int kept_in_lanes = 0, groups = 0;
-  for (const refsplat::RasterPath path : {refsplat::RasterPath::Reference, refsplat::RasterPath::Simd,
-                                          refsplat::RasterPath::Wide}) {
-    const SetupFunctions& tier = refsplat::detail::setup_functions(path);
-    for (int round = 0; round < 20000 && !HasFailure(); ++round) {
-      const int n = 1 + rng.index(refsplat::detail::kSetupLanes);
-      const int w = 1 + rng.index(400), h = 1 + rng.index(400);
-      // A few states a group, mostly alike in shading and texturing.
-      PipelineState states[3];
-      for (PipelineState& st : states) st = random_state(rng);
-      if (rng.coin(0.7)) {
-        for (PipelineState& st : states)
-          st.shade_model = states[0].shade_model, st.texture_enable = states[0].texture_enable;
-      }
-      Vertex tv[refsplat::detail::kSetupLanes][4];
-      TriangleInput in[refsplat::detail::kSetupLanes];
-      TriangleSetup got[refsplat::detail::kSetupLanes], want[refsplat::detail::kSetupLanes];
-      TriangleSetup* out[refsplat::detail::kSetupLanes];
-      for (int k = 0; k < n; ++k) {
-        random_triangle(rng, tv[k], 0.7);
-        const uint32_t s = uint32_t(rng.index(3));
-        const refsplat::Texture* tex = rng.coin(0.9) ? &textures[rng.index(2)] : nullptr;
-        in[k] = {{{&tv[k][0], &tv[k][1], &tv[k][2]}, &tv[k][3]}, &states[s], tex, 7 + s};
-        std::memset(static_cast<void*>(&got[k]), 0, sizeof got[k]);
-        std::memset(static_cast<void*>(&want[k]), 0, sizeof want[k]);
-        out[k] = &got[k];
-      }
-      const unsigned kept = tier.triangles(in, n, w, h, out);
-      ASSERT_EQ(kept >> n, 0u) << "round " << round;
-      for (int k = 0; k < n; ++k) {
-        const TriangleInput& t = in[k];
-        const bool want_kept =
-            base.triangle(t.corners.v, *t.corners.provoking, *t.st, t.tex, w, h, t.state, want[k]);
-        const std::string what = std::string(refsplat::to_string(path)) + " round " + std::to_string(round) +
-                                 " lane " + std::to_string(k) + " of " + std::to_string(n);
-        ASSERT_EQ(((kept >> k) & 1) != 0, want_kept) << what;
-        if (want_kept) {
-          ASSERT_EQ(std::memcmp(&got[k], &want[k], sizeof got[k]), 0) << what;
-        }
-        kept_in_lanes += want_kept && path == refsplat::RasterPath::Wide;
-      }
-      ++groups;
+  int kept_in_lanes = 0;
+  const int groups = for_each_group(rng, [&](const SetupFunctions& tier, int n, int w, int h, PipelineState* states,
+                                             const std::string& what) {
+    if (rng.coin(0.7)) {  // mostly alike in shading and texturing
+      for (int s = 1; s < 3; ++s)
+        states[s].shade_model = states[0].shade_model, states[s].texture_enable = states[0].texture_enable;
     }
-  }
+    Vertex tv[kSetupLanes][4];
+    TriangleInput in[kSetupLanes];
+    TriangleSetup got[kSetupLanes];
+    TriangleSetup* out[kSetupLanes];
+    for (int k = 0; k < n; ++k) {
+      random_triangle(rng, tv[k], 0.7);
+      const uint32_t s = uint32_t(rng.index(3));
+      const refsplat::Texture* tex = rng.coin(0.9) ? &textures[rng.index(2)] : nullptr;
+      in[k] = {{{&tv[k][0], &tv[k][1], &tv[k][2]}, &tv[k][3]}, &states[s], tex, 7 + s};
+      std::memset(static_cast<void*>(&got[k]), 0, sizeof got[k]);
+      out[k] = &got[k];
+    }
+    const unsigned kept = tier.triangles(in, n, w, h, out);
+    kept_in_lanes += expect_lanes_match(kept, n, got, [&](int k, TriangleSetup& want) {
+      const TriangleInput& t = in[k];
+      return base.triangle(t.corners.v, *t.corners.provoking, *t.st, t.tex, w, h, t.state, want);
+    }, what);
+  });
   EXPECT_EQ(groups, 60000);
-  EXPECT_GT(kept_in_lanes, 20000);  // the planes and bounds compared, not only the rejections
+  EXPECT_GT(kept_in_lanes, 60000);  // the planes and bounds compared, not only the rejections
 }
 
 // SetupFunctions::lines, eight lines at a time (the wide tier's smooth
 // lines in AVX-512 lanes), against the baseline copy's setup_line() one by
-// one: the same kept lines and the same bytes. Each lane has its own state
-// (width, shading, smooth or aliased: aliased lanes go to the scalar copy).
+// one. Each lane has its own state (width, shading, smooth or aliased:
+// aliased lanes go to the scalar copy).
 TEST(SetupCopies, LinesInLanesAreTheScalarSetUps) {
+  using refsplat::detail::kSetupLanes;
   using refsplat::detail::LineInput;
   using refsplat::detail::LineSetup;
   const SetupFunctions& base = refsplat::detail::setup_functions(refsplat::RasterPath::Reference);
   refsplat::test::Rng rng{2512};
-  int kept_in_lanes = 0, groups = 0;
-  for (const refsplat::RasterPath path : {refsplat::RasterPath::Reference, refsplat::RasterPath::Simd,
-                                          refsplat::RasterPath::Wide}) {
-    const SetupFunctions& tier = refsplat::detail::setup_functions(path);
-    for (int round = 0; round < 20000 && !HasFailure(); ++round) {
-      const int n = 1 + rng.index(refsplat::detail::kSetupLanes);
-      const int w = 1 + rng.index(400), h = 1 + rng.index(400);
-      PipelineState states[3];
-      for (PipelineState& st : states) st = random_state(rng);
-      if (rng.coin(0.7)) {
-        for (PipelineState& st : states) st.line_smooth = true;
-      }
-      LineVertex lv[refsplat::detail::kSetupLanes][2];
-      LineInput in[refsplat::detail::kSetupLanes];
-      LineSetup got[refsplat::detail::kSetupLanes], want[refsplat::detail::kSetupLanes];
-      LineSetup* out[refsplat::detail::kSetupLanes];
-      for (int k = 0; k < n; ++k) {
-        for (LineVertex& v : lv[k]) v = {coordinate(rng), coordinate(rng), rng.range(-0.1f, 1.1f),
-                                         colour(rng), colour(rng), colour(rng), colour(rng)};
-        // Short lines as a line bundle's, from one end's neighbourhood.
-        if (rng.coin(0.5)) {
-          lv[k][1].x = lv[k][0].x + rng.range(-3.0f, 3.0f);
-          lv[k][1].y = lv[k][0].y + rng.range(-3.0f, 3.0f);
-        }
-        if (rng.coin(0.05)) lv[k][1] = lv[k][0];
-        if (rng.coin(0.02)) lv[k][rng.index(2)].z = rng.coin() ? std::nanf("") : std::numeric_limits<float>::infinity();
-        const uint32_t s = uint32_t(rng.index(3));
-        in[k] = {lv[k], &states[s], 7 + s};
-        std::memset(static_cast<void*>(&got[k]), 0, sizeof got[k]);
-        std::memset(static_cast<void*>(&want[k]), 0, sizeof want[k]);
-        out[k] = &got[k];
-      }
-      const unsigned kept = tier.lines(in, n, w, h, out);
-      ASSERT_EQ(kept >> n, 0u) << "round " << round;
-      for (int k = 0; k < n; ++k) {
-        const bool want_kept = base.line(lv[k][0], lv[k][1], *in[k].st, w, h, in[k].state, want[k]);
-        const std::string what = std::string(refsplat::to_string(path)) + " round " + std::to_string(round) +
-                                 " lane " + std::to_string(k) + " of " + std::to_string(n);
-        ASSERT_EQ(((kept >> k) & 1) != 0, want_kept) << what;
-        if (want_kept) {
-          ASSERT_EQ(std::memcmp(&got[k], &want[k], sizeof got[k]), 0) << what;
-        }
-        kept_in_lanes += want_kept && in[k].st->line_smooth && path == refsplat::RasterPath::Wide;
-      }
-      ++groups;
+  int kept_in_lanes = 0;
+  const int groups = for_each_group(rng, [&](const SetupFunctions& tier, int n, int w, int h, PipelineState* states,
+                                             const std::string& what) {
+    if (rng.coin(0.7)) {
+      for (int s = 0; s < 3; ++s) states[s].line_smooth = true;
     }
-  }
+    LineVertex lv[kSetupLanes][2];
+    LineInput in[kSetupLanes];
+    LineSetup got[kSetupLanes];
+    LineSetup* out[kSetupLanes];
+    for (int k = 0; k < n; ++k) {
+      for (LineVertex& v : lv[k])
+        v = {coordinate(rng), coordinate(rng), rng.range(-0.1f, 1.1f), colour(rng), colour(rng), colour(rng),
+             colour(rng)};
+      // Short lines as a line bundle's, from one end's neighbourhood.
+      if (rng.coin(0.5)) {
+        lv[k][1].x = lv[k][0].x + rng.range(-3.0f, 3.0f);
+        lv[k][1].y = lv[k][0].y + rng.range(-3.0f, 3.0f);
+      }
+      if (rng.coin(0.05)) lv[k][1] = lv[k][0];
+      if (rng.coin(0.02)) lv[k][rng.index(2)].z = rng.coin() ? std::nanf("") : std::numeric_limits<float>::infinity();
+      const uint32_t s = uint32_t(rng.index(3));
+      in[k] = {lv[k], &states[s], 7 + s};
+      std::memset(static_cast<void*>(&got[k]), 0, sizeof got[k]);
+      out[k] = &got[k];
+    }
+    const unsigned kept = tier.lines(in, n, w, h, out);
+    kept_in_lanes += expect_lanes_match(kept, n, got, [&](int k, LineSetup& want) {
+      return base.line(lv[k][0], lv[k][1], *in[k].st, w, h, in[k].state, want);
+    }, what);
+  });
   EXPECT_EQ(groups, 60000);
-  EXPECT_GT(kept_in_lanes, 20000);  // smooth lines' planes and bounds compared, not only the rejections
+  EXPECT_GT(kept_in_lanes, 60000);  // the lines' geometry and bounds compared, not only the rejections
 }
 
 }  // namespace

@@ -31,26 +31,17 @@
 
 REFSPLAT_TARGET_PUSH(REFSPLAT_AVX512_TARGET)
 
+#include "raster/setup_lanes_avx512_p.h"
+
 namespace refsplat::detail {
 
 namespace {
 
-using D = __m512d;   // eight doubles
-using F = __m256;    // eight floats
-using I = __m256i;   // eight int32
-using M = __mmask8;  // a bit a lane
+using I = __m256i;  // eight int32
 
-F pick(M m, F a, F b) { return _mm256_mask_blend_ps(m, b, a); }  // m ? a : b
-M lt(F a, F b) { return _mm256_cmp_ps_mask(a, b, _CMP_LT_OQ); }
 F fadd(F a, F b) { return _mm256_add_ps(a, b); }
 F fsub(F a, F b) { return _mm256_sub_ps(a, b); }
 F fmul(F a, F b) { return _mm256_mul_ps(a, b); }
-
-// vertex_color(): v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0.
-F vertex_color(F v) {
-  const F zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-  return pick(_mm256_cmp_ps_mask(v, zero, _CMP_GT_OQ), pick(lt(v, one), v, one), zero);
-}
 
 // int(std::floor(v)) + add.
 I floor_plus(F v, int add) {

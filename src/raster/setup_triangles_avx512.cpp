@@ -33,14 +33,13 @@
 
 REFSPLAT_TARGET_PUSH(REFSPLAT_AVX512_TARGET)
 
+#include "raster/setup_lanes_avx512_p.h"
+
 namespace refsplat::detail {
 
 namespace {
 
-using D = __m512d;   // eight doubles
-using L = __m512i;   // eight int64
-using F = __m256;    // eight floats
-using M = __mmask8;  // a bit a lane
+using L = __m512i;  // eight int64
 
 D cvt(F v) { return _mm512_cvtps_pd(v); }
 F narrow(D v) { return _mm512_cvtpd_ps(v); }  // as float(double), to nearest
@@ -52,13 +51,6 @@ D sel(M m, D a, D b) { return _mm512_mask_blend_pd(m, b, a); }  // m ? a : b
 L sel(M m, L a, L b) { return _mm512_mask_blend_epi64(m, b, a); }
 L isub(L a, L b) { return _mm512_sub_epi64(a, b); }
 L imul(L a, L b) { return _mm512_mullo_epi64(a, b); }
-
-// vertex_color(): v > 0 ? (v < 1 ? v : 1) : 0, NaN -> 0.
-F vertex_color(F v) {
-  const F zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-  const F clamped = _mm256_mask_blend_ps(_mm256_cmp_ps_mask(v, one, _CMP_LT_OQ), one, v);
-  return _mm256_mask_blend_ps(_mm256_cmp_ps_mask(v, zero, _CMP_GT_OQ), zero, clamped);
-}
 
 // snap(): nearbyint(double(v) * kSubpixelOne) as int64 (rounding as the
 // current mode, which nearbyint() follows; the value is then integral).
