@@ -37,7 +37,7 @@ constexpr int kCellRows = 64;
 struct ThreadBuffers : Bins {
   BatchVector<PendingPrim> pending;
   Setups setups;
-  BatchVector<uint8_t> fate;    // per primitive of the batch: CellWorker::Fate bits
+  BatchVector<uint8_t> fate;    // per primitive of the batch: SetupFate and CellWorker::Fate bits
   BatchVector<uint32_t> slot;   // per primitive this thread sets up: its slot in its kind's table
 };
 
@@ -303,7 +303,8 @@ class CellWorker {
   // bits (ThreadBuffers::fate).
   enum Fate : uint8_t {
     kSetUp = 4,     // set up (as a quad's half, or on its own)
-    kAlone = 8,     // this thread draws or counts it on its own: if a quad's first half is culled, the second
+    kAlone = 8,     // this thread needs it on its own (counts it or may draw it): so decides a quad's second
+                    // half when the first is culled
     kCounter = 16,  // this thread counts it if culled or dropped (counter_of())
   };
 
