@@ -308,14 +308,11 @@ class CellWorker {
     kCounter = 16,  // this thread counts it if culled or dropped (counter_of())
   };
 
-  // Whether a primitive is set up in lanes (SetupFunctions::triangles and
-  // lines), by flush()'s first pass; the others (aliased lines and points,
-  // whose set-ups are short) are set up in its second, one at a time, as
-  // they come: a first pass of their own took L aliased on two threads
-  // from 255-262 to 268-272 ms.
-  bool in_lanes(const PendingPrim& p) const {
-    return p.kind == PrimKind::Triangle || (p.kind == PrimKind::Line && f_.dl.states()[p.state].line_smooth);
-  }
+  // Whether a primitive is set up in lanes (set_up_in_lanes()), by
+  // flush()'s first pass; the others (aliased lines and points) are set up
+  // in its second, one at a time, as they come: a first pass of their own
+  // took L aliased on two threads from 255-262 to 268-272 ms.
+  bool in_lanes(const PendingPrim& p) const { return set_up_in_lanes(f_, p); }
 
   // First pass of flush(): which of the primitives set up in lanes this
   // thread needs, each set up (LaneSetups) into the next free slot of its

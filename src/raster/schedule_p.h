@@ -244,6 +244,13 @@ enum SetupFate : uint8_t {
   kDropped = 2,  // set up and dropped as changing nothing (zero_alpha())
 };
 
+// Whether LaneSetups sets a primitive up in lanes (triangles and smooth
+// lines) rather than at once: an aliased line's or a point's set-up is
+// short, and through the lanes L aliased lost 4-5 %.
+inline bool set_up_in_lanes(const Frame& f, const PendingPrim& p) {
+  return p.kind == PrimKind::Triangle || (p.kind == PrimKind::Line && f.dl.states()[p.state].line_smooth);
+}
+
 // Sets up the primitives handed to add(), each into its slot of its kind's
 // table, and marks fate[i] (i its index in the batch) kKept or kDropped, or
 // neither when culled. Triangles and lines wait to be set up kSetupLanes at
@@ -254,17 +261,17 @@ class LaneSetups {
   LaneSetups(const Frame& f, Setups& s, uint8_t* fate) : f_(f), s_(s), fate_(fate) {}
 
   void add(const PendingPrim& p, size_t i, uint32_t slot) {
+    if (!set_up_in_lanes(f_, p)) {
+      bool dropped = false;  // only triangles are dropped
+      if (setup_primitive(f_, p, slot, s_, dropped)) fate_[i] |= kKept;
+      return;
+    }
     const PipelineState& st = f_.dl.states()[p.state];
-    if (p.kind == PrimKind::Line && st.line_smooth) {  // an aliased line's set-up is short: one at a time
+    if (p.kind == PrimKind::Line) {
       if (line_lanes_ == kSetupLanes) finish_lines();
       line_in_[line_lanes_] = {&f_.dl.line_vertices()[p.vertex], &st, p.state};
       line_out_[line_lanes_] = &s_.lines[slot];
       line_index_[line_lanes_++] = i;
-      return;
-    }
-    if (p.kind != PrimKind::Triangle) {
-      bool dropped = false;
-      if (setup_primitive(f_, p, slot, s_, dropped)) fate_[i] |= kKept;
       return;
     }
     if (triangle_lanes_ == kSetupLanes) finish_triangles();
