@@ -178,38 +178,65 @@ TEST(CellOwners, AutoTakesCellsForMoreThanOneThread) {
 
 }  // namespace
 
-// The cells' owners by cost: one run of consecutive cells a thread, every
-// cell owned, and no thread's cost above its even share by more than twice
-// the dearest cell, one for each end of its run (each cell counts one more
+// The threads' rows by cost: one run of consecutive rows a thread, every
+// row owned, and no thread's cost above its even share by more than twice
+// the dearest row, one for each end of its run (each row counts one more
 // than its cost).
-TEST(CellOwners, BalancedOwnersAreRunsNearTheShare) {
-  using refsplat::detail::balanced_owners;
+TEST(CellOwners, BalancedCutsAreRunsNearTheShare) {
+  using refsplat::detail::balanced_cuts;
   refsplat::test::Rng rng{11};
   for (int round = 0; round < 2000; ++round) {
-    const size_t cells = 1 + rng.index(64);
+    const size_t rows = 1 + rng.index(600);
     const int threads = 1 + int(rng.index(9));
-    std::vector<uint64_t> cost(cells);
+    std::vector<uint64_t> cost(rows);
     const int shape = int(rng.index(4));
     for (uint64_t& c : cost)
       c = shape == 0 ? 0 : shape == 1 ? rng.index(10) : shape == 2 ? rng.index(100000) : (rng.coin() ? 0 : rng.index(1 << 30));
-    const std::vector<int> owner = balanced_owners(cost, threads);
-    ASSERT_EQ(owner.size(), cells);
-    std::vector<uint64_t> load(size_t(threads), 0);
+    const std::vector<int> cuts = balanced_cuts(cost, threads);
+    ASSERT_EQ(cuts.size(), size_t(threads) + 1);
+    ASSERT_EQ(cuts.front(), 0);
+    ASSERT_EQ(cuts.back(), int(rows));
     uint64_t total = 0, dearest = 0;
-    for (size_t k = 0; k < cells; ++k) {
-      ASSERT_GE(owner[k], 0);
-      ASSERT_LT(owner[k], threads);
-      if (k > 0) {
-        ASSERT_GE(owner[k], owner[k - 1]) << "not one run a thread";
-      }
-      load[size_t(owner[k])] += cost[k] + 1;
-      total += cost[k] + 1;
-      dearest = std::max(dearest, cost[k] + 1);
+    for (uint64_t c : cost) total += c + 1, dearest = std::max(dearest, c + 1);
+    for (int t = 0; t < threads; ++t) {
+      ASSERT_LE(cuts[size_t(t)], cuts[size_t(t) + 1]) << "not one run a thread";
+      uint64_t load = 0;
+      for (int y = cuts[size_t(t)]; y < cuts[size_t(t) + 1]; ++y) load += cost[size_t(y)] + 1;
+      EXPECT_LE(load, total / uint64_t(threads) + 2 * dearest) << "thread " << t << " of " << threads;
     }
-    for (int t = 0; t < threads; ++t)
-      EXPECT_LE(load[size_t(t)], total / uint64_t(threads) + 2 * dearest) << "thread " << t << " of " << threads;
   }
   // Even costs: even runs.
-  const std::vector<int> even = balanced_owners(std::vector<uint64_t>(32, 5), 2);
-  EXPECT_EQ(std::count(even.begin(), even.end(), 0), 16);
+  const std::vector<int> even = balanced_cuts(std::vector<uint64_t>(32, 5), 2);
+  EXPECT_EQ(even[1], 16);
+}
+
+// The bands: every row in one, in order; none taller than the band height;
+// every tile row's first row and every cut a band's first row, so that each
+// band lies in one thread's rows and one tile row.
+TEST(CellOwners, RowBandsStartAtEveryTileRowAndCut) {
+  using refsplat::detail::RowBands;
+  refsplat::test::Rng rng{12};
+  for (int round = 0; round < 2000; ++round) {
+    const int height = 1 + int(rng.index(700)), tile = 4 << rng.index(6), threads = 1 + int(rng.index(8));
+    std::vector<int> cuts{0};
+    for (int t = 1; t < threads; ++t) cuts.push_back(std::max(cuts.back(), int(rng.index(size_t(height) + 1))));
+    cuts.push_back(height);
+    const RowBands bands(height, tile, threads, 64, cuts);
+    std::vector<int> starts(size_t(height) + 1, 0);
+    int next = 0;
+    for (int b = 0; b < bands.count(); ++b) {
+      ASSERT_EQ(bands.first_row(b), next) << "band " << b;
+      ASSERT_LE(bands.first_row(b), bands.last_row(b));
+      ASSERT_LE(bands.last_row(b) - bands.first_row(b) + 1, 64);
+      starts[size_t(bands.first_row(b))] = 1;
+      next = bands.last_row(b) + 1;
+    }
+    ASSERT_EQ(next, height);
+    for (int y = 0; y < height; y += tile) EXPECT_TRUE(starts[size_t(y)]) << "tile row at " << y;
+    for (int y : cuts) {
+      if (y < height) {
+        EXPECT_TRUE(starts[size_t(y)]) << "cut at " << y;
+      }
+    }
+  }
 }

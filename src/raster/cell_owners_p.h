@@ -1,20 +1,20 @@
 // Which raster thread owns which pixels, for the cell schedule (private
 // header; renderer.cpp, RasterSchedule::Cells).
 //
-// The framebuffer is cut into cells: bands of `rows` rows, each cut at the
-// tile columns. Each thread owns one run of consecutive cells, in band-major
-// order, for the whole rasterize() call, the runs cut by the cells'
-// estimated costs (balanced_owners()). Each thread walks the whole DrawList,
-// sets up the primitives that may reach its cells and draws them there. No
+// Each thread owns one run of whole rows, for the whole rasterize() call,
+// the runs cut where the rows' estimated costs come nearest to each thread's
+// even share (balanced_cuts()). The framebuffer is drawn in cells: bands of
+// rows, each cut at the tile columns. Each thread walks the whole DrawList,
+// sets up the primitives that may reach its rows and draws them there. No
 // pixel, set-up or bin is written by one thread and read by another: on
 // this project's machine the tile schedule (set-ups by chunk, drawing by
 // tile, a barrier between) spent twice the set-up CPU time and 30 % more
 // drawing time on two threads than on one in a texture-splat frame
 // (docs/performance.md, "The cell schedule").
 //
-// A band is a whole divisor of the tile size, so a tile holds whole bands and
-// a primitive's per-tile counts (RasterStats::fast_path_primitives) are kept
-// once whatever the thread count.
+// The cuts fall on any row. Runs of whole cells (64 rows by a tile) left the
+// two threads of the hair-splat frame 40 and 56 ms apart: a fifth of its
+// work lay in one cell.
 #pragma once
 
 #include <algorithm>
@@ -25,58 +25,64 @@
 
 namespace refsplat::detail {
 
-struct CellGrid {
-  int height = 1;  // framebuffer rows
-  int rows = 1;    // rows per band
-  int threads = 1;
-
-  // Bands of at most `max_rows` rows (a divisor of the tile size), and at
-  // least four a thread where the image is tall enough.
-  static CellGrid choose(int height, int tile_size, int threads, int max_rows) {
-    CellGrid g;
-    g.height = height;
-    g.threads = std::max(1, threads);
-    const int want = std::clamp(height / (4 * g.threads), 1, std::max(1, max_rows));
+// The bands of rows the cells are cut from: a tile's rows in bands of at
+// most `rows` (a divisor of the tile size), each band cut again where a
+// thread's run begins, so that every band lies in one thread's rows. The
+// first band of every tile row starts at that tile's first row, so a
+// primitive's per-tile counts (RasterStats::fast_path_primitives) are kept
+// once whatever the thread count.
+class RowBands {
+ public:
+  // Bands of at most `max_rows` rows, at least four a thread where the image
+  // is tall enough, also cut at `cuts` (rows, in 0..height).
+  RowBands(int height, int tile_size, int threads, int max_rows, std::span<const int> cuts) {
+    const int want = std::clamp(height / (4 * std::max(1, threads)), 1, std::max(1, max_rows));
+    int rows = 1;
     for (int d = std::min(want, tile_size); d >= 1; --d)
       if (tile_size % d == 0) {
-        g.rows = d;
+        rows = d;
         break;
       }
-    return g;
+    for (int y = 0; y < height; y += rows) first_.push_back(y);
+    for (int y : cuts)
+      if (y > 0 && y < height) first_.push_back(y);
+    std::sort(first_.begin(), first_.end());
+    first_.erase(std::unique(first_.begin(), first_.end()), first_.end());
+    first_.push_back(height);
   }
+  int count() const { return int(first_.size()) - 1; }
+  int first_row(int band) const { return first_[size_t(band)]; }
+  int last_row(int band) const { return first_[size_t(band) + 1] - 1; }
 
-  int band_of(int row) const { return row / rows; }
-  int band_count() const { return (height + rows - 1) / rows; }
-  int first_row(int band) const { return band * rows; }
-  int last_row(int band) const { return std::min(height, (band + 1) * rows) - 1; }
+ private:
+  std::vector<int> first_;  // each band's first row, then the height
 };
 
-// Owners for cells by their estimated costs: each thread takes one run of
-// consecutive cells (in band-major order), the runs cut where the running
-// sum of costs comes nearest to each thread's even share. So a primitive is
-// set up by two threads only where it crosses a cut, and the threads' loads
-// differ by about one cell's cost. Only which thread draws a pixel depends
-// on the costs, never what is drawn there.
-inline std::vector<int> balanced_owners(std::span<const uint64_t> cost, int threads) {
-  const size_t n = cost.size();
+// The rows each of `threads` threads owns, by the rows' estimated costs:
+// thread t owns rows cuts[t] .. cuts[t + 1] - 1 (cuts has threads + 1
+// entries, 0 first and the height last), each cut where the running sum of
+// costs comes nearest to its thread's even share. So a primitive is set up
+// by two threads only where it crosses a cut, and the threads' loads differ
+// by about one row's cost. Only which thread draws a pixel depends on the
+// costs, never what is drawn there.
+inline std::vector<int> balanced_cuts(std::span<const uint64_t> row_cost, int threads) {
+  const size_t n = row_cost.size();
   std::vector<uint64_t> prefix(n + 1, 0);
-  for (size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + cost[i] + 1;  // + 1: no cell is free
-  std::vector<int> owner(n, 0);
+  for (size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + row_cost[i] + 1;  // + 1: no row is free
+  std::vector<int> cuts(size_t(threads) + 1, int(n));
+  cuts[0] = 0;
   size_t begin = 0;
-  for (int t = 0; t < threads; ++t) {
-    size_t end = n;
-    if (t + 1 < threads) {
-      // The cut nearest the share: prefix[end] within half a cell of it.
-      const uint64_t total = prefix[n], k = uint64_t(t + 1), m = uint64_t(threads);
-      const uint64_t share = total / m * k + total % m * k / m;  // floor(total * k / m), without overflow
-      end = size_t(std::lower_bound(prefix.begin() + std::ptrdiff_t(begin), prefix.end(), share) - prefix.begin());
-      if (end > begin && share - prefix[end - 1] < prefix[end] - share) --end;
-      end = std::min(end, n);
-    }
-    for (size_t i = begin; i < end; ++i) owner[i] = t;
+  for (int t = 1; t < threads; ++t) {
+    // The cut nearest the share: prefix[end] within half a row of it.
+    const uint64_t total = prefix[n], k = uint64_t(t), m = uint64_t(threads);
+    const uint64_t share = total / m * k + total % m * k / m;  // floor(total * k / m), without overflow
+    size_t end = size_t(std::lower_bound(prefix.begin() + std::ptrdiff_t(begin), prefix.end(), share) - prefix.begin());
+    if (end > begin && share - prefix[end - 1] < prefix[end] - share) --end;
+    end = std::min(end, n);
+    cuts[size_t(t)] = int(end);
     begin = end;
   }
-  return owner;
+  return cuts;
 }
 
 // A range of rows (or columns) that holds every one a primitive's set-up can

@@ -38,7 +38,7 @@ constexpr size_t kMaxBatchPrimitives = size_t(1) << 28;
 enum class RasterSchedule : uint8_t {
   Auto,   // cells for more than one thread, tiles for one
   Tiles,  // set-ups by chunk, then drawing by tile (heavy ones in strips), a barrier between, per batch
-  Cells,  // each thread owns a run of cells and walks the whole DrawList, never waiting
+  Cells,  // each thread owns a run of rows and walks the whole DrawList, never waiting
 };
 const char* to_string(RasterSchedule s);
 

@@ -1,11 +1,11 @@
-// The cell schedule: each raster thread owns a run of cells of the
+// The cell schedule: each raster thread owns a run of rows of the
 // framebuffer for the whole call (cell_owners_p.h), walks the whole DrawList
-// in submission order, and sets up and draws only what may reach its cells.
-// Each primitive's cells, and each cell's estimated cost, are found once a
-// call, before the threads start; the runs are cut by those costs.
-// The threads never wait for each other and share nothing they write. Each
-// pixel has one owner, which sees its primitives in submission order, so the
-// image does not depend on the thread count or the cells.
+// in submission order, and sets up and draws only what may reach its rows,
+// cell by cell. Each primitive's rows, and each row's estimated cost, are
+// found once a call, before the threads start; the runs are cut by those
+// costs. The threads never wait for each other and share nothing they
+// write. Each pixel has one owner, which sees its primitives in submission
+// order, so the image does not depend on the thread count or the cells.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
@@ -26,8 +26,8 @@ namespace {
 
 // Rows per band, at most: 64 drew every two-thread tornado frame 2-9 % faster
 // than 32 once each primitive's cells were found in one shared pass, and as
-// fast as 128 (docs/performance.md, "The cell schedule"). CellGrid::choose()
-// keeps four bands a thread where the image is tall enough.
+// fast as 128 (docs/performance.md, "The cell schedule"). RowBands keeps four
+// bands a thread where the image is tall enough.
 constexpr int kCellRows = 64;
 
 // One raster thread's working memory, kept between calls (one set per
@@ -41,22 +41,21 @@ struct ThreadBuffers : Bins {
   BatchVector<uint32_t> slot;   // per primitive this thread sets up: its slot in its kind's table
 };
 
-// The cells and their owners, and each state's margins, for one call.
+// The threads' rows and the cells, and each state's margins, for one call.
 struct Cells {
-  CellGrid grid;
+  int threads;
+  std::vector<int> cuts;                                // thread t owns rows cuts[t] .. cuts[t + 1] - 1
+  std::vector<int> row_owner;                           // per pixel row: the thread that owns it
+  RowBands bands;
   std::vector<int> band_of_row;                         // a pixel row's band
   std::vector<uint8_t> starts_tile;                     // per band: its first row is a tile's first row
   std::vector<int> owner;                               // per cell (band * tiles_x + column): the thread that draws it
   std::vector<uint32_t> local;                          // per cell: its index among its owner's cells
   std::vector<float> line_x, line_y, point_x, point_y;  // per state: the margins (cell_owners_p.h)
 
-  Cells(const Frame& f, int threads) {
-    grid = CellGrid::choose(f.fb.height(), f.ts, threads, kCellRows);
-    band_of_row.resize(size_t(f.fb.height()));
-    for (int y = 0; y < f.fb.height(); ++y) band_of_row[size_t(y)] = grid.band_of(y);
-    starts_tile.resize(size_t(grid.band_count()));
-    for (int b = 0; b < grid.band_count(); ++b) starts_tile[size_t(b)] = grid.first_row(b) % f.ts == 0;
-    set_owners(std::vector<int>(size_t(grid.band_count()) * size_t(f.tiles_x), 0));
+  // Every row thread 0's until divide() gives the threads theirs.
+  Cells(const Frame& f, int thread_count)
+      : threads(thread_count), bands(f.fb.height(), f.ts, thread_count, kCellRows, {}) {
     for (const PipelineState& st : f.dl.states()) {
       const double lm = line_margin(st.line_width, st.line_smooth), pm = point_margin(st.point_size);
       line_x.push_back(extent_margin(lm, f.fb.width()));
@@ -64,23 +63,32 @@ struct Cells {
       point_x.push_back(extent_margin(pm, f.fb.width()));
       point_y.push_back(extent_margin(pm, f.fb.height()));
     }
+    std::vector<int> all(size_t(threads) + 1, f.fb.height());
+    all[0] = 0;
+    divide(f, all);
   }
   size_t cell(int band, int column, int tiles_x) const { return size_t(band) * size_t(tiles_x) + size_t(column); }
 
-  // Each cell's owner (a run of cells a thread, balanced_owners()), and
-  // each thread's first cell and one past its last.
-  std::vector<size_t> run_begin, run_end;
-  void set_owners(std::vector<int> o) {
-    owner = std::move(o);
+  // The threads' rows (balanced_cuts()), and the bands and cells they give.
+  void divide(const Frame& f, std::vector<int> thread_cuts) {
+    const int h = f.fb.height();
+    cuts = std::move(thread_cuts);
+    row_owner.assign(size_t(h), 0);
+    for (int t = 0; t < threads; ++t)
+      for (int y = cuts[size_t(t)]; y < cuts[size_t(t) + 1]; ++y) row_owner[size_t(y)] = t;
+    bands = RowBands(h, f.ts, threads, kCellRows, cuts);
+    band_of_row.resize(size_t(h));
+    starts_tile.assign(size_t(bands.count()), 0);
+    for (int b = 0; b < bands.count(); ++b) {
+      starts_tile[size_t(b)] = bands.first_row(b) % f.ts == 0;
+      for (int y = bands.first_row(b); y <= bands.last_row(b); ++y) band_of_row[size_t(y)] = b;
+    }
+    owner.assign(size_t(bands.count()) * size_t(f.tiles_x), 0);
     local.assign(owner.size(), 0);
-    run_begin.assign(size_t(grid.threads), owner.size());
-    run_end.assign(size_t(grid.threads), 0);
-    std::vector<uint32_t> owned(size_t(grid.threads), 0);
+    std::vector<uint32_t> owned(size_t(threads), 0);
     for (size_t c = 0; c < owner.size(); ++c) {
-      const size_t t = size_t(owner[c]);
-      local[c] = owned[t]++;
-      run_begin[t] = std::min(run_begin[t], c);
-      run_end[t] = c + 1;
+      owner[c] = row_owner[size_t(bands.first_row(int(c / size_t(f.tiles_x))))];
+      local[c] = owned[size_t(owner[c])]++;
     }
   }
 };
@@ -119,63 +127,63 @@ REFSPLAT_ALWAYS_INLINE inline Reach reach_of(const Frame& f, const Cells& c, con
   return kNone;
 }
 
-// The cells a primitive may reach (its Reach, as bands and tile columns),
-// or none (b0 > b1). Found once a call for every thread (cells_of_prims()):
-// each thread computing them for every primitive cost two threads a tenth
-// of a line-bundle frame's time, and would grow with the thread count.
-struct PrimCells {
-  uint16_t b0, b1, x0, x1;  // Framebuffer::kMaxSize rows or columns fit
-  bool empty() const { return b0 > b1; }
+// The rows a primitive may reach (its Reach's), or none (y0 > y1). Found
+// once a call for every thread (row_costs_of_prims()): each thread
+// computing them for every primitive cost two threads a tenth of a
+// line-bundle frame's time, and would grow with the thread count.
+struct PrimRows {
+  uint16_t y0, y1;  // Framebuffer::kMaxSize rows fit
+  bool empty() const { return y0 > y1; }
 };
-static_assert(Framebuffer::kMaxSize <= 65535, "PrimCells holds a band or column in 16 bits");
+static_assert(Framebuffer::kMaxSize <= 65535, "PrimRows holds a row in 16 bits");
 
-PrimCells cells_of(const Frame& f, const Cells& c, const Reach& r) {
-  if (r.empty()) return {1, 0, 0, 0};
-  return {uint16_t(c.band_of_row[size_t(r.y.first)]), uint16_t(c.band_of_row[size_t(r.y.last)]),
-          uint16_t(f.tile_of_x[size_t(r.x.first)]), uint16_t(f.tile_of_x[size_t(r.x.last)])};
+PrimRows rows_of(const Reach& r) {
+  if (r.empty()) return {1, 0};
+  return {uint16_t(r.y.first), uint16_t(r.y.last)};
 }
 
-// What drawing a primitive is estimated to cost in each cell it may reach:
-// for a triangle or point, the pixels of its reach there and a set-up's
-// worth more; for a line, its longer side there and kLineCost more, since a
-// bundle's lines of a few pixels each cost their set-up and passes more than
-// their pixels (a thread with 12 % more lines and the same fragments took
-// 20 % longer). A triangle whose set-up will drop it (every corner of alpha
-// 0 where zero alpha changes nothing) costs only the set-up, in its first
-// cell. Only the balance of the threads depends on these numbers.
+// What drawing a primitive is estimated to cost, by row: for a triangle or
+// point, the width of its reach in each of its rows, and a set-up's worth
+// more in its first; for a line, its longer side and kLineCost more, in its
+// middle row, since a bundle's lines of a few pixels each cost their set-up
+// and passes more than their pixels (a thread with 12 % more lines and the
+// same fragments took 20 % longer). A triangle whose set-up will drop it
+// (every corner of alpha 0 where zero alpha changes nothing) costs only the
+// set-up. Only the balance of the threads depends on these numbers.
+//
+// `per_row` is kept as differences (per_row[y] - per_row[y - 1]) and
+// `at_row` as it is, so that a primitive costs three additions whatever
+// its height.
 constexpr uint64_t kSetupCost = 8, kLineCost = 64;
 
-void add_cost(const Frame& f, const Cells& c, const PendingPrim& p, const Reach& r, const PrimCells& pc,
-              uint64_t* cost) {
-  if (pc.empty()) return;
+struct RowCosts {
+  uint64_t* per_row;  // height + 1 entries
+  uint64_t* at_row;   // height entries
+};
+
+void add_cost(const Frame& f, const PendingPrim& p, const Reach& r, const RowCosts& cost) {
+  if (r.empty()) return;
+  const size_t y0 = size_t(r.y.first), y1 = size_t(r.y.last);
   if (p.kind == PrimKind::Triangle && f.drop_zero_alpha[p.state]) {
     const TriangleCorners k = corners_of(f.dl, p);
     if (k.v[0]->a == 0 && k.v[1]->a == 0 && k.v[2]->a == 0) {
-      cost[c.cell(pc.b0, pc.x0, f.tiles_x)] += kSetupCost;
+      cost.at_row[y0] += kSetupCost;
       return;
     }
   }
-  const bool line = p.kind == PrimKind::Line;
-  const auto area = [line](int x0, int x1, int y0, int y1) {
-    const uint64_t w = uint64_t(x1 - x0 + 1), h = uint64_t(y1 - y0 + 1);
-    return line ? std::max(w, h) + kLineCost : w * h + kSetupCost;
-  };
-  if (pc.b0 == pc.b1 && pc.x0 == pc.x1) {  // most primitives: one cell
-    cost[c.cell(pc.b0, pc.x0, f.tiles_x)] += area(r.x.first, r.x.last, r.y.first, r.y.last);
+  const uint64_t w = uint64_t(r.x.last - r.x.first + 1);
+  if (p.kind == PrimKind::Line) {
+    cost.at_row[(y0 + y1) / 2] += std::max<uint64_t>(w, y1 - y0 + 1) + kLineCost;
     return;
   }
-  for (int b = pc.b0; b <= pc.b1; ++b) {
-    const int y0 = std::max(r.y.first, c.grid.first_row(b)), y1 = std::min(r.y.last, c.grid.last_row(b));
-    for (int x = pc.x0; x <= pc.x1; ++x) {
-      const int x0 = std::max(r.x.first, x * f.ts), x1 = std::min(r.x.last, (x + 1) * f.ts - 1);
-      cost[c.cell(b, x, f.tiles_x)] += area(x0, x1, y0, y1);
-    }
-  }
+  cost.per_row[y0] += w;
+  cost.per_row[y1 + 1] -= w;  // modulo 2^64: the running sum is exact
+  cost.at_row[y0] += kSetupCost;
 }
 
-// Every primitive's cells, in submission order (for_each_batch()'s), found
-// in parallel, and each cell's estimated cost (add_cost()).
-std::vector<uint64_t> cells_of_prims(const Frame& f, const Cells& c, BatchVector<PrimCells>& out) {
+// Every primitive's rows, in submission order (for_each_batch()'s), found
+// in parallel, and each row's estimated cost (add_cost()).
+std::vector<uint64_t> row_costs_of_prims(const Frame& f, const Cells& c, BatchVector<PrimRows>& out) {
   const std::vector<Command>& commands = f.dl.commands();
   // Each command's first primitive, and its state.
   std::vector<uint64_t> first(commands.size() + 1, 0);
@@ -187,34 +195,41 @@ std::vector<uint64_t> cells_of_prims(const Frame& f, const Cells& c, BatchVector
     first[i + 1] = first[i] + primitives_of(commands[i]);
   }
   out.resize(first.back());
-  // One row of costs per arena slot, rows a cache line apart or more: the
-  // threads add to their own rows in every primitive.
-  const size_t cells = c.owner.size(), slots = size_t(tbb::this_task_arena::max_concurrency());
-  const size_t stride = (cells + 15) / 8 * 8;
+  // One set of costs per arena slot, sets a cache line apart or more: the
+  // threads add to their own in every primitive.
+  const size_t h = size_t(f.fb.height()), slots = size_t(tbb::this_task_arena::max_concurrency());
+  const size_t stride = (2 * h + 1 + 15) / 8 * 8;
   std::vector<uint64_t> costs(slots * stride, 0);
   // In ranges of primitives, not of commands: a texture-splat DrawList is a
   // handful of commands of many thousand quads each.
   const tbb::blocked_range<uint64_t> all(0, first.back(), 4096);
   tbb::parallel_for(all, [&](const tbb::blocked_range<uint64_t>& range) {
-    uint64_t* cost = costs.data() + size_t(tbb::this_task_arena::current_thread_index()) * stride;
-    PrimCells* dst = out.data() + range.begin();
+    uint64_t* slot = costs.data() + size_t(tbb::this_task_arena::current_thread_index()) * stride;
+    const RowCosts cost{slot, slot + h + 1};
+    PrimRows* dst = out.data() + range.begin();
     // The command that holds the range's first primitive, and those after.
     size_t i = size_t(std::upper_bound(first.begin(), first.end(), range.begin()) - first.begin()) - 1;
     for (uint64_t at = range.begin(); at < range.end(); ++i) {
       const uint64_t end = std::min<uint64_t>(range.end(), first[i + 1]);
       for_each_primitive_in(commands[i], state_of[i], at - first[i], end - first[i], [&](const PendingPrim& p) {
         const Reach r = reach_of(f, c, p);
-        const PrimCells pc = cells_of(f, c, r);
-        add_cost(f, c, p, r, pc, cost);
-        *dst++ = pc;
+        add_cost(f, p, r, cost);
+        *dst++ = rows_of(r);
       });
       at = end;
     }
     assert(dst == out.data() + range.end());  // primitives_of() counts what for_each_primitive_in() gives
   });
-  std::vector<uint64_t> total(cells, 0);  // integer sums: the same in any order
-  for (size_t t = 0; t < slots; ++t)
-    for (size_t k = 0; k < cells; ++k) total[k] += costs[t * stride + k];
+  // Integer sums: the same in any order.
+  std::vector<uint64_t> total(h, 0);
+  for (size_t t = 0; t < slots; ++t) {
+    const uint64_t* slot = costs.data() + t * stride;
+    uint64_t running = 0;
+    for (size_t y = 0; y < h; ++y) {
+      running += slot[y];
+      total[y] += running + slot[h + 1 + y];
+    }
+  }
   return total;
 }
 
@@ -223,7 +238,7 @@ std::vector<uint64_t> cells_of_prims(const Frame& f, const Cells& c, BatchVector
 // lines are drawn as runs and its pixels stay in cache.
 class CellWorker {
  public:
-  CellWorker(Frame& f, const Cells& c, const PrimCells* prims, int thread, ThreadBuffers& b, bool reports)
+  CellWorker(Frame& f, const Cells& c, const PrimRows* prims, int thread, ThreadBuffers& b, bool reports)
       : f_(f), c_(c), t_(thread), reports_(reports), b_(b), s_(b.setups), prims_(prims) {
     for (size_t cell = 0; cell < c.owner.size(); ++cell)
       if (c.owner[cell] == thread) cells_.push_back(uint32_t(cell));
@@ -244,23 +259,19 @@ class CellWorker {
  private:
   PixelRect rect_of(uint32_t cell) const {
     const int band = int(cell / uint32_t(f_.tiles_x)), tx = int(cell % uint32_t(f_.tiles_x));
-    return {tx * f_.ts, c_.grid.first_row(band), std::min(f_.fb.width(), (tx + 1) * f_.ts) - 1, c_.grid.last_row(band)};
+    return {tx * f_.ts, c_.bands.first_row(band), std::min(f_.fb.width(), (tx + 1) * f_.ts) - 1,
+            c_.bands.last_row(band)};
   }
 
   // The thread that counts a primitive as culled, dropped or paired: the
-  // owner of its first cell (of cell 0 when it has none).
-  int counter_of(const PrimCells& r) const {
+  // owner of its first row (thread 0 when it has none).
+  int counter_of(const PrimRows& r) const {
     if (r.empty()) return 0;
-    return c_.owner[c_.cell(r.b0, r.x0, f_.tiles_x)];
+    return c_.row_owner[r.y0];
   }
-  // Whether r's cells meet this thread's run of cells, band by band.
-  bool reaches_me(const PrimCells& r) const {
-    if (r.empty()) return false;
-    const size_t lo = c_.run_begin[size_t(t_)], hi = c_.run_end[size_t(t_)];
-    if (c_.cell(r.b1, r.x1, f_.tiles_x) < lo || c_.cell(r.b0, r.x0, f_.tiles_x) >= hi) return false;
-    for (int b = r.b0; b <= r.b1; ++b)
-      if (c_.cell(b, r.x1, f_.tiles_x) >= lo && c_.cell(b, r.x0, f_.tiles_x) < hi) return true;
-    return false;
+  // Whether r's rows meet this thread's.
+  bool reaches_me(const PrimRows& r) const {
+    return !r.empty() && int(r.y0) < c_.cuts[size_t(t_) + 1] && int(r.y1) >= c_.cuts[size_t(t_)];
   }
 
   // Whether a primitive binned with this kind and state goes to a fast
@@ -319,7 +330,7 @@ class CellWorker {
   // kind's table (next_), in submission order: one thread's set-ups stay
   // together there. The choices are those the second pass then makes, and
   // a quad's halves are set up together, into neighbouring slots.
-  void set_up_batch(const PendingPrim* pending, size_t n, const PrimCells* batch_cells, bool all_mine) {
+  void set_up_batch(const PendingPrim* pending, size_t n, const PrimRows* batch_cells, bool all_mine) {
     uint8_t* fate = b_.fate.data();
     uint32_t* slot = b_.slot.data();
     LaneSetups lanes(f_, s_, fate);
@@ -330,7 +341,7 @@ class CellWorker {
     };
     for (size_t i = 0; i < n; ++i) {
       if (!in_lanes(pending[i])) continue;
-      const PrimCells own = all_mine ? PrimCells{} : batch_cells[i];
+      const PrimRows own = all_mine ? PrimRows{} : batch_cells[i];
       const bool counter = all_mine || counter_of(own) == t_;
       const bool alone = counter || reaches_me(own);
       fate[i] = uint8_t((counter ? kCounter : 0) | (alone ? kAlone : 0));
@@ -338,7 +349,7 @@ class CellWorker {
         if (alone) set_up(i);
         continue;
       }
-      const PrimCells own2 = all_mine ? PrimCells{} : batch_cells[i + 1];
+      const PrimRows own2 = all_mine ? PrimRows{} : batch_cells[i + 1];
       const bool counter2 = all_mine || counter_of(own2) == t_;
       const bool alone2 = counter2 || reaches_me(own2);
       fate[i + 1] = uint8_t((counter2 ? kCounter : 0) | (alone2 ? kAlone : 0));
@@ -359,8 +370,8 @@ class CellWorker {
     if (b_.slot.size() < n) b_.slot.resize(n);
     b_.scratch.clear();
     // One thread owns every pixel: no primitive needs its cells.
-    const bool all_mine = c_.grid.threads == 1;
-    const PrimCells* batch_cells = all_mine ? nullptr : prims_ + done_;
+    const bool all_mine = c_.threads == 1;
+    const PrimRows* batch_cells = all_mine ? nullptr : prims_ + done_;
     next_[0] = next_[1] = next_[2] = 0;
     set_up_batch(pending.data(), n, batch_cells, all_mine);
     const uint8_t* fate = b_.fate.data();
@@ -381,7 +392,7 @@ class CellWorker {
           bin(BinKind(p.kind), slots[i], p.state, s_.box(p.kind, slots[i]));
           continue;
         }
-        const PrimCells own = all_mine ? PrimCells{} : batch_cells[i];
+        const PrimRows own = all_mine ? PrimRows{} : batch_cells[i];
         const bool counter = all_mine || counter_of(own) == t_;
         if (!counter && !reaches_me(own)) continue;
         const uint32_t slot = next_[size_t(p.kind)]++;
@@ -443,7 +454,7 @@ class CellWorker {
   ThreadBuffers& b_;
   Setups& s_;
   std::vector<uint32_t> cells_;  // this thread's cells, in the order of their bins
-  const PrimCells* prims_;       // every primitive's cells (none with one thread)
+  const PrimRows* prims_;        // every primitive's rows (none with one thread)
   size_t done_ = 0;              // primitives of earlier batches: the batch's first in prims_
   uint32_t next_[3] = {};        // per PrimKind: the batch's next free set-up slot
   RasterStats stats_;
@@ -453,10 +464,10 @@ class CellWorker {
 
 RasterStats rasterize_cells(Frame& f, int threads) {
   Cells cells(f, threads);
-  thread_local BatchVector<PrimCells> prims;  // kept between calls, as ThreadBuffers
+  thread_local BatchVector<PrimRows> prims;  // kept between calls, as ThreadBuffers
   prims.clear();
-  if (threads > 1) cells.set_owners(balanced_owners(cells_of_prims(f, cells, prims), threads));
-  const PrimCells* prim_cells = prims.data();  // the calling thread's table, for every thread
+  if (threads > 1) cells.divide(f, balanced_cuts(row_costs_of_prims(f, cells, prims), threads));
+  const PrimRows* prim_cells = prims.data();  // the calling thread's table, for every thread
   const int calling = tbb::this_task_arena::current_thread_index();
   std::vector<RasterStats> per_thread(static_cast<size_t>(threads));
   // One task per cell owner; each walks the whole DrawList.
