@@ -20,7 +20,25 @@ Camera::Camera(glm::dvec3 eye, glm::dvec3 target, glm::dvec3 up, Projection proj
   update_projection();
 }
 
-void Camera::update_projection() { focal_ = 1.0 / pm::tand(fovy_deg_ * pm::kPi / 360.0); }
+void Camera::update_projection() {
+  focal_ = 1.0 / pm::tand(fovy_deg_ * pm::kPi / 360.0);
+  update_window();
+}
+
+void Camera::update_window() {
+  const double aspect = double(width_) / double(height_);
+  if (projection_ == Projection::Orthographic) {
+    const double t = ortho_height_ / 2;
+    terms_.nx_scale = t * aspect;
+    terms_.ny_scale = t;
+  } else {
+    terms_.nx_scale = focal_ / aspect;
+    terms_.ny_scale = focal_;
+  }
+  terms_.sum = far_ + near_;
+  terms_.product = 2 * far_ * near_;
+  terms_.range = far_ - near_;
+}
 
 void Camera::update() {
   for (int a = 0; a < 3; ++a)
@@ -41,6 +59,7 @@ void Camera::update() {
 Camera& Camera::set_ortho_height(double h) {
   if (!(h > 0) || !std::isfinite(h)) throw std::invalid_argument("orthographic height must be positive");
   ortho_height_ = h;
+  update_window();
   return *this;
 }
 
@@ -56,6 +75,7 @@ Camera& Camera::set_clip_planes(double n, double f) {
     throw std::invalid_argument("clip planes need near < far (and near > 0 in perspective)");
   near_ = n;
   far_ = f;
+  update_window();
   return *this;
 }
 
@@ -72,6 +92,7 @@ Camera& Camera::frame_box(glm::dvec3 lower, glm::dvec3 upper, double margin) {
     near_ = std::max(d - radius, 1e-3 * radius);
     far_ = std::max(d + radius, near_ * 2);
   }
+  update_window();
   return *this;
 }
 
@@ -119,35 +140,6 @@ glm::dmat4 Camera::projection_matrix() const {
     p[2][3] = -1;
     p[3][2] = -2 * far_ * near_ / (far_ - near_);
   }
-  return p;
-}
-
-WindowPoint Camera::to_window(const glm::dvec3& world) const {
-  // View space directly from the basis (the same as view_matrix()).
-  const glm::dvec3 d = world - eye_;
-  const double vx = glm::dot(d, right_), vy = glm::dot(d, true_up_), vz = -glm::dot(d, forward_);
-  const double aspect = double(width_) / double(height_);
-  double nx, ny, nz, w;
-  if (projection_ == Projection::Orthographic) {
-    const double t = ortho_height_ / 2, r = t * aspect;
-    nx = vx / r;
-    ny = vy / t;
-    nz = (-2 * vz - (far_ + near_)) / (far_ - near_);
-    w = 1;
-  } else {
-    const double f = focal_;
-    w = -vz;
-    const double cz = (-(far_ + near_) * vz - 2 * far_ * near_) / (far_ - near_);
-    nx = (f / aspect) * vx / w;
-    ny = f * vy / w;
-    nz = cz / w;
-  }
-  WindowPoint p;
-  p.x = (nx + 1) * 0.5 * width_;
-  p.y = (ny + 1) * 0.5 * height_;
-  p.z = (nz + 1) * 0.5;
-  p.q = 1 / w;
-  p.in_front = w > 0;
   return p;
 }
 

@@ -3,6 +3,7 @@
 // transform of vectors (thesis 6.3).
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -51,6 +52,8 @@ class Camera {
   glm::dvec3 direction() const { return forward_; }
   glm::dmat4 view_matrix() const;
   glm::dmat4 projection_matrix() const;
+  // Inline: a generator projects every corner of every splat, and a call
+  // handed each point back through memory.
   WindowPoint to_window(const glm::dvec3& world) const;
   // to_window(world).in_front without the projection, for culling.
   bool in_front(const glm::dvec3& world) const;
@@ -69,6 +72,7 @@ class Camera {
  private:
   void update();
   void update_projection();  // caches the focal factor (one tan per change, not per point)
+  void update_window();      // caches to_window()'s terms that do not depend on the point
 
   glm::dvec3 eye_, target_, up_;
   Projection projection_;
@@ -76,6 +80,41 @@ class Camera {
   double ortho_height_ = 2.0, fovy_deg_ = 30.0, near_ = 0.01, far_ = 100.0;
   glm::dvec3 forward_, right_, true_up_;
   double focal_ = 1.0;  // 1 / tan(fovy / 2)
+  // to_window()'s terms, each computed as to_window() once computed it per
+  // point, so the bits are the same: the aspect's division and f / aspect
+  // were two of a perspective point's seven divisions.
+  struct WindowTerms {
+    double nx_scale;        // perspective: f / aspect; orthographic: t * aspect
+    double ny_scale;        // perspective: f; orthographic: t = ortho height / 2
+    double sum, product;    // far + near; 2 * far * near
+    double range;           // far - near
+  } terms_{};
 };
+
+inline WindowPoint Camera::to_window(const glm::dvec3& world) const {
+  // View space directly from the basis (the same as view_matrix()).
+  const glm::dvec3 d = world - eye_;
+  const double vx = glm::dot(d, right_), vy = glm::dot(d, true_up_), vz = -glm::dot(d, forward_);
+  double nx, ny, nz, w;
+  if (projection_ == Projection::Orthographic) {
+    nx = vx / terms_.nx_scale;
+    ny = vy / terms_.ny_scale;
+    nz = (-2 * vz - terms_.sum) / terms_.range;
+    w = 1;
+  } else {
+    w = -vz;
+    const double cz = (-terms_.sum * vz - terms_.product) / terms_.range;
+    nx = terms_.nx_scale * vx / w;
+    ny = terms_.ny_scale * vy / w;
+    nz = cz / w;
+  }
+  WindowPoint p;
+  p.x = (nx + 1) * 0.5 * width_;
+  p.y = (ny + 1) * 0.5 * height_;
+  p.z = (nz + 1) * 0.5;
+  p.q = 1 / w;
+  p.in_front = w > 0;
+  return p;
+}
 
 }  // namespace refsplat
